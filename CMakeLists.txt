@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.20)
+project(evosig VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+# Bit-identical results on every node need identical floating-point code: no -march=native,
+# no -ffast-math, and no FMA contraction (GCC contracts by default under GNU dialects).
+add_compile_options(-Wall -Wextra -ffp-contract=off)
+
+find_package(Protobuf REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(spdlog REQUIRED)
+find_package(cppzmq REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+
+# The build id travels in every hello so a master refuses workers built from other code.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE EVOSIG_GIT_HASH
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT EVOSIG_GIT_HASH)
+  set(EVOSIG_GIT_HASH "unknown")
+endif()
+
+add_subdirectory(proto)
+add_subdirectory(common)
+add_subdirectory(worker)
+add_subdirectory(master)
+
+option(EVOSIG_BUILD_TESTS "Build the tests" ON)
+option(EVOSIG_BUILD_BENCHMARKS "Build the benchmarks" ON)
+if(EVOSIG_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(EVOSIG_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,51 @@
+#include "genome/encoding.h"
+
+#include <array>
+#include <stdexcept>
+
+namespace evosig {
+namespace {
+
+using v1::Activation;
+constexpr std::array<Activation, 4> kFourFunctions = {
+    Activation::ACTIVATION_SINE, Activation::ACTIVATION_SIGMOID, Activation::ACTIVATION_GAUSSIAN,
+    Activation::ACTIVATION_LINEAR};
+constexpr std::array<Activation, 5> kFiveFunctions = {
+    Activation::ACTIVATION_SINE, Activation::ACTIVATION_SIGMOID, Activation::ACTIVATION_GAUSSIAN,
+    Activation::ACTIVATION_LINEAR, Activation::ACTIVATION_TANH_SINE};
+
+// CPG, CPG-f/b and ANN query (x1, y1, x2, y2, bias); SUPG queries (x, y, timer, bias).
+const std::array<EncodingTraits, 5> kTraits = {{
+    {v1::ENCODING_DIRECT, "direct", false, 0, 0, {}},
+    {v1::ENCODING_CPG, "cpg", true, 5, 2, kFourFunctions},
+    {v1::ENCODING_CPG_FB, "cpg-fb", true, 5, 2, kFourFunctions},
+    {v1::ENCODING_ANN, "ann", true, 5, 2, kFourFunctions},
+    {v1::ENCODING_SUPG, "supg", true, 4, 2, kFiveFunctions},
+}};
+constexpr std::array<v1::Encoding, 5> kAll = {v1::ENCODING_DIRECT, v1::ENCODING_CPG,
+                                              v1::ENCODING_CPG_FB, v1::ENCODING_ANN,
+                                              v1::ENCODING_SUPG};
+
+}  // namespace
+
+const EncodingTraits& TraitsOf(v1::Encoding encoding) {
+  for (const auto& t : kTraits)
+    if (t.encoding == encoding) return t;
+  throw std::invalid_argument("unknown encoding " + std::to_string(static_cast<int>(encoding)));
+}
+
+std::optional<v1::Encoding> EncodingFromName(std::string_view name) {
+  for (const auto& t : kTraits)
+    if (t.name == name) return t.encoding;
+  return std::nullopt;
+}
+
+std::string_view EncodingName(v1::Encoding encoding) {
+  for (const auto& t : kTraits)
+    if (t.encoding == encoding) return t.name;
+  return "unknown";
+}
+
+std::span<const v1::Encoding> AllEncodings() { return kAll; }
+
+}  // namespace evosig

@@ -1,0 +1,33 @@
+// What each of the five encodings needs from a genome (SPEC §3.3): its name, the CPPN's ports and
+// the activation functions its neurons may use.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "proto/genome.pb.h"
+
+namespace evosig {
+
+inline constexpr int kDirectGeneCount = 23;  // 12 amplitudes + 11 phase biases
+inline constexpr int kDirectAmplitudeGenes = 12;
+inline constexpr double kCppnWeightMin = -2.0;
+inline constexpr double kCppnWeightMax = 2.0;
+
+struct EncodingTraits {
+  v1::Encoding encoding;
+  std::string_view name;            // as on the command line: direct, cpg, cpg-fb, ann, supg
+  bool uses_cppn;
+  int cppn_inputs;                  // including the bias, which is the last input
+  int cppn_outputs;
+  std::span<const v1::Activation> activations;  // allowed for hidden and output neurons
+};
+
+const EncodingTraits& TraitsOf(v1::Encoding encoding);  // throws std::invalid_argument if unknown
+std::optional<v1::Encoding> EncodingFromName(std::string_view name);
+std::string_view EncodingName(v1::Encoding encoding);  // "unknown" if not one of the five
+std::span<const v1::Encoding> AllEncodings();
+
+}  // namespace evosig

@@ -1,0 +1,1 @@
+# NSGA-II library (issue 3) - see master/evolution/
