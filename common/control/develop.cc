@@ -1,0 +1,29 @@
+// Genome -> controller for each of the five encodings.
+#include <stdexcept>
+
+#include "control/ann_controller.h"
+#include "control/controller.h"
+#include "control/cpg_controller.h"
+#include "control/supg_controller.h"
+
+namespace evosig {
+
+std::unique_ptr<Controller> Develop(const v1::Genome& genome, const v1::SimulationSettings& settings) {
+  const double cpg_dt = settings.cpg_timing() == v1::CPG_TIMING_ORIGINAL_CODE ? settings.cpg_original_dt()
+                                                                              : settings.control_step();
+  switch (genome.encoding()) {
+    case v1::ENCODING_DIRECT:
+      return std::make_unique<CpgController>(CpgParametersFromGenes(genome, settings), false, cpg_dt);
+    case v1::ENCODING_CPG:
+      return std::make_unique<CpgController>(CpgParametersFromCppn(Cppn(genome.cppn()), settings), false,
+                                             cpg_dt);
+    case v1::ENCODING_CPG_FB:
+      return std::make_unique<CpgController>(CpgParametersFromCppn(Cppn(genome.cppn()), settings), true,
+                                             cpg_dt);
+    case v1::ENCODING_ANN: return std::make_unique<AnnController>(Cppn(genome.cppn()), settings);
+    case v1::ENCODING_SUPG: return std::make_unique<SupgController>(Cppn(genome.cppn()), settings);
+    default: throw std::invalid_argument("Develop: unknown encoding");
+  }
+}
+
+}  // namespace evosig

@@ -1,0 +1,166 @@
+#include "eval/evaluate.h"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <set>
+
+#include "control/controller.h"
+#include "genome/validate.h"
+#include "sim/ode_runtime.h"
+#include "sim/settings.h"
+#include "util/contact_bits.h"
+
+namespace evosig {
+
+namespace {
+
+std::vector<int> RemovedLegs(const v1::EvaluationTask& task) {
+  return {task.removed_legs().begin(), task.removed_legs().end()};
+}
+
+double Norm3(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+void Kill(v1::EvaluationResult& result, v1::DeathReason reason, const std::string& detail) {
+  if (result.dead()) return;  // the first cause is the one reported
+  result.set_dead(true);
+  result.set_death_reason(reason);
+  result.set_death_detail(detail);
+}
+
+TraceSample Sample(double t, const JointTargets& targets, const HexapodWorld& world,
+                   const FootContacts& contacts) {
+  TraceSample s;
+  s.time = t;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const double joint_targets[3] = {targets[leg][0], targets[leg][1], -targets[leg][1]};
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      s.targets[3 * leg + j] = joint_targets[j];
+      s.angles[3 * leg + j] =
+          world.has_leg(leg) ? world.JointAngle(leg, j) : std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+  s.torso_position = world.TorsoPosition();
+  s.torso_quaternion = world.TorsoQuaternion();
+  s.contacts = contacts;
+  return s;
+}
+
+// The run and the settling, on a world restored to the start state. Fills position, death and
+// contacts of `result`; may throw OdeError.
+void Simulate(const v1::EvaluationTask& task, const RobotState& start, v1::EvaluationResult& result,
+              TraceSink* trace) {
+  const auto& s = task.settings();
+  HexapodWorld world(s, RemovedLegs(task));
+  world.Restore(start);
+  auto controller = Develop(task.genome(), s);
+  controller->Reset();
+
+  const int rows = ControlSteps(s);
+  const double dt = s.control_step();
+  std::string packed(PackedBytes(static_cast<std::size_t>(rows) * kLegs), '\0');
+  FootContacts contacts = start.contacts;
+  JointTargets targets{};
+  std::uint32_t steps = 0;
+  bool finite = true;
+  for (int k = 0; k < rows && finite; ++k) {
+    const double t = k * dt;
+    controller->Step(t, contacts, targets);
+    const StepOutcome out = world.Step(targets, dt);
+    ++steps;
+    finite = out.finite;
+    if (!finite) break;
+    contacts = out.feet;
+    for (int leg = 0; leg < kLegs; ++leg)
+      if (contacts[leg]) SetBit(packed, static_cast<std::size_t>(k) * kLegs + leg);
+    if (out.torso_touched_ground) Kill(result, v1::DEATH_REASON_TORSO_CONTACT, "torso touched the ground at t = " + std::to_string(t));
+    if (out.legs_touched) Kill(result, v1::DEATH_REASON_LEG_COLLISION, "two legs touched at t = " + std::to_string(t));
+    if (trace) trace->OnControlStep(Sample(t, targets, world, contacts));
+  }
+
+  if (finite) {
+    // Post-run settling with the last targets held (SPEC §1.4 step 4).
+    const auto origin = world.TorsoPosition();
+    auto previous = origin;
+    std::uint32_t stable = 0;
+    for (std::uint32_t i = 0; i < s.settle_max_steps(); ++i) {
+      const StepOutcome out = world.Step(targets, dt);
+      ++steps;
+      if (!(finite = out.finite)) break;
+      const auto position = world.TorsoPosition();
+      for (int axis = 0; axis < 3; ++axis)
+        if (std::abs(position[axis] - origin[axis]) > s.settle_max_drift())
+          Kill(result, v1::DEATH_REASON_SETTLE_DRIFT, "torso drifted more than " + std::to_string(s.settle_max_drift()) + " m while settling");
+      if (result.death_reason() == v1::DEATH_REASON_SETTLE_DRIFT) break;
+      stable = Norm3(position, previous) < s.settle_stable_tolerance() ? stable + 1 : 0;
+      previous = position;
+      if (stable > s.settle_stable_steps()) break;
+    }
+  }
+
+  result.set_physics_steps(steps);
+  result.set_contacts(std::move(packed));
+  if (!finite) {
+    // The dead flag ranks it; no position of a diverged simulation means anything, so report 0.
+    result.set_dead(false);
+    Kill(result, v1::DEATH_REASON_NON_FINITE, "the simulation produced a non-finite or runaway value");
+    return;
+  }
+  const auto p = world.TorsoPosition();
+  result.set_x(p[0]);
+  result.set_y(p[1]);
+}
+
+}  // namespace
+
+void ValidateTask(const v1::EvaluationTask& task) {
+  try {
+    ValidateSimulationSettings(task.settings());
+  } catch (const InvalidSettings& e) {
+    throw InvalidTask(std::string("invalid task: ") + e.what());
+  }
+  std::set<std::uint32_t> seen;
+  for (std::uint32_t leg : task.removed_legs()) {
+    if (leg >= static_cast<std::uint32_t>(kLegs))
+      throw InvalidTask("invalid task: removed leg " + std::to_string(leg) + " is not in 0..5");
+    if (!seen.insert(leg).second)
+      throw InvalidTask("invalid task: removed leg " + std::to_string(leg) + " is listed twice");
+  }
+}
+
+v1::EvaluationResult Evaluate(const v1::EvaluationTask& task, StartStateCache& start_states, TraceSink* trace) {
+  ValidateTask(task);
+  ValidateGenome(task.genome());
+  EnsureOdeInitialized();
+
+  const auto& s = task.settings();
+  v1::EvaluationResult result;
+  result.set_task_id(task.task_id());
+  result.set_contact_rows(static_cast<std::uint32_t>(ControlSteps(s)));
+  result.set_contact_legs(kLegs);
+
+  const RobotState& start = start_states.Get(s, RemovedLegs(task));
+  // ODE's process-global seed (used by QuickStep's constraint shuffling) is part of the task, so
+  // a result never depends on what this process simulated before.
+  dRandSetSeed(static_cast<unsigned long>(task.seed()));
+  try {
+    Simulate(task, start, result, trace);
+  } catch (const OdeError& e) {
+    result.set_dead(false);
+    Kill(result, v1::DEATH_REASON_NON_FINITE, e.what());
+    result.set_x(0);
+    result.set_y(0);
+    result.set_contacts(std::string(PackedBytes(result.contact_rows() * kLegs), '\0'));
+  }
+  if (result.death_reason() == v1::DEATH_REASON_NON_FINITE) {
+    result.set_x(0);
+    result.set_y(0);
+  }
+  result.set_forward_displacement(result.y());
+  result.set_angle_degrees(std::atan2(-result.x(), result.y()) * 180.0 / std::numbers::pi);
+  return result;
+}
+
+}  // namespace evosig

@@ -1,0 +1,86 @@
+// One ODE world holding one hexapod (SPEC §1): the bodies, the 18 hinge servos, the ground and the
+// contact rules. A world is built fresh in the build pose for every evaluation and then given the
+// settled start state, so nothing of one evaluation (ODE's geom lists, warm data) leaks into the next.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <ode/ode.h>
+
+#include "control/layout.h"
+#include "proto/evaluation.pb.h"
+
+namespace evosig {
+
+inline constexpr int kJointsPerLeg = 3;
+
+struct BodyState {
+  std::array<double, 3> position;
+  std::array<double, 4> quaternion;  // ODE order (w, x, y, z)
+  std::array<double, 3> linear_velocity;
+  std::array<double, 3> angular_velocity;
+};
+
+// Everything that differs between a settled robot and a freshly built one.
+struct RobotState {
+  std::vector<BodyState> bodies;  // torso, then (coxa, femur, tibia) of each present leg
+  FootContacts contacts{};        // feet touching the ground in the last step
+};
+
+struct StepOutcome {
+  FootContacts feet{};
+  bool torso_touched_ground = false;
+  bool legs_touched = false;
+  bool finite = true;  // false: a non-finite or runaway value after the step
+};
+
+class HexapodWorld {
+ public:
+  // `settings` must be complete and valid; `removed_legs` lists legs that are not built (§1.6).
+  HexapodWorld(const v1::SimulationSettings& settings, const std::vector<int>& removed_legs);
+  ~HexapodWorld();
+  HexapodWorld(const HexapodWorld&) = delete;
+  HexapodWorld& operator=(const HexapodWorld&) = delete;
+
+  bool has_leg(int leg) const { return legs_[leg].present; }
+  RobotState Capture(const FootContacts& contacts) const;
+  void Restore(const RobotState& state);
+
+  // One physics step of length dt: servo velocities toward the targets (s3 = −s2), collisions,
+  // then the configured stepper. Targets of removed legs are ignored.
+  StepOutcome Step(const JointTargets& targets, double dt);
+
+  std::array<double, 3> TorsoPosition() const;
+  std::array<double, 4> TorsoQuaternion() const;
+  // Current angle of joint (0 = s1, 1 = s2, 2 = s3) of a present leg, radians from the build pose.
+  double JointAngle(int leg, int joint) const { return dJointGetHingeAngle(legs_[leg].joints[joint]); }
+
+ private:
+  struct Leg {
+    bool present = false;
+    std::array<dBodyID, kJointsPerLeg> bodies{};
+    std::array<dGeomID, kJointsPerLeg> geoms{};
+    std::array<dJointID, kJointsPerLeg> joints{};
+    std::array<double, kJointsPerLeg> bounding_radius{};
+  };
+
+  void BuildTorso();
+  void BuildLeg(int leg);
+  void DriveServos(const JointTargets& targets);
+  void CollideWithGround(StepOutcome& outcome);
+  bool LegsTouch() const;
+  bool StateIsSane() const;
+
+  const v1::SimulationSettings& settings_;
+  dWorldID world_ = nullptr;
+  dGeomID ground_ = nullptr;
+  dJointGroupID contact_group_ = nullptr;
+  dBodyID torso_ = nullptr;
+  dGeomID torso_geom_ = nullptr;
+  std::array<Leg, kLegs> legs_{};
+  std::vector<dBodyID> bodies_;  // the order of RobotState::bodies
+  std::vector<dContact> contact_buffer_;
+};
+
+}  // namespace evosig

@@ -1,0 +1,31 @@
+#include "trace_csv.h"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace evosig {
+
+CsvTraceWriter::CsvTraceWriter(const std::string& path) : out_(path) {
+  if (!out_) throw std::runtime_error("cannot open trace file " + path);
+  out_ << "time";
+  for (int leg = 0; leg < kLegs; ++leg)
+    for (int j = 1; j <= 3; ++j) out_ << fmt::format(",target_leg{}_s{}", leg, j);
+  for (int leg = 0; leg < kLegs; ++leg)
+    for (int j = 1; j <= 3; ++j) out_ << fmt::format(",angle_leg{}_s{}", leg, j);
+  out_ << ",torso_x,torso_y,torso_z,torso_qw,torso_qx,torso_qy,torso_qz";
+  for (int leg = 0; leg < kLegs; ++leg) out_ << ",contact_leg" << leg;
+  out_ << '\n';
+}
+
+void CsvTraceWriter::OnControlStep(const TraceSample& s) {
+  out_ << fmt::format("{:.3f}", s.time);
+  for (double v : s.targets) out_ << fmt::format(",{:.17g}", v);
+  for (double v : s.angles) out_ << fmt::format(",{:.17g}", v);
+  for (double v : s.torso_position) out_ << fmt::format(",{:.17g}", v);
+  for (double v : s.torso_quaternion) out_ << fmt::format(",{:.17g}", v);
+  for (bool c : s.contacts) out_ << ',' << (c ? 1 : 0);
+  out_ << '\n';
+}
+
+}  // namespace evosig
