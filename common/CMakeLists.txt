@@ -1,7 +1,8 @@
-# One library per folder; each names only what it stands on:
-#   random  <- genome  <- control
-#   proto   <- sim (ODE)
-#   control + sim <- eval (one evaluation)
+# Small libraries; each names only what it stands on:
+#   random <- genome <- control          (encodings, no physics)
+#   proto  <- settings <- sim (ODE)      (physics, no encodings)
+#   control + sim <- eval                (one evaluation)
+#   util: protobuf file I/O
 add_library(evosig_random STATIC random/rng.cc)
 target_include_directories(evosig_random PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -14,9 +15,14 @@ add_library(evosig_control STATIC control/cppn.cc control/cpg_network.cc control
 target_include_directories(evosig_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evosig_control PUBLIC evosig_genome Eigen3::Eigen)
 
-add_library(evosig_sim STATIC sim/settings.cc sim/ode_runtime.cc sim/hexapod_world.cc sim/start_state.cc)
+# The settings need only protobuf: controllers and the master use them without ODE.
+add_library(evosig_settings STATIC sim/settings.cc)
+target_include_directories(evosig_settings PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(evosig_settings PUBLIC evosig_proto)
+
+add_library(evosig_sim STATIC sim/ode_runtime.cc sim/hexapod_world.cc sim/start_state.cc)
 target_include_directories(evosig_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(evosig_sim PUBLIC evosig_proto PkgConfig::ODE PRIVATE spdlog::spdlog)
+target_link_libraries(evosig_sim PUBLIC evosig_settings PkgConfig::ODE PRIVATE spdlog::spdlog)
 
 add_library(evosig_eval STATIC eval/evaluate.cc)
 target_include_directories(evosig_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

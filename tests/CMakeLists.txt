@@ -1,2 +1,18 @@
 include(GoogleTest)
+# Test data (hand-designed genomes) is read from the source tree.
+add_compile_definitions(EVOSIG_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})
+
+add_executable(control_tests
+  control/activation_test.cc control/cppn_test.cc control/cpg_test.cc control/controllers_test.cc
+  genome/validate_test.cc)
+target_link_libraries(control_tests PRIVATE evosig_control evosig_settings evosig_util GTest::gtest_main)
+gtest_discover_tests(control_tests)
+
+add_executable(sim_tests sim/simulation_test.cc sim/determinism_test.cc sim/bad_input_test.cc)
+target_link_libraries(sim_tests PRIVATE evosig_eval evosig_util GTest::gtest_main)
+target_compile_definitions(sim_tests PRIVATE EVOSIG_WORKER_BIN="$<TARGET_FILE:evosig-worker>")
+add_dependencies(sim_tests evosig-worker)
+gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 30)
+
 add_subdirectory(evolution)

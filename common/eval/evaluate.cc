@@ -141,12 +141,17 @@ v1::EvaluationResult Evaluate(const v1::EvaluationTask& task, StartStateCache& s
   result.set_contact_rows(static_cast<std::uint32_t>(ControlSteps(s)));
   result.set_contact_legs(kLegs);
 
-  const RobotState& start = start_states.Get(s, RemovedLegs(task));
+  const RobotState* start = nullptr;
+  try {
+    start = &start_states.Get(s, RemovedLegs(task));
+  } catch (const OdeError& e) {
+    throw InvalidTask(std::string("invalid task: the settings do not give a stable start pose (") + e.what() + ")");
+  }
   // ODE's process-global seed (used by QuickStep's constraint shuffling) is part of the task, so
   // a result never depends on what this process simulated before.
   dRandSetSeed(static_cast<unsigned long>(task.seed()));
   try {
-    Simulate(task, start, result, trace);
+    Simulate(task, *start, result, trace);
   } catch (const OdeError& e) {
     result.set_dead(false);
     Kill(result, v1::DEATH_REASON_NON_FINITE, e.what());

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package evosig needs to build, test, benchmark and write its report.
+# Idempotent; run as root (or with sudo). Kept in step with deploy/docker/Dockerfile.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake pkg-config git
+  libode-dev             # physics (ODE 0.16, double precision)
+  libeigen3-dev          # linear algebra: ANN substrate, kernel densities
+  libzmq3-dev cppzmq-dev # transport between master and workers
+  libprotobuf-dev protobuf-compiler  # every message, config and checkpoint
+  libspdlog-dev libfmt-dev           # logging
+  libcli11-dev           # command lines
+  libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
+  python3-matplotlib python3-numpy python3-scipy  # report figures; SciPy cross-checks
+  python3-deap           # reference NSGA-II for the validation benchmark
+)
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#PACKAGES[@]} packages already installed"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

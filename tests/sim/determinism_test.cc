@@ -1,0 +1,74 @@
+#include <gtest/gtest.h>
+
+#include "sim/sim_fixtures.h"
+#include "support/run_command.h"
+
+namespace evosig {
+namespace {
+
+using testing::TaskFor;
+
+std::string Bytes(const v1::EvaluationResult& r) {
+  std::string out;
+  google::protobuf::io::StringOutputStream stream(&out);
+  google::protobuf::io::CodedOutputStream coded(&stream);
+  coded.SetSerializationDeterministic(true);
+  r.SerializeToCodedStream(&coded);
+  return out;
+}
+
+TEST(Determinism, SameTaskGivesIdenticalResultAfterManyOtherEvaluations) {
+  Rng rng(31);
+  std::vector<v1::EvaluationTask> tasks;
+  for (auto e : AllEncodings()) tasks.push_back(TaskFor(RandomGenome(e, rng)));
+  tasks.push_back(TaskFor(testing::TripodGenome(), {1, 4}));
+
+  StartStateCache cache;
+  std::vector<std::string> first;
+  for (const auto& t : tasks) first.push_back(Bytes(Evaluate(t, cache)));
+  // Many unrelated evaluations (other genomes, other damage, QuickStep) in between.
+  for (int i = 0; i < 60; ++i) {
+    auto other = TaskFor(RandomGenome(AllEncodings()[i % 5], rng), i % 3 ? std::vector<std::uint32_t>{} : std::vector<std::uint32_t>{1, 3});
+    if (i % 7 == 0) other.mutable_settings()->set_stepper(v1::STEPPER_QUICK_STEP);
+    other.set_seed(i);
+    Evaluate(other, cache);
+  }
+  StartStateCache fresh;
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    EXPECT_EQ(Bytes(Evaluate(tasks[i], cache)), first[i]) << "task " << i << " with the warm cache";
+    EXPECT_EQ(Bytes(Evaluate(tasks[i], fresh)), first[i]) << "task " << i << " with a fresh cache";
+  }
+}
+
+TEST(Determinism, QuickStepIsReproducibleBecauseOdeIsSeededPerTask) {
+  Rng rng(32);
+  auto task = TaskFor(RandomGenome(v1::ENCODING_SUPG, rng));
+  task.mutable_settings()->set_stepper(v1::STEPPER_QUICK_STEP);
+  StartStateCache cache;
+  const std::string a = Bytes(Evaluate(task, cache));
+  Evaluate(TaskFor(RandomGenome(v1::ENCODING_ANN, rng)), cache);
+  EXPECT_EQ(Bytes(Evaluate(task, cache)), a);
+}
+
+TEST(Determinism, AnotherProcessGivesTheSameResult) {
+  Rng rng(33);
+  for (auto e : AllEncodings()) {
+    const v1::Genome genome = RandomGenome(e, rng);
+    const std::string path = ::testing::TempDir() + "/determinism_" + std::string(EncodingName(e)) + ".json";
+    WriteJsonFile(path, genome);
+    auto task = TaskFor(genome, {1});
+    task.set_task_id(0);
+    task.set_seed(5);
+    StartStateCache cache;
+    const auto local = Evaluate(task, cache);
+    const auto run = testing::RunCommand(std::string(EVOSIG_WORKER_BIN) + " eval --genome " + path +
+                                         " --damage 1 --seed 5");
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    v1::EvaluationResult remote;
+    ParseJson(run.output, remote, "worker output");
+    EXPECT_EQ(Bytes(remote), Bytes(local)) << EncodingName(e);
+  }
+}
+
+}  // namespace
+}  // namespace evosig
