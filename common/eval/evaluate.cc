@@ -51,9 +51,10 @@ TraceSample Sample(double t, const JointTargets& targets, const HexapodWorld& wo
 // The run and the settling, on a world restored to the start state. Fills position, death and
 // contacts of `result`; may throw OdeError.
 void Simulate(const v1::EvaluationTask& task, const RobotState& start, v1::EvaluationResult& result,
-              TraceSink* trace) {
+              TraceSink* trace, PhysicsTimers* timers) {
   const auto& s = task.settings();
   HexapodWorld world(s, RemovedLegs(task));
+  world.set_timers(timers);
   world.Restore(start);
   auto controller = Develop(task.genome(), s);
   controller->Reset();
@@ -130,7 +131,8 @@ void ValidateTask(const v1::EvaluationTask& task) {
   }
 }
 
-v1::EvaluationResult Evaluate(const v1::EvaluationTask& task, StartStateCache& start_states, TraceSink* trace) {
+v1::EvaluationResult Evaluate(const v1::EvaluationTask& task, StartStateCache& start_states, TraceSink* trace,
+                              PhysicsTimers* timers) {
   ValidateTask(task);
   ValidateGenome(task.genome());
   EnsureOdeInitialized();
@@ -151,7 +153,7 @@ v1::EvaluationResult Evaluate(const v1::EvaluationTask& task, StartStateCache& s
   // a result never depends on what this process simulated before.
   dRandSetSeed(static_cast<unsigned long>(task.seed()));
   try {
-    Simulate(task, *start, result, trace);
+    Simulate(task, *start, result, trace, timers);
   } catch (const OdeError& e) {
     result.set_dead(false);
     Kill(result, v1::DEATH_REASON_NON_FINITE, e.what());

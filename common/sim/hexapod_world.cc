@@ -1,6 +1,7 @@
 #include "sim/hexapod_world.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -250,15 +251,23 @@ bool HexapodWorld::StateIsSane() const {
 }
 
 StepOutcome HexapodWorld::Step(const JointTargets& targets, double dt) {
+  using Clock = std::chrono::steady_clock;
   StepOutcome outcome;
   DriveServos(targets);
+  const auto t0 = timers_ ? Clock::now() : Clock::time_point{};
   CollideWithGround(outcome);
   outcome.legs_touched = LegsTouch();
+  const auto t1 = timers_ ? Clock::now() : Clock::time_point{};
   if (settings_.stepper() == v1::STEPPER_QUICK_STEP)
     dWorldQuickStep(world_, dt);
   else
     dWorldStep(world_, dt);
   dJointGroupEmpty(contact_group_);
+  if (timers_) {
+    const auto t2 = Clock::now();
+    timers_->collision_seconds += std::chrono::duration<double>(t1 - t0).count();
+    timers_->step_seconds += std::chrono::duration<double>(t2 - t1).count();
+  }
   outcome.finite = StateIsSane();
   return outcome;
 }

@@ -35,6 +35,12 @@ struct StepOutcome {
   bool finite = true;  // false: a non-finite or runaway value after the step
 };
 
+// Wall time spent inside ODE, for the benchmark; summed over steps.
+struct PhysicsTimers {
+  double collision_seconds = 0;
+  double step_seconds = 0;
+};
+
 class HexapodWorld {
  public:
   // `settings` must be complete and valid; `removed_legs` lists legs that are not built (§1.6).
@@ -50,6 +56,9 @@ class HexapodWorld {
   // One physics step of length dt: servo velocities toward the targets (s3 = −s2), collisions,
   // then the configured stepper. Targets of removed legs are ignored.
   StepOutcome Step(const JointTargets& targets, double dt);
+
+  // Optional: when set, the time spent in collision detection and in the stepper is added to it.
+  void set_timers(PhysicsTimers* timers) { timers_ = timers; }
 
   std::array<double, 3> TorsoPosition() const;
   std::array<double, 4> TorsoQuaternion() const;
@@ -81,6 +90,7 @@ class HexapodWorld {
   std::array<Leg, kLegs> legs_{};
   std::vector<dBodyID> bodies_;  // the order of RobotState::bodies
   std::vector<dContact> contact_buffer_;
+  PhysicsTimers* timers_ = nullptr;
 };
 
 }  // namespace evosig

@@ -1,0 +1,66 @@
+// evosig-eval-bench: the cost of one evaluation per encoding on one core, and how much of it is ODE.
+// Prints, per encoding: evaluations per second, milliseconds per evaluation, physics steps per
+// evaluation, microseconds per physics step, and the share of time inside ODE (collision + step).
+#include <chrono>
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include "eval/evaluate.h"
+#include "genome/encoding.h"
+#include "genome/random_genome.h"
+#include "sim/settings.h"
+
+int main(int argc, char** argv) {
+  using namespace evosig;
+  CLI::App app{"Per-encoding evaluation cost on one core"};
+  int genomes = 40;
+  std::uint64_t seed = 1;
+  bool quick = false;
+  app.add_option("--genomes", genomes, "Random genomes per encoding")->capture_default_str();
+  app.add_option("--seed", seed, "Seed of the random genomes")->capture_default_str();
+  app.add_flag("--quickstep", quick, "Use dWorldQuickStep instead of dWorldStep");
+  CLI11_PARSE(app, argc, argv);
+
+  v1::SimulationSettings settings = DefaultSimulationSettings();
+  if (quick) settings.set_stepper(v1::STEPPER_QUICK_STEP);
+  StartStateCache cache;
+  cache.Get(settings, {});  // the settled pose is computed once per worker, not per evaluation
+
+  std::printf("stepper: %s, control step %.3f s, %d random genomes per encoding\n",
+              quick ? "dWorldQuickStep" : "dWorldStep", settings.control_step(), genomes);
+  std::printf("%-8s %10s %10s %10s %12s %10s %8s\n", "encoding", "evals/s", "ms/eval", "steps", "us/step",
+              "ODE share", "dead");
+  double total_ms = 0;
+  int total = 0;
+  for (auto encoding : AllEncodings()) {
+    Rng rng(seed);
+    std::vector<v1::EvaluationTask> tasks;
+    for (int i = 0; i < genomes; ++i) {
+      v1::EvaluationTask task;
+      *task.mutable_genome() = RandomGenome(encoding, rng);
+      *task.mutable_settings() = settings;
+      task.set_seed(i);
+      tasks.push_back(std::move(task));
+    }
+    PhysicsTimers timers;
+    std::uint64_t steps = 0;
+    int dead = 0;
+    const auto start = std::chrono::steady_clock::now();
+    for (const auto& task : tasks) {
+      const auto r = Evaluate(task, cache, nullptr, &timers);
+      steps += r.physics_steps();
+      dead += r.dead();
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double ode = timers.collision_seconds + timers.step_seconds;
+    std::printf("%-8s %10.1f %10.2f %10.1f %12.1f %9.1f%% %8d\n", std::string(EncodingName(encoding)).c_str(),
+                genomes / seconds, 1e3 * seconds / genomes, double(steps) / genomes, 1e6 * seconds / steps,
+                100.0 * ode / seconds, dead);
+    total_ms += 1e3 * seconds;
+    total += genomes;
+  }
+  std::printf("all      %10.1f %10.2f   (original robdyn code on this machine: ~109 ms per evaluation)\n",
+              1e3 * total / total_ms, total_ms / total);
+  return 0;
+}
