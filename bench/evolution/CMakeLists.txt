@@ -1,1 +1,3 @@
-
+find_package(benchmark REQUIRED)
+add_executable(evolution_generation_bench generation_bench.cc)
+target_link_libraries(evolution_generation_bench PRIVATE evosig_evolution benchmark::benchmark)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "random/rng.h"
 #include "util/contact_bits.h"
 
 namespace evosig::evolution {
@@ -87,6 +88,26 @@ TEST(HexapodObjectives, DiversityAtPaperScale) {
     double sum = 0;
     for (std::size_t j = 0; j < 200; ++j) sum += std::fabs(static_cast<double>(i) - static_cast<double>(j));
     ASSERT_DOUBLE_EQ(objectives[i][2], sum / 200.0);
+  }
+}
+
+TEST(HexapodObjectives, DiversityEqualsThePairwiseHammingSum) {
+  Rng rng(12);
+  std::vector<v1::EvaluationResult> pop;
+  for (std::size_t i = 0; i < 60; ++i) {
+    std::string bits(PackedBytes(2004), '\0');
+    const double density = rng.Uniform01();
+    for (std::size_t k = 0; k < 2004; ++k)
+      if (rng.Bernoulli(density)) SetBit(bits, k);
+    pop.push_back(Result(0, 1, 0, bits, rng.Bernoulli(0.2)));
+  }
+  const auto diversity = BehaviouralDiversity(Pointers(pop));
+  for (std::size_t i = 0; i < pop.size(); ++i) {
+    std::uint64_t sum = 0;
+    if (!pop[i].dead())
+      for (std::size_t j = 0; j < pop.size(); ++j)
+        if (j != i && !pop[j].dead()) sum += HammingDistance(pop[i].contacts(), pop[j].contacts());
+    ASSERT_EQ(diversity[i], static_cast<double>(sum) / 60.0) << i;
   }
 }
 
