@@ -102,7 +102,8 @@ class Nsga2 {
 
   // The batch awaiting evaluation, making it first if there is none: the initial population
   // before the first Tell, afterwards population_size children. Calling Ask again before Tell
-  // returns the same batch (so a restored run re-sends what was outstanding).
+  // returns the same batch (so a restored run re-sends what was outstanding). The reference is
+  // valid until the next Tell.
   const std::vector<Genome>& Ask() {
     if (!pending_.empty()) return pending_;
     if (parents_.empty()) {
