@@ -11,6 +11,7 @@ PACKAGES=(
   libprotobuf-dev protobuf-compiler  # every message, config and checkpoint
   libspdlog-dev libfmt-dev           # logging
   libcli11-dev           # command lines
+  libboost-dev           # header-only Boost.Math: normal and chi-squared tails of the rank tests
   libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
   python3-matplotlib python3-numpy python3-scipy  # report figures; SciPy cross-checks
   python3-deap           # reference NSGA-II for the validation benchmark

@@ -1,0 +1,22 @@
+// `evosig-master report DIR` and the end of `run`: rebuild the statistics, then the HTML report.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace evosig::analysis {
+
+// Exit code of make_report.py when it wrote the page but no figures (matplotlib not importable).
+inline constexpr int kReportWithoutFigures = 3;
+
+// The report script: $EVOSIG_REPORT_SCRIPT if set, else master/report/make_report.py of the source
+// tree this binary was built from.
+std::filesystem::path ReportScriptPath();
+
+// WriteStatistics(run_dir), then `python make_report.py run_dir` (argv, no shell). Returns 0 when
+// the report was written (also when only its figures were skipped, which is logged as a warning
+// naming the missing matplotlib), 1 when the statistics failed (malformed CSV: logged with file and
+// line), the script is missing, the interpreter cannot be started, or the script failed.
+int RunReport(const std::filesystem::path& run_dir, const std::string& python);
+
+}  // namespace evosig::analysis
