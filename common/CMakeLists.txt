@@ -31,3 +31,8 @@ target_link_libraries(evosig_eval PUBLIC evosig_sim evosig_control)
 add_library(evosig_util STATIC util/proto_io.cc)
 target_include_directories(evosig_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evosig_util PUBLIC protobuf::libprotobuf)
+
+add_library(evosig_transport STATIC transport/protocol.cc)
+target_include_directories(evosig_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(evosig_transport PUBLIC evosig_proto cppzmq)
+target_compile_definitions(evosig_transport PRIVATE EVOSIG_BUILD_ID="${EVOSIG_GIT_HASH}")

@@ -1,0 +1,110 @@
+// The master's side of the cluster: one ROUTER socket, a registry of workers, credit-based
+// dispatch, heartbeats both ways, deadlines, retries and deduplication. It knows tasks and
+// results, not NSGA-II: callers Submit tasks and Poll for what has completed.
+//
+// Reliability (ZeroMQ guide, Paranoid Pirate): a worker silent past its liveness is forgotten and
+// its tasks are queued again; a task past its deadline is queued again; a result for a task that
+// is no longer outstanding (late, duplicate, unknown) is dropped; a task that failed on
+// max_attempts workers completes as a failure. Nothing a peer sends can crash the master or
+// change a result: malformed frames are counted, logged and dropped.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <zmq.hpp>
+
+#include "proto/evaluation.pb.h"
+#include "proto/wire.pb.h"
+
+namespace evosig {
+
+struct BrokerSettings {
+  std::string bind = "tcp://127.0.0.1:0";  // port 0: an ephemeral port, see Broker::endpoint()
+  std::uint32_t heartbeat_interval_ms = 1000;
+  std::uint32_t liveness = 5;             // missed heartbeats before a worker is forgotten
+  double task_timeout_seconds = 300;      // a task not answered by then is sent again
+  std::uint32_t max_attempts = 3;         // failures before a task completes as failed
+  std::string expected_build_id;          // empty: accept any build
+  std::uint64_t expected_settings_hash = 0;  // 0: accept any
+};
+
+struct CompletedTask {
+  std::uint64_t task_id = 0;
+  bool ok = false;
+  v1::EvaluationResult result;   // when ok
+  std::string failure;           // when !ok: why it failed on every attempt
+};
+
+struct BrokerStats {
+  std::uint64_t malformed = 0;        // frames dropped as unreadable or misaddressed
+  std::uint64_t refused = 0;          // hellos refused (version, build, settings)
+  std::uint64_t resent = 0;           // tasks sent again after a loss, timeout or failure
+  std::uint64_t duplicates = 0;       // results for tasks no longer outstanding
+  std::uint64_t workers_lost = 0;
+};
+
+class Broker {
+ public:
+  Broker(zmq::context_t& context, BrokerSettings settings);
+  ~Broker();
+
+  // The endpoint workers should connect to (the bound port resolved, "*" shown as 127.0.0.1).
+  const std::string& endpoint() const { return endpoint_; }
+
+  // The task's id must be unique among outstanding tasks.
+  void Submit(v1::EvaluationTask task);
+  // Serves the socket for at most `timeout` (less if something completes) and returns the tasks
+  // completed meanwhile, in completion order.
+  std::vector<CompletedTask> Poll(std::chrono::milliseconds timeout);
+  // Tells every known worker to stop (they exit 0).
+  void ShutdownWorkers(const std::string& reason);
+
+  std::size_t worker_count() const { return workers_.size(); }
+  std::size_t outstanding() const { return tasks_.size(); }
+  const BrokerStats& stats() const { return stats_; }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  struct Worker {
+    std::uint32_t capacity = 1;
+    std::vector<std::uint64_t> in_flight;
+    Clock::time_point last_heard;
+    std::string description;
+  };
+  struct Task {
+    v1::EvaluationTask task;
+    std::uint32_t failures = 0;
+    std::string last_failure;
+    std::string worker;  // routing id holding it, empty while queued
+    std::vector<std::string> sent_to;  // only these workers may answer it
+    Clock::time_point deadline;
+  };
+
+  void Receive(std::vector<CompletedTask>& done);
+  void Handle(const std::string& identity, const zmq::message_t& frame, std::vector<CompletedTask>& done);
+  void OnHello(const std::string& identity, const v1::Envelope& envelope);
+  void OnOutcome(const std::string& identity, const v1::TaskOutcome& outcome, std::vector<CompletedTask>& done);
+  void Fail(std::uint64_t task_id, const std::string& why, std::vector<CompletedTask>& done);
+  void Dispatch();
+  void Maintain(std::vector<CompletedTask>& done);
+  void Forget(const std::string& identity, const std::string& why, std::vector<CompletedTask>& done);
+  bool SendTo(const std::string& identity, const v1::Envelope& envelope);
+  void Release(const std::string& identity, std::uint64_t task_id);
+
+  BrokerSettings settings_;
+  zmq::socket_t socket_;
+  std::string endpoint_;
+  std::map<std::string, Worker> workers_;  // ordered: dispatch visits workers in a stable order
+  std::unordered_map<std::uint64_t, Task> tasks_;
+  std::deque<std::uint64_t> queue_;  // tasks waiting for a worker
+  Clock::time_point last_beat_;
+  BrokerStats stats_;
+};
+
+}  // namespace evosig

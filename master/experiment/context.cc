@@ -1,0 +1,28 @@
+#include "experiment/context.h"
+
+#include <fmt/format.h>
+
+#include "experiment/config.h"
+#include "random/rng.h"
+
+namespace evosig {
+
+ExperimentContext::ExperimentContext(v1::ExperimentConfig c, std::filesystem::path dir)
+    : config(std::move(c)),
+      run_dir(std::move(dir)),
+      results_dir(run_dir / "results"),
+      parts_dir(run_dir / "results" / "parts"),
+      variation(VariationSettings(config)),
+      champion(ChampionSettingsOf(config)),
+      objectives(std::make_shared<evolution::HexapodObjectiveFunction>(ObjectiveSettings(config))) {}
+
+std::uint64_t ExperimentContext::SeedFor(const std::string& key) const {
+  // FNV-1a of the key, then mixed with the experiment seed: stable across builds and platforms.
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char ch : key) h = (h ^ ch) * 1099511628211ULL;
+  return DeriveSeed(config.seed(), h);
+}
+
+std::string ReplicateLabel(std::uint32_t replicate) { return fmt::format("r{:02d}", replicate); }
+
+}  // namespace evosig

@@ -1,0 +1,39 @@
+// A job is one run of one stage (the evolution of one encoding and replicate, the signature of
+// one champion, one damage scenario's recovery). It hands out batches of genomes to evaluate and
+// is told all their results at once, in batch order, so nothing it computes depends on the
+// order results arrive in. The Scheduler runs every job concurrently over the cluster.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "proto/evaluation.pb.h"
+#include "proto/genome.pb.h"
+
+namespace evosig {
+
+struct TaskSpec {
+  v1::Genome genome;
+  std::vector<std::uint32_t> removed_legs;
+};
+
+class Job {
+ public:
+  virtual ~Job() = default;
+  // A stable name, e.g. "evolution/supg/r03"; also the key of the job's random streams.
+  virtual std::string key() const = 0;
+  virtual std::string stage() const = 0;  // "evolution", "signature" or "recovery"
+  virtual bool Finished() const = 0;
+  // The batch to evaluate now; the same batch until Complete. Its number (e.g. the generation)
+  // keys the tasks' ODE seeds.
+  virtual std::vector<TaskSpec> Batch() = 0;
+  virtual std::uint64_t batch_number() const = 0;
+  virtual void Complete(std::vector<v1::EvaluationResult> results) = 0;
+  // Jobs that start once this one has finished (the signature and recoveries of a champion).
+  virtual std::vector<std::unique_ptr<Job>> FollowUps() { return {}; }
+  virtual std::uint64_t evaluations_done() const = 0;
+};
+
+}  // namespace evosig

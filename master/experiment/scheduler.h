@@ -1,0 +1,63 @@
+// Runs many jobs at once over the broker: every job's current batch is in the queue together, so
+// workers never idle at one run's generation barrier. Results are stored by (job, position) and a
+// job is told its batch only when all of it is in, so arrival order never matters.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "cluster/broker.h"
+#include "experiment/job.h"
+#include "proto/experiment.pb.h"
+
+namespace evosig {
+
+struct SchedulerProgress {
+  std::uint64_t evaluations_done = 0;
+  std::uint64_t evaluations_failed = 0;  // tasks given up on after max_attempts
+  std::size_t jobs_running = 0;
+  std::size_t jobs_finished = 0;
+};
+
+class Scheduler {
+ public:
+  enum class Outcome { kFinished, kStopped };
+
+  Scheduler(Broker& broker, const v1::ExperimentConfig& config, std::uint64_t seed);
+
+  void Add(std::unique_ptr<Job> job);
+  // Until every job (and follow-up) has finished, or `stop` becomes true (then in-flight batches
+  // are abandoned; they are re-done on resume). `tick` is called about once a second.
+  Outcome Run(const std::atomic<bool>& stop, const std::function<void(const SchedulerProgress&)>& tick);
+
+  const std::vector<std::unique_ptr<Job>>& jobs() const { return jobs_; }
+  const SchedulerProgress& progress() const { return progress_; }
+
+ private:
+  struct Running {
+    std::vector<std::optional<v1::EvaluationResult>> results;
+    std::size_t missing = 0;
+  };
+  void StartBatch(std::size_t job_index);
+  void Accept(const CompletedTask& completed);
+
+  Broker& broker_;
+  const v1::ExperimentConfig& config_;
+  std::uint64_t seed_;
+  std::uint64_t id_prefix_;
+  std::uint64_t next_id_ = 0;
+  std::vector<std::unique_ptr<Job>> jobs_;
+  std::unordered_map<std::size_t, Running> running_;  // by job index
+  std::unordered_map<std::uint64_t, std::pair<std::size_t, std::size_t>> owners_;  // task id -> (job, position)
+  SchedulerProgress progress_;
+};
+
+// The result recorded for a task that failed on every attempt: dead, with the reason.
+v1::EvaluationResult FailedEvaluation(const v1::EvaluationTask& task, const std::string& why);
+
+}  // namespace evosig

@@ -1,0 +1,65 @@
+#include "evaluator_thread.h"
+
+#include <chrono>
+#include <exception>
+
+#include <spdlog/spdlog.h>
+
+#include "eval/evaluate.h"
+#include "proto/wire.pb.h"
+#include "sim/settings.h"
+#include "util/contact_bits.h"
+
+namespace evosig {
+namespace {
+
+v1::TaskOutcome EvaluateOne(const v1::EvaluationTask& task, StartStateCache& cache, bool synthetic) {
+  v1::TaskOutcome outcome;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    if (synthetic) {
+      // A plausible living result without simulating, for measuring the master alone.
+      auto* r = outcome.mutable_result();
+      r->set_task_id(task.task_id());
+      const int rows = ControlSteps(task.settings());
+      r->set_contact_rows(rows);
+      r->set_contact_legs(6);
+      r->set_contacts(std::string(PackedBytes(static_cast<std::size_t>(rows) * 6), '\0'));
+      r->set_y(0.01 * static_cast<double>(task.seed() % 100));
+      r->set_forward_displacement(r->y());
+    } else {
+      *outcome.mutable_result() = Evaluate(task, cache);
+    }
+  } catch (const std::exception& e) {
+    outcome.mutable_failure()->set_task_id(task.task_id());
+    outcome.mutable_failure()->set_message(e.what());
+    spdlog::warn("task {} failed: {}", task.task_id(), e.what());
+  }
+  outcome.set_wall_seconds(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return outcome;
+}
+
+}  // namespace
+
+void RunEvaluator(zmq::context_t& context, const std::atomic<bool>& stop, bool synthetic) {
+  zmq::socket_t pipe(context, zmq::socket_type::pair);
+  pipe.connect(kEvaluatorPipe);
+  StartStateCache cache;
+  while (!stop) {
+    zmq::message_t frame;
+    if (!pipe.recv(frame)) continue;
+    if (frame.size() == 0) break;
+    v1::EvaluationTask task;
+    v1::TaskOutcome outcome;
+    if (!task.ParseFromArray(frame.data(), static_cast<int>(frame.size()))) {
+      outcome.mutable_failure()->set_message("the worker could not parse the task");
+    } else {
+      outcome = EvaluateOne(task, cache, synthetic);
+    }
+    if (stop) break;
+    const std::string bytes = outcome.SerializeAsString();
+    pipe.send(zmq::buffer(bytes), zmq::send_flags::none);
+  }
+}
+
+}  // namespace evosig

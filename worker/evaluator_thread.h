@@ -1,0 +1,17 @@
+// The worker's evaluator: takes serialized EvaluationTasks from an inproc pipe, evaluates them one
+// after another and sends back serialized TaskOutcomes. Any exception becomes a TaskFailure.
+#pragma once
+
+#include <atomic>
+#include <string>
+
+#include <zmq.hpp>
+
+namespace evosig {
+
+inline constexpr const char* kEvaluatorPipe = "inproc://evaluator";
+
+// Runs until an empty frame arrives or `stop` is set (checked between tasks).
+void RunEvaluator(zmq::context_t& context, const std::atomic<bool>& stop, bool synthetic);
+
+}  // namespace evosig

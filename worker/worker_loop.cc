@@ -1,0 +1,189 @@
+#include "worker_loop.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <deque>
+#include <random>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "evaluator_thread.h"
+#include "sim/settings.h"
+#include "transport/protocol.h"
+
+namespace evosig {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using std::chrono::milliseconds;
+
+std::atomic<bool> g_signalled{false};
+void OnSignal(int) { g_signalled = true; }
+
+std::string HostName() {
+  char name[256] = {0};
+  gethostname(name, sizeof name - 1);
+  return name;
+}
+
+// Paranoid-Pirate style reconnection: a fresh socket (and routing id) per attempt, with backoff.
+class MasterConnection {
+ public:
+  MasterConnection(zmq::context_t& context, const WorkerOptions& options)
+      : context_(context), options_(options) {}
+
+  void Open() {
+    socket_ = std::make_unique<zmq::socket_t>(context_, zmq::socket_type::dealer);
+    socket_->set(zmq::sockopt::linger, 0);
+    socket_->set(zmq::sockopt::maxmsgsize, kMaxMessageBytes);
+    socket_->set(zmq::sockopt::reconnect_ivl, 1000);
+    socket_->set(zmq::sockopt::reconnect_ivl_max, 32000);
+    std::random_device entropy;  // routing ids only need to differ, not to be reproducible
+    socket_->set(zmq::sockopt::routing_id,
+                 "w-" + HostName() + "-" + std::to_string(getpid()) + "-" + std::to_string(entropy()));
+    socket_->connect(options_.endpoint);
+    welcomed_ = false;
+    last_heard_ = Clock::now();
+    auto hello = MakeEnvelope();
+    auto* h = hello.mutable_hello();
+    h->set_build_id(BuildId());
+    h->set_default_settings_hash(SimulationSettingsHash(DefaultSimulationSettings()));
+    h->set_capacity(options_.capacity);
+    h->set_host(HostName());
+    h->set_pid(static_cast<std::uint32_t>(getpid()));
+    Send(hello);
+  }
+
+  void Send(const v1::Envelope& e) { socket_->send(Pack(e), zmq::send_flags::dontwait); }
+  zmq::socket_t& socket() { return *socket_; }
+  bool welcomed() const { return welcomed_; }
+  void set_welcomed(const v1::Welcome& w) {
+    welcomed_ = true;
+    interval_ = milliseconds(std::max<std::uint32_t>(w.heartbeat_interval_ms(), 10));
+    liveness_ = std::max<std::uint32_t>(w.liveness(), 1);
+  }
+  void Heard() { last_heard_ = Clock::now(); }
+  bool Silent() const { return Clock::now() - last_heard_ > interval_ * liveness_; }
+  milliseconds interval() const { return interval_; }
+
+ private:
+  zmq::context_t& context_;
+  const WorkerOptions& options_;
+  std::unique_ptr<zmq::socket_t> socket_;
+  bool welcomed_ = false;
+  milliseconds interval_{1000};
+  std::uint32_t liveness_ = 5;
+  Clock::time_point last_heard_;
+};
+
+}  // namespace
+
+int RunWorker(const WorkerOptions& options) {
+  std::signal(SIGTERM, OnSignal);
+  std::signal(SIGINT, OnSignal);
+  zmq::context_t context(1);
+  zmq::socket_t pipe(context, zmq::socket_type::pair);
+  pipe.bind(kEvaluatorPipe);
+  std::atomic<bool> stop{false};
+  std::thread evaluator([&] { RunEvaluator(context, stop, options.synthetic); });
+
+  MasterConnection master(context, options);
+  master.Open();
+  spdlog::info("worker {} connecting to {} (capacity {})", getpid(), options.endpoint, options.capacity);
+  std::deque<v1::Envelope> unsent;  // outcomes finished while the master was away
+  auto last_beat = Clock::now();
+  auto last_contact = Clock::now();
+  milliseconds backoff(1000);
+  int exit_code = 0;
+
+  while (!g_signalled) {
+    zmq::pollitem_t items[] = {{master.socket().handle(), 0, ZMQ_POLLIN, 0}, {pipe.handle(), 0, ZMQ_POLLIN, 0}};
+    try {
+      zmq::poll(items, 2, std::min(master.interval(), milliseconds(100)));
+    } catch (const zmq::error_t& e) {
+      if (e.num() == EINTR) continue;
+      throw;
+    }
+    if (items[0].revents & ZMQ_POLLIN) {
+      zmq::message_t frame;
+      while (master.socket().recv(frame, zmq::recv_flags::dontwait)) {
+        std::string error;
+        auto envelope = Unpack(frame, error);
+        if (!envelope || !VersionMismatch(*envelope).empty()) {
+          spdlog::warn("dropped a malformed message from the master: {}", envelope ? VersionMismatch(*envelope) : error);
+          continue;
+        }
+        master.Heard();
+        last_contact = Clock::now();
+        switch (envelope->body_case()) {
+          case v1::Envelope::kWelcome:
+            master.set_welcomed(envelope->welcome());
+            backoff = milliseconds(1000);
+            spdlog::info("registered with the master");
+            while (!unsent.empty()) {
+              master.Send(unsent.front());
+              unsent.pop_front();
+            }
+            break;
+          case v1::Envelope::kRefuse:
+            spdlog::error("the master refused this worker: {}", envelope->refuse().reason());
+            exit_code = 3;
+            g_signalled = true;
+            break;
+          case v1::Envelope::kTask: {
+            const std::string bytes = envelope->task().SerializeAsString();
+            pipe.send(zmq::buffer(bytes), zmq::send_flags::none);
+            break;
+          }
+          case v1::Envelope::kReconnect: master.Open(); break;
+          case v1::Envelope::kShutdown:
+            spdlog::info("the master asked this worker to stop: {}", envelope->shutdown().reason());
+            g_signalled = true;
+            break;
+          default: break;  // heartbeats only refresh liveness
+        }
+        if (g_signalled) break;
+      }
+    }
+    if (items[1].revents & ZMQ_POLLIN) {
+      zmq::message_t frame;
+      while (pipe.recv(frame, zmq::recv_flags::dontwait)) {
+        auto envelope = MakeEnvelope();
+        envelope.mutable_outcome()->ParseFromArray(frame.data(), static_cast<int>(frame.size()));
+        if (master.welcomed())
+          master.Send(envelope);
+        else
+          unsent.push_back(std::move(envelope));
+      }
+    }
+    const auto now = Clock::now();
+    if (now - last_beat >= master.interval()) {
+      auto beat = MakeEnvelope();
+      beat.mutable_heartbeat();
+      master.Send(beat);
+      last_beat = now;
+    }
+    if (std::chrono::duration<double>(now - last_contact).count() > options.max_silence_seconds) {
+      spdlog::info("the master has been silent for {:.0f} s; stopping", options.max_silence_seconds);
+      break;
+    }
+    if (master.Silent()) {
+      // The master may be restarting from a checkpoint: a pause, not a failure. Reconnect with backoff.
+      spdlog::warn("no word from the master for a while; reconnecting in {} ms", backoff.count());
+      std::this_thread::sleep_for(std::min(backoff, milliseconds(32000)));
+      backoff = std::min(backoff * 2, milliseconds(32000));
+      master.Open();
+    }
+  }
+  stop = true;
+  pipe.send(zmq::message_t(), zmq::send_flags::dontwait);
+  evaluator.join();
+  return exit_code;
+}
+
+}  // namespace evosig

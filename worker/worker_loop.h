@@ -1,0 +1,21 @@
+// `evosig-worker --connect`: a stateless worker. The main thread owns the DEALER socket (hello,
+// heartbeats, tasks in, outcomes out, reconnecting when the master goes quiet); one evaluator
+// thread runs the simulations, so a long evaluation never silences the heartbeats.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace evosig {
+
+struct WorkerOptions {
+  std::string endpoint;              // tcp://HOST:PORT of the master's ROUTER
+  std::uint32_t capacity = 2;        // tasks held at once: one evaluating, one queued
+  double max_silence_seconds = 600;  // exit when the master has been silent this long
+  bool synthetic = false;            // benchmark only: answer at once without simulating
+};
+
+// Exit codes: 0 shutdown (by the master, a signal or master silence), 3 refused by the master.
+int RunWorker(const WorkerOptions& options);
+
+}  // namespace evosig
