@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "analysis/report_runner.h"
 #include "experiment/config.h"
 #include "experiment/local_workers.h"
 #include "experiment/runner.h"
@@ -46,6 +47,21 @@ int main(int argc, char** argv) {
       exit_code = 1;
     }
   });
+
+  std::filesystem::path report_dir;
+  std::string python = "/usr/bin/python3";
+  CLI::App* report_cmd = app.add_subcommand("report", "Recompute the statistics and write DIR/report/index.html");
+  report_cmd->add_option("dir", report_dir, "Run directory")->required()->check(CLI::ExistingDirectory);
+  report_cmd->add_option("--python", python, "Interpreter with matplotlib")->capture_default_str();
+  report_cmd->callback([&] {
+    try {
+      exit_code = analysis::RunReport(report_dir, python);
+    } catch (const std::exception& e) {
+      spdlog::error("{}", e.what());
+      exit_code = 1;
+    }
+  });
+
   CLI11_PARSE(app, argc, argv);
   return exit_code;
 }

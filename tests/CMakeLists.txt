@@ -16,3 +16,13 @@ add_dependencies(sim_tests evosig-worker)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 30)
 
 add_subdirectory(evolution)
+
+# Real processes over real sockets: the master and worker binaries.
+add_executable(cluster_tests cluster/cluster_test.cc)
+target_link_libraries(cluster_tests PRIVATE evosig_transport GTest::gtest_main)
+target_compile_definitions(cluster_tests PRIVATE EVOSIG_MASTER_BIN="$<TARGET_FILE:evosig-master>"
+  EVOSIG_WORKER_BIN="$<TARGET_FILE:evosig-worker>")
+add_dependencies(cluster_tests evosig-master evosig-worker)
+# One CTest entry: the suite shares one reference run instead of repeating it per test.
+add_test(NAME cluster_tests COMMAND cluster_tests)
+set_tests_properties(cluster_tests PROPERTIES TIMEOUT 900)

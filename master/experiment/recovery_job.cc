@@ -4,18 +4,11 @@
 
 #include <fmt/format.h>
 
+#include "analysis/recovery_metrics.h"
 #include "genome/encoding.h"
 
 namespace evosig {
 
-namespace {
-// The first generation whose proportion reaches the threshold; `never` when none does.
-std::uint64_t GenerationsToReach(const std::vector<double>& proportions, double threshold, std::uint64_t never) {
-  for (std::size_t g = 0; g < proportions.size(); ++g)
-    if (proportions[g] >= threshold) return g;
-  return never;
-}
-}  // namespace
 
 std::vector<v1::Genome> RecoveryJob::InitialMutants(const ExperimentContext& context, const std::string& key,
                                                     const v1::Genome& champion) {
@@ -77,7 +70,7 @@ void RecoveryJob::Complete(std::vector<v1::EvaluationResult> results) {
   }
   // A champion that did not walk forward leaves nothing to recover: proportion 0.
   const double proportion = intact_displacement_ > 0 ? best / intact_displacement_ : 0.0;
-  proportions_.push_back(proportion);
+  proportions_.push_back({static_cast<int>(ea_.generation()), proportion});
   rows_.AppendLine(fmt::format("{},{},{},{},{},{}", EncodingName(encoding_), replicate_, scenario_ + 1,
                                ea_.generation(), best, proportion));
   if (Finished()) {
@@ -86,8 +79,9 @@ void RecoveryJob::Complete(std::vector<v1::EvaluationResult> results) {
     summary.TruncateTo(0);
     const auto& recovery = context_->config.recovery();
     summary.AppendLine(fmt::format("{},{},{},{},{}", EncodingName(encoding_), replicate_, scenario_ + 1,
-                                   GenerationsToReach(proportions_, recovery.threshold(), recovery.generations()),
-                                   proportions_.back()));
+                                   analysis::GenerationsToThreshold(proportions_, recovery.threshold(),
+                                                                    static_cast<int>(recovery.generations())),
+                                   analysis::FinalProportion(proportions_)));
     summary.Sync();
   }
 }

@@ -6,6 +6,7 @@
 
 #include <memory>
 
+#include "analysis/recovery_metrics.h"
 #include "experiment/context.h"
 #include "experiment/evolution_job.h"
 #include "experiment/job.h"
@@ -44,7 +45,7 @@ class RecoveryJob : public Job {
   HexapodNsga2 ea_;
   bool told_initial_ = false;
   std::uint64_t evaluations_ = 0;
-  std::vector<double> proportions_;  // per generation, for the summary
+  std::vector<analysis::RecoveryPoint> proportions_;  // per generation, for the summary
   PartFile rows_;
 };
 

@@ -9,6 +9,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "analysis/report_runner.h"
 #include "cluster/broker.h"
 #include "experiment/config.h"
 #include "experiment/context.h"
@@ -122,7 +123,10 @@ int RunExperiment(const RunOptions& options) {
                scheduler.progress().evaluations_failed, (out / "results").string());
   broker.ShutdownWorkers("the experiment is finished");
   workers.Stop();
-  return 0;
+  if (!options.report) return 0;
+  const int report = analysis::RunReport(out, options.python);
+  if (report == 0) spdlog::info("report: {}", (out / "report" / "index.html").string());
+  return report;
 }
 
 }  // namespace evosig
