@@ -19,12 +19,13 @@ add_library(evosig_analysis STATIC
   analysis/signature_metrics.cc
   analysis/statistics_writer.cc)
 target_include_directories(evosig_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(evosig_analysis PUBLIC cxx_std_20)  # its headers use std::span
 # Only the header-only contact-bit helpers of common/util are used (no library to link).
-target_include_directories(evosig_analysis PRIVATE ${CMAKE_SOURCE_DIR}/common)
+target_include_directories(evosig_analysis PRIVATE ${evosig_SOURCE_DIR}/common)
 target_link_libraries(evosig_analysis PUBLIC Eigen3::Eigen fmt::fmt PRIVATE spdlog::spdlog Boost::headers)
 # The report script runs from the source tree unless EVOSIG_REPORT_SCRIPT names another one.
 target_compile_definitions(evosig_analysis PRIVATE
-  EVOSIG_REPORT_SCRIPT_DEFAULT="${CMAKE_SOURCE_DIR}/master/report/make_report.py")
+  EVOSIG_REPORT_SCRIPT_DEFAULT="${evosig_SOURCE_DIR}/master/report/make_report.py")
 
 add_executable(evosig-analyze tools/analyze_main.cc)
 target_link_libraries(evosig-analyze PRIVATE evosig_analysis CLI11::CLI11 spdlog::spdlog)

@@ -31,8 +31,8 @@ CsvReader::CsvReader(std::filesystem::path path,
                      std::initializer_list<std::string_view> required_columns)
     : path_(std::move(path)), in_(path_) {
   if (!in_) throw CsvError(fmt::format("{}: cannot open", path_.string()));
-  if (!std::getline(in_, current_)) Fail("empty file, expected a header line");
   ++line_;
+  if (!std::getline(in_, current_)) Fail("empty file, expected a header line");
   StripCarriageReturn(current_);
   for (std::string_view name : Split(current_)) header_.emplace_back(name);
   for (std::string_view name : required_columns) Column(name);

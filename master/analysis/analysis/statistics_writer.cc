@@ -58,6 +58,17 @@ std::string MediansTable(const std::vector<Quantity>& quantities) {
   return out;
 }
 
+// The replicate-level samples behind the tests, for the report's box plots.
+std::string SamplesTable(const std::vector<Quantity>& quantities) {
+  std::string out = "quantity,encoding,value\n";
+  for (const Quantity& q : quantities) {
+    if (!q.tested) continue;
+    for (const auto& [encoding, values] : q.by_encoding)
+      for (double v : values) out += fmt::format("{},{},{}\n", q.name, encoding.name, Num(v));
+  }
+  return out;
+}
+
 std::string KruskalWallisTable(const std::vector<Quantity>& quantities) {
   std::string out = "quantity,H,df,p_value\n";
   for (const Quantity& q : quantities) {
@@ -279,6 +290,7 @@ void WriteStatistics(const fs::path& run_dir, const StatisticsOptions& options) 
   if (!quantities.empty()) {
     out["stats/medians.csv"] = MediansTable(quantities);
     out["stats/kruskal_wallis.csv"] = KruskalWallisTable(quantities);
+    out["stats/samples.csv"] = SamplesTable(quantities);
   }
   for (const auto& [relative, content] : out) WriteFileAtomically(results / relative, content);
   RemoveStaleOutputs(results, out);

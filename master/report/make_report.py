@@ -1,0 +1,659 @@
+#!/usr/bin/env python3
+"""The HTML report of an evosig run: make_report.py RUN_DIR -> RUN_DIR/report/index.html.
+
+Reads only files the C++ side wrote: RUN_DIR/config.textproto and RUN_DIR/results/ (the stage
+CSVs, and stats/, kde/ and beneficial.csv from evosig::analysis::WriteStatistics). One
+self-contained page: figures are embedded as base64 PNG; every figure is also written as SVG to
+RUN_DIR/report/figures/<figure id>.svg.
+
+Tables use the standard library only; figures need numpy and matplotlib (Agg). If either cannot
+be imported, every table is still written, the page says why the figures were skipped, and the
+exit status is 3. Any missing input gives a note in its section, never a crash.
+Exit status: 0 report complete, 3 report without figures, 2 bad usage.
+"""
+
+import base64
+import csv
+import html
+import io
+import math
+import os
+import platform
+import sys
+
+EXIT_WITHOUT_FIGURES = 3
+
+try:
+    import numpy as np
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    FIGURES_ERROR = None
+except Exception as error:  # ImportError, or a broken installation
+    np = plt = matplotlib = None
+    FIGURES_ERROR = f"{type(error).__name__}: {error}"
+
+ENCODINGS = ["direct", "cpg", "cpg-fb", "ann", "supg"]
+LABEL = {"direct": "Direct", "cpg": "CPG", "cpg-fb": "CPG-f/b", "ann": "ANN", "supg": "SUPG"}
+COLOR = {"direct": "#1f77b4", "cpg": "#2ca02c", "cpg-fb": "#9467bd", "ann": "#d62728",
+         "supg": "#ff7f0e"}
+SCENARIO = {1: "Scenario 1: right-middle leg removed",
+            2: "Scenario 2: right- and left-middle legs removed",
+            3: "Scenario 3: right-middle and left-rear legs removed"}
+SUPPLEMENT_TABLE = {1: "S3", 2: "S4", 3: "S5"}
+
+# SPEC §9 / the paper's text: the numbers a reproduction is read against.
+PAPER_FINAL_DISPLACEMENT = {"direct": (1.92, 0.19), "cpg": (1.79, 0.08), "cpg-fb": (1.68, 0.13),
+                            "ann": (2.93, 1.60), "supg": (2.78, 1.43)}
+PAPER_SIGNATURE = {"direct": (11.9, 0.33), "cpg": (12.7, 0.36), "cpg-fb": (16.6, 0.74),
+                   "ann": (78.9, 0.95), "supg": (43.1, 0.99)}  # (performance decrement %, f2)
+PAPER_SUPG_RECOVERY = {1: 373, 2: 957, 3: 8466.5}  # median generations to 85 %
+# The paper's Fig. 7: "contours encompass a 0.025 % or higher density of mutants" (per grid cell).
+CONTOUR_CELL_MASS = 0.00025
+
+
+# ---------------------------------------------------------------------------------------------
+# Reading
+
+
+def read_csv(path):
+    """Rows of a CSV as dicts, or None if the file is absent."""
+    if not os.path.exists(path):
+        return None
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def num(text):
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return float("nan")
+
+
+def ordered(encodings):
+    """The paper's order, then any other name alphabetically (as the C++ side orders them)."""
+    known = [e for e in ENCODINGS if e in encodings]
+    return known + sorted(e for e in encodings if e not in ENCODINGS)
+
+
+def label(encoding):
+    return LABEL.get(encoding, encoding)
+
+
+class Run:
+    def __init__(self, run_dir):
+        self.dir = run_dir
+        results = os.path.join(run_dir, "results")
+        stats = os.path.join(results, "stats")
+        self.results = results
+        config_path = os.path.join(run_dir, "config.textproto")
+        self.config = open(config_path).read() if os.path.exists(config_path) else None
+        self.scale = read_csv(os.path.join(stats, "scale.csv"))
+        self.timeline = read_csv(os.path.join(stats, "performance_timeline.csv"))
+        self.recovery_timeline = read_csv(os.path.join(stats, "recovery_timeline.csv"))
+        self.medians = read_csv(os.path.join(stats, "medians.csv"))
+        self.kruskal = read_csv(os.path.join(stats, "kruskal_wallis.csv"))
+        self.samples_rows = read_csv(os.path.join(stats, "samples.csv"))
+        self.beneficial = read_csv(os.path.join(results, "beneficial.csv"))
+        self.kde_summary = read_csv(os.path.join(results, "kde", "summary.csv"))
+        self.champions = read_csv(os.path.join(results, "champions.csv"))
+        self.pairwise = {}
+        for name in ["s1_final_performance", "s2_beneficial_mutations",
+                     "s2_beneficial_mutations_strict", "s3_recovery_scenario1",
+                     "s4_recovery_scenario2", "s5_recovery_scenario3"]:
+            self.pairwise[name] = read_csv(os.path.join(stats, name + ".csv"))
+        self.samples = {}  # quantity -> encoding -> [values]
+        for row in self.samples_rows or []:
+            self.samples.setdefault(row["quantity"], {}).setdefault(row["encoding"], []).append(
+                num(row["value"]))
+        self.median = {}  # (quantity, encoding) -> row
+        for row in self.medians or []:
+            self.median[(row["quantity"], row["encoding"])] = row
+
+    def kde_path(self, encoding, intensity_label):
+        return os.path.join(self.results, "kde", f"signature_{encoding}_k{intensity_label}.csv")
+
+    def intensities(self):
+        """Intensity labels as the C++ side formats them ({:g}), ascending."""
+        values = sorted({num(r["intensity"]) for r in self.kde_summary or []})
+        return [format(v, "g") for v in values]
+
+    def scenarios(self):
+        found = set()
+        for quantity in self.samples:
+            if quantity.startswith("generations_to_85_scenario"):
+                found.add(int(quantity[len("generations_to_85_scenario"):]))
+        return sorted(found)
+
+
+# ---------------------------------------------------------------------------------------------
+# HTML pieces
+
+
+def esc(text):
+    return html.escape(str(text), quote=True)
+
+
+def fmt(value, digits=3):
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "–"
+    return f"{value:.{digits}g}"
+
+
+def fmt_p(p):
+    if math.isnan(p):
+        return "–"
+    if p < 1e-3:
+        return f"{p:.1e}".replace("e-0", "e-").replace("e-", " × 10<sup>−") + "</sup>"
+    return f"{p:.4f}"
+
+
+def missing(text):
+    return f'<p class="missing">{esc(text)}</p>\n'
+
+
+def table(headers, rows, cls=""):
+    out = [f'<table class="{cls}">' if cls else "<table>", "<thead><tr>"]
+    out += [f"<th>{h}</th>" for h in headers]
+    out.append("</tr></thead><tbody>")
+    for row in rows:
+        out.append("<tr>" + "".join(f"<td>{c}</td>" for c in row) + "</tr>")
+    out.append("</tbody></table>\n")
+    return "".join(out)
+
+
+class Figures:
+    """Renders matplotlib figures to embedded PNG (and SVG files); notes why when it cannot."""
+
+    def __init__(self, out_dir):
+        self.dir = os.path.join(out_dir, "figures")
+        self.count = 0
+
+    def embed(self, fig_id, caption, draw):
+        """draw() returns a matplotlib figure, or a string saying which input is missing."""
+        if FIGURES_ERROR:
+            return missing(f"Figure “{caption}” skipped: {FIGURES_ERROR}")
+        result = draw()
+        if isinstance(result, str):
+            return missing(f"Figure “{caption}”: {result}")
+        os.makedirs(self.dir, exist_ok=True)
+        svg_path = os.path.join(self.dir, fig_id + ".svg")
+        result.savefig(svg_path + ".tmp", format="svg", bbox_inches="tight",
+                       metadata={"Date": None})
+        os.replace(svg_path + ".tmp", svg_path)
+        buffer = io.BytesIO()
+        result.savefig(buffer, format="png", dpi=110, bbox_inches="tight",
+                       metadata={"Software": None})
+        plt.close(result)
+        self.count += 1
+        data = base64.b64encode(buffer.getvalue()).decode("ascii")
+        return (f'<figure id="{fig_id}"><img src="data:image/png;base64,{data}" '
+                f'alt="{esc(caption)}"><figcaption>{esc(caption)} '
+                f'<a href="figures/{fig_id}.svg">SVG</a></figcaption></figure>\n')
+
+
+# ---------------------------------------------------------------------------------------------
+# Figures (each returns a figure, or a string naming what is missing)
+
+
+def box_plot(ax, groups, ylabel):
+    encodings = ordered(list(groups))
+    data = [groups[e] for e in encodings]
+    parts = ax.boxplot(data, patch_artist=True, widths=0.6, flierprops={"marker": "+"})
+    for patch, e in zip(parts["boxes"], encodings):
+        patch.set_facecolor(COLOR.get(e, "#888888"))
+        patch.set_alpha(0.6)
+    ax.set_xticks(range(1, len(encodings) + 1), [label(e) for e in encodings])
+    ax.set_ylabel(ylabel)
+    ax.grid(axis="y", alpha=0.3)
+
+
+def draw_performance_timeline(run):
+    if not run.timeline:
+        return "results/stats/performance_timeline.csv is absent (evolution did not run)"
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    by_encoding = {}
+    for row in run.timeline:
+        by_encoding.setdefault(row["encoding"], []).append(
+            (int(row["generation"]), num(row["median"]), num(row["q1"]), num(row["q3"])))
+    for e in ordered(list(by_encoding)):
+        g, med, q1, q3 = np.array(sorted(by_encoding[e])).T
+        ax.plot(g, med, color=COLOR.get(e), label=label(e))
+        ax.fill_between(g, q1, q3, color=COLOR.get(e), alpha=0.15, linewidth=0)
+    ax.set_xlabel("generation")
+    ax.set_ylabel("champion forward displacement (m)")
+    ax.legend(frameon=False)
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def draw_samples_box(run, quantity, ylabel, what):
+    groups = run.samples.get(quantity)
+    if not groups:
+        return f"no {quantity} samples in results/stats/samples.csv ({what})"
+    fig, ax = plt.subplots(figsize=(5.2, 3.8))
+    box_plot(ax, groups, ylabel)
+    return fig
+
+
+def read_kde(path):
+    """The density grid as (f2 values, f1 values, density[f1 index, f2 index])."""
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    xs = np.unique(data[:, 0])
+    ys = np.unique(data[:, 1])
+    return xs, ys, data[:, 2].reshape(len(ys), len(xs))
+
+
+def contour_level(xs, ys, density):
+    """Density at which a grid cell holds CONTOUR_CELL_MASS of the mutants."""
+    cell = (xs[-1] - xs[0]) / (len(xs) - 1) * (ys[-1] - ys[0]) / (len(ys) - 1)
+    total = density.sum() * cell
+    return CONTOUR_CELL_MASS * total / cell if total > 0 else None
+
+
+def signature_axes(ax, ys):
+    ax.set_xlim(0, 1)
+    ax.set_ylim(ys[0], ys[-1])
+    ax.set_xlabel("gait diversity $f_2$")
+
+
+def draw_signature_density(run):
+    panels = [e for e in ordered(ENCODINGS + [r["encoding"] for r in run.kde_summary or []])
+              if os.path.exists(run.kde_path(e, "1"))]
+    if not panels:
+        return "no results/kde/signature_*_k1.csv (signature stage did not run at intensity 1)"
+    fig, axes = plt.subplots(1, len(panels), figsize=(3.0 * len(panels), 3.3), squeeze=False,
+                             sharey=True)
+    for ax, e in zip(axes[0], panels):
+        xs, ys, density = read_kde(run.kde_path(e, "1"))
+        mesh = ax.pcolormesh(xs, ys, density, shading="auto", cmap="viridis")
+        if density.max() > 0:
+            ax.contour(xs, ys, density, levels=np.linspace(0, density.max(), 7)[1:-1],
+                       colors="white", linewidths=0.6, alpha=0.8)
+        med_f1 = run.median.get(("signature_f1_k1", e))
+        med_f2 = run.median.get(("signature_f2_k1", e))
+        if med_f1 and med_f2:
+            ax.plot(num(med_f2["median"]), num(med_f1["median"]), "w+", markersize=9)
+        ax.axhline(-1.0, color="white", linestyle=":", linewidth=0.8)
+        signature_axes(ax, ys)
+        ax.set_title(label(e))
+        fig.colorbar(mesh, ax=ax, fraction=0.046, pad=0.02)
+    axes[0][0].set_ylabel("performance change $f_1$")
+    fig.tight_layout()
+    return fig
+
+
+def draw_signature_intensities(run):
+    intensities = run.intensities()
+    panels = [e for e in ordered({r["encoding"] for r in run.kde_summary or []})]
+    if not panels:
+        return "no results/kde/summary.csv (signature stage did not run)"
+    styles = ["--", "-", ":", "-."]
+    fig, axes = plt.subplots(1, len(panels), figsize=(3.0 * len(panels), 3.3), squeeze=False,
+                             sharey=True)
+    for ax, e in zip(axes[0], panels):
+        handles = []
+        for i, k in enumerate(intensities):
+            path = run.kde_path(e, k)
+            if not os.path.exists(path):
+                continue
+            xs, ys, density = read_kde(path)
+            level = contour_level(xs, ys, density)
+            if level is None or not (density.min() < level < density.max()):
+                continue
+            ax.contour(xs, ys, density, levels=[level], colors=[COLOR.get(e, "k")],
+                       linestyles=styles[i % len(styles)], linewidths=1.0 + 0.5 * i)
+            handles.append(matplotlib.lines.Line2D([], [], color=COLOR.get(e, "k"),
+                                                   linestyle=styles[i % len(styles)],
+                                                   linewidth=1.0 + 0.5 * i, label=f"k = {k}"))
+            signature_axes(ax, ys)
+        ax.set_title(label(e))
+        if handles:
+            ax.legend(handles=handles, frameon=False, fontsize=8, loc="lower left")
+    axes[0][0].set_ylabel("performance change $f_1$")
+    fig.tight_layout()
+    return fig
+
+
+def draw_recovery_timeline(run):
+    if not run.recovery_timeline:
+        return "results/stats/recovery_timeline.csv is absent (damage recovery did not run)"
+    by = {}
+    for row in run.recovery_timeline:
+        by.setdefault(int(row["scenario"]), {}).setdefault(row["encoding"], []).append(
+            (int(row["generation"]), num(row["median"]), num(row["q1"]), num(row["q3"])))
+    scenarios = sorted(by)
+    fig, axes = plt.subplots(1, len(scenarios), figsize=(4.2 * len(scenarios), 3.4),
+                             squeeze=False, sharey=True)
+    for ax, s in zip(axes[0], scenarios):
+        for e in ordered(list(by[s])):
+            g, med, q1, q3 = np.array(sorted(by[s][e])).T
+            ax.plot(g, med, color=COLOR.get(e), label=label(e))
+            ax.fill_between(g, q1, q3, color=COLOR.get(e), alpha=0.12, linewidth=0)
+        ax.axhline(0.85, color="k", linestyle=":", linewidth=0.8)
+        ax.set_title(SCENARIO.get(s, f"Scenario {s}"), fontsize=9)
+        ax.set_xlabel("generation after damage")
+        ax.grid(alpha=0.3)
+    axes[0][0].set_ylabel("proportion of intact displacement")
+    axes[0][0].legend(frameon=False, fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def draw_recovery_boxes(run, prefix, ylabel):
+    scenarios = run.scenarios()
+    if not scenarios:
+        return "results/stats/samples.csv has no recovery quantities (recovery_summary.csv absent)"
+    fig, axes = plt.subplots(1, len(scenarios), figsize=(4.2 * len(scenarios), 3.4),
+                             squeeze=False)
+    for ax, s in zip(axes[0], scenarios):
+        box_plot(ax, run.samples[f"{prefix}{s}"], ylabel)
+        ax.set_title(SCENARIO.get(s, f"Scenario {s}"), fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+def gait_matrix(hex_text, steps=334, legs=6):
+    packed = bytes.fromhex(hex_text)
+    bits = np.unpackbits(np.frombuffer(packed, dtype=np.uint8), bitorder="little")
+    return bits[: steps * legs].reshape(steps, legs).T  # legs × time
+
+
+def draw_champion_gaits(run):
+    if not run.champions:
+        return "results/champions.csv is absent (evolution has not finished)"
+    first = {}
+    for row in run.champions:
+        e, r = row["encoding"], int(row["replicate"])
+        if e not in first or r < int(first[e]["replicate"]):
+            first[e] = row
+    encodings = ordered(list(first))
+    fig, axes = plt.subplots(len(encodings), 1, figsize=(8.0, 0.95 * len(encodings) + 0.6),
+                             squeeze=False, sharex=True)
+    for ax, e in zip(axes[:, 0], encodings):
+        contacts = gait_matrix(first[e]["gait"])
+        duration = contacts.shape[1] * 0.015
+        ax.imshow(contacts, aspect="auto", cmap="gray_r", interpolation="nearest",
+                  extent=(0, duration, 5.5, -0.5), vmin=0, vmax=1)
+        ax.set_yticks(range(6), ["RF", "RM", "RR", "LR", "LM", "LF"], fontsize=6)
+        ax.set_ylabel(f"{label(e)}\nrep {first[e]['replicate']}", fontsize=8)
+    axes[-1, 0].set_xlabel("time (s); black = foot on the ground")
+    fig.tight_layout()
+    return fig
+
+
+# ---------------------------------------------------------------------------------------------
+# Sections
+
+
+def pairwise_section(run, key, title):
+    rows = run.pairwise.get(key)
+    if rows is None:
+        return missing(f"{title}: results/stats/{key}.csv is absent.")
+    body = []
+    for r in rows:
+        p = num(r["p_value"])
+        cell = fmt_p(p)
+        body.append([label(r["encoding_a"]), label(r["encoding_b"]), r["n_a"], r["n_b"],
+                     fmt(num(r["U"]), 4), f"<b>{cell}</b>" if p < 0.05 else cell,
+                     fmt(num(r["effect_size"]), 2)])
+    return (f"<h3>{esc(title)}</h3>\n" +
+            table(["Encoding A", "Encoding B", "n<sub>A</sub>", "n<sub>B</sub>", "U (of A)",
+                   "p (two-sided)", "effect size U/(n<sub>A</sub>n<sub>B</sub>)"], body))
+
+
+def kruskal_line(run, quantity):
+    for r in run.kruskal or []:
+        if r["quantity"] == quantity:
+            return (f"<p>Kruskal–Wallis across encodings: H = {fmt(num(r['H']), 4)}, "
+                    f"d.f. = {r['df']}, p = {fmt_p(num(r['p_value']))}.</p>\n")
+    return ""
+
+
+def median_iqr(run, quantity, encoding, digits=3, scale=1.0):
+    row = run.median.get((quantity, encoding))
+    if not row:
+        return None
+    return (num(row["median"]) * scale, num(row["iqr"]) * abs(scale),
+            num(row["q1"]) * scale, num(row["q3"]) * scale)
+
+
+def agreement(paper_value, run_stats):
+    """✓ when the paper's median lies within this run's interquartile range."""
+    if run_stats is None or math.isnan(run_stats[0]):
+        return "–"
+    lo, hi = sorted((run_stats[2], run_stats[3]))
+    if lo <= paper_value <= hi:
+        return '<span class="ok">✓ within IQR</span>'
+    return '<span class="off">✗ outside IQR</span>'
+
+
+def headline_section(run):
+    rows = []
+    for e in ENCODINGS:
+        paper = PAPER_FINAL_DISPLACEMENT[e]
+        mine = median_iqr(run, "final_displacement", e)
+        rows.append(["Final forward displacement (m), median ± IQR", label(e),
+                     f"{paper[0]:.2f} ± {paper[1]:.2f}",
+                     f"{mine[0]:.2f} ± {mine[1]:.2f}" if mine else "–",
+                     agreement(paper[0], mine)])
+    for e in ENCODINGS:
+        decrement, diversity = PAPER_SIGNATURE[e]
+        f1 = median_iqr(run, "signature_f1_k1", e, scale=-100.0)
+        f2 = median_iqr(run, "signature_f2_k1", e)
+        mine = (f"{f1[0]:.1f} %, {f2[0]:.2f}" if f1 and f2 else "–")
+        ok = (agreement(decrement, f1) + " / " + agreement(diversity, f2)) if f1 and f2 else "–"
+        rows.append(["Median signature (performance decrement, gait diversity), k = 1",
+                     label(e), f"{decrement} %, {diversity:.2f}", mine, ok])
+    for s, paper in PAPER_SUPG_RECOVERY.items():
+        mine = median_iqr(run, f"generations_to_85_scenario{s}", "supg")
+        rows.append([f"SUPG generations to recover 85 %, scenario {s} (median)", "SUPG",
+                     fmt(paper, 5), fmt(mine[0], 5) + f" (IQR {fmt(mine[1], 4)})" if mine else "–",
+                     agreement(paper, mine)])
+    return ("<p>The paper's headline numbers (SPEC §9, Tarapore &amp; Mouret 2015) beside this "
+            "run's. “✓” marks a paper median inside this run's interquartile range. The median "
+            "signature is the median over all pooled mutants at intensity 1 (decrement = "
+            "−100·f<sub>1</sub>).</p>\n" +
+            table(["Quantity", "Encoding", "Paper", "This run", "Agreement"], rows, "headline"))
+
+
+def scale_section(run):
+    out = []
+    if run.config is not None:
+        out.append("<h3>Configuration (config.textproto, verbatim)</h3>\n<pre>" +
+                   esc(run.config) + "</pre>\n")
+    else:
+        out.append(missing("config.textproto is absent from the run directory."))
+    if run.scale:
+        rows = []
+        total = 0.0
+        for r in run.scale:
+            gens = (r["last_generation_min"] if r["last_generation_min"] == r["last_generation_max"]
+                    else f"{r['last_generation_min']}–{r['last_generation_max']}")
+            total += num(r["evaluations"])
+            rows.append([label(r["encoding"]), r["replicates"], gens, f"{num(r['evaluations']):,.0f}"])
+        rows.append(["<b>all</b>", "", "", f"<b>{total:,.0f}</b>"])
+        out.append("<h3>Scale (from evolution.csv)</h3>\n" +
+                   table(["Encoding", "Replicates", "Last generation", "Evolution evaluations"], rows))
+    else:
+        out.append(missing("results/stats/scale.csv is absent (evolution did not run)."))
+    if run.beneficial:
+        counts = {}
+        for r in run.beneficial:
+            key = (r["encoding"], num(r["intensity"]))
+            c = counts.setdefault(key, [0, 0, 0])
+            c[0] += 1
+            c[1] += int(r["mutants"])
+            c[2] += int(r["dead"])
+        rows = [[label(e), format(k, "g"), c[0], c[1], c[2]]
+                for (e, k), c in sorted(counts.items(),
+                                        key=lambda kv: (ordered([x[0] for x in counts]).index(kv[0][0]), kv[0][1]))]
+        out.append("<h3>Signature mutants (from signature.csv)</h3>\n" +
+                   table(["Encoding", "Intensity k", "Champions", "Mutants", "Dead mutants"], rows))
+    return "".join(out)
+
+
+def medians_section(run):
+    if not run.medians:
+        return missing("results/stats/medians.csv is absent (no stage has results).")
+    rows = [[esc(r["quantity"]), label(r["encoding"]), r["n"], fmt(num(r["median"]), 4),
+             fmt(num(r["q1"]), 4), fmt(num(r["q3"]), 4), fmt(num(r["iqr"]), 4)]
+            for r in run.medians]
+    return table(["Quantity", "Encoding", "n", "Median", "Q1", "Q3", "IQR"], rows)
+
+
+def kruskal_section(run):
+    if not run.kruskal:
+        return missing("results/stats/kruskal_wallis.csv is absent.")
+    rows = [[esc(r["quantity"]), fmt(num(r["H"]), 4), r["df"], fmt_p(num(r["p_value"]))]
+            for r in run.kruskal]
+    return table(["Quantity", "H", "d.f.", "p"], rows)
+
+
+def tools_line():
+    versions = [f"Python {platform.python_version()}"]
+    versions.append(f"numpy {np.__version__}" if np is not None else "numpy not available")
+    versions.append(f"matplotlib {matplotlib.__version__}" if matplotlib is not None
+                    else "matplotlib not available")
+    return ("<p class=\"tools\">Made by master/report/make_report.py (" + esc(", ".join(versions)) +
+            ") from the statistics of evosig::analysis::WriteStatistics (C++: rank tests with "
+            "Boost.Math distributions, Gaussian KDE with Eigen).</p>\n")
+
+
+CSS = """
+body { font-family: sans-serif; max-width: 1150px; margin: 2em auto; color: #222; }
+h1 { font-size: 1.6em; } h2 { border-bottom: 1px solid #ccc; padding-bottom: .2em; margin-top: 2em; }
+table { border-collapse: collapse; margin: .6em 0 1.2em; font-size: .86em; }
+th, td { border: 1px solid #ccc; padding: .25em .6em; text-align: right; }
+th { background: #f2f2f2; } td:first-child, th:first-child { text-align: left; }
+table.headline td:nth-child(2) { text-align: left; }
+pre { background: #f7f7f7; padding: .8em; overflow-x: auto; font-size: .85em; }
+figure { margin: 1em 0; } figure img { max-width: 100%; }
+figcaption { font-size: .85em; color: #555; }
+.missing { background: #fff4e0; border-left: 4px solid #f0a030; padding: .4em .8em; }
+.banner { background: #fde8e8; border-left: 4px solid #d04040; padding: .6em 1em; }
+.ok { color: #217a21; } .off { color: #b03030; } .tools { font-size: .85em; color: #555; }
+"""
+
+
+def build(run, out_dir):
+    figs = Figures(out_dir)
+    parts = ["<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">",
+             f"<title>evosig report: {esc(os.path.basename(os.path.abspath(run.dir)))}</title>",
+             f"<style>{CSS}</style></head><body>\n",
+             f"<h1>Evolvability signatures — run {esc(os.path.basename(os.path.abspath(run.dir)))}</h1>\n",
+             tools_line()]
+    if FIGURES_ERROR:
+        parts.append(f'<p class="banner"><b>Figures skipped</b>: numpy/matplotlib could not be '
+                     f'imported ({esc(FIGURES_ERROR)}). Every table below is complete; install '
+                     f'python3-matplotlib and rerun <code>evosig-master report</code> for the '
+                     f'figures.</p>\n')
+
+    parts.append("<h2>1. Experiment</h2>\n" + scale_section(run))
+    parts.append("<h2>2. The paper's headline numbers beside this run</h2>\n" + headline_section(run))
+
+    parts.append("<h2>3. Performance</h2>\n")
+    parts.append(figs.embed("fig-performance-timeline",
+                            "Performance timeline: median champion forward displacement per "
+                            "generation (band: interquartile range).",
+                            lambda: draw_performance_timeline(run)))
+    parts.append(figs.embed("fig-final-performance",
+                            "Final performance: champion forward displacement at the last "
+                            "generation, one point per replicate.",
+                            lambda: draw_samples_box(run, "final_displacement",
+                                                     "forward displacement (m)", "evolution")))
+    parts.append(kruskal_line(run, "final_displacement"))
+    parts.append(pairwise_section(run, "s1_final_performance", "Table S1 — final performance"))
+
+    parts.append("<h2>4. Evolvability signatures</h2>\n")
+    parts.append(figs.embed("fig-signature-density",
+                            "Evolvability signature per encoding (intensity 1): Gaussian kernel "
+                            "density of the pooled mutants (f2, f1), Scott's bandwidth, 100 × 100 "
+                            "grid; f1 clipped to the plot range so lethal mutants sit at the "
+                            "bottom edge; + = median; dotted line f1 = −1 (lethal below).",
+                            lambda: draw_signature_density(run)))
+    parts.append(figs.embed("fig-beneficial",
+                            "Beneficial mutations (f1 > −1 and f2 > 0.5) per replicate, "
+                            "intensity 1.",
+                            lambda: draw_samples_box(run, "beneficial_k1",
+                                                     "proportion of mutants", "signature")))
+    parts.append(kruskal_line(run, "beneficial_k1"))
+    parts.append(pairwise_section(run, "s2_beneficial_mutations",
+                                  "Table S2 — beneficial mutations (f1 > −1, f2 > 0.5)"))
+    parts.append(figs.embed("fig-beneficial-strict",
+                            "Highly beneficial mutations (f1 > −0.5 and f2 > 0.5) per "
+                            "replicate, intensity 1.",
+                            lambda: draw_samples_box(run, "beneficial_strict_k1",
+                                                     "proportion of mutants", "signature")))
+    parts.append(kruskal_line(run, "beneficial_strict_k1"))
+    parts.append(pairwise_section(run, "s2_beneficial_mutations_strict",
+                                  "Table S2 (strict) — highly beneficial mutations (f1 > −0.5, "
+                                  "f2 > 0.5)"))
+    parts.append(figs.embed("fig-signature-intensities",
+                            "Signature contours at each mutation intensity: the contour encloses "
+                            "the grid cells holding at least 0.025 % of the mutants each.",
+                            lambda: draw_signature_intensities(run)))
+
+    parts.append("<h2>5. Damage recovery</h2>\n")
+    parts.append(figs.embed("fig-recovery-timeline",
+                            "Recovery timeline: median proportion of the intact displacement per "
+                            "generation after damage (band: IQR; dotted: 85 %).",
+                            lambda: draw_recovery_timeline(run)))
+    parts.append(figs.embed("fig-recovery-proportion",
+                            "Proportion of the intact performance recovered at the last "
+                            "generation, per replicate.",
+                            lambda: draw_recovery_boxes(run, "final_proportion_scenario",
+                                                        "recovered proportion")))
+    parts.append(figs.embed("fig-recovery-generations",
+                            "Generations to recover 85 % of the intact performance (G_d when never "
+                            "reached), per replicate.",
+                            lambda: draw_recovery_boxes(run, "generations_to_85_scenario",
+                                                        "generations to 85 %")))
+    scenarios = run.scenarios() or [1, 2, 3]
+    for s in scenarios:
+        parts.append(kruskal_line(run, f"generations_to_85_scenario{s}"))
+        key = (f"s{s + 2}_recovery_scenario{s}" if s in SUPPLEMENT_TABLE else None)
+        if key:
+            parts.append(pairwise_section(run, key, f"Table {SUPPLEMENT_TABLE[s]} — generations "
+                                          f"to recover 85 %, {SCENARIO[s].lower()}"))
+
+    parts.append("<h2>6. Gaits of the champions</h2>\n")
+    parts.append(figs.embed("fig-champion-gaits",
+                            "Contact diagrams of the champions (first replicate of each "
+                            "encoding): legs × control steps, black = foot on the ground.",
+                            lambda: draw_champion_gaits(run)))
+
+    parts.append("<h2>7. All statistics</h2>\n<h3>Kruskal–Wallis tests across encodings</h3>\n")
+    parts.append(kruskal_section(run))
+    parts.append("<h3>Medians ± IQR of every reported quantity</h3>\n"
+                 "<p>Quantiles by linear interpolation (numpy's default). signature_* are pooled "
+                 "over all mutants; replicate_median_* are per-replicate medians.</p>\n")
+    parts.append(medians_section(run))
+    parts.append("</body></html>\n")
+    return "".join(parts)
+
+
+def main(argv):
+    if len(argv) != 2 or not os.path.isdir(argv[1]):
+        print("usage: make_report.py RUN_DIR", file=sys.stderr)
+        return 2
+    run = Run(argv[1])
+    out_dir = os.path.join(argv[1], "report")
+    os.makedirs(out_dir, exist_ok=True)
+    page = build(run, out_dir)
+    index = os.path.join(out_dir, "index.html")
+    with open(index + ".tmp", "w", encoding="utf-8") as f:
+        f.write(page)
+    os.replace(index + ".tmp", index)
+    if FIGURES_ERROR:
+        print(f"make_report: figures skipped ({FIGURES_ERROR}); tables written to {index}",
+              file=sys.stderr)
+        return EXIT_WITHOUT_FIGURES
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
