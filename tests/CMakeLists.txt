@@ -16,6 +16,7 @@ add_dependencies(sim_tests evosig-worker)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 30)
 
 add_subdirectory(evolution)
+add_subdirectory(analysis)
 
 # Real processes over real sockets: the master and worker binaries.
 add_executable(cluster_tests cluster/cluster_test.cc)

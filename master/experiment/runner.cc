@@ -105,6 +105,7 @@ int RunExperiment(const RunOptions& options) {
   LocalWorkers workers;
   workers.Start(options.worker_binary, broker.endpoint(), options.local_workers, out / "log");
 
+  const auto started = std::chrono::steady_clock::now();
   Scheduler scheduler(broker, options.config, options.config.seed());
   for (int e : options.config.encodings())
     for (std::uint32_t r = 0; r < options.config.replicates(); ++r)
@@ -119,8 +120,10 @@ int RunExperiment(const RunOptions& options) {
     return 0;
   }
   MergeResults(*context);
-  spdlog::info("all stages finished: {} evaluations ({} failed); results in {}", scheduler.progress().evaluations_done,
-               scheduler.progress().evaluations_failed, (out / "results").string());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  spdlog::info("all stages finished: {} evaluations ({} failed) in {:.2f} s ({:.1f} evals/s); results in {}",
+               scheduler.progress().evaluations_done, scheduler.progress().evaluations_failed, seconds,
+               scheduler.progress().evaluations_done / std::max(seconds, 1e-9), (out / "results").string());
   broker.ShutdownWorkers("the experiment is finished");
   workers.Stop();
   if (!options.report) return 0;
