@@ -28,7 +28,7 @@ add_library(evosig_eval STATIC eval/evaluate.cc)
 target_include_directories(evosig_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evosig_eval PUBLIC evosig_sim evosig_control)
 
-add_library(evosig_util STATIC util/proto_io.cc)
+add_library(evosig_util STATIC util/proto_io.cc util/atomic_file.cc)
 target_include_directories(evosig_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evosig_util PUBLIC protobuf::libprotobuf)
 

@@ -1,6 +1,7 @@
 add_subdirectory(evolution)
 add_subdirectory(analysis)
 add_subdirectory(cluster)
+add_subdirectory(checkpoint)
 add_subdirectory(experiment)
 
 add_executable(evosig-master main.cc)

@@ -1,4 +1,7 @@
 // evosig-master: runs an experiment (NSGA-II and the analysis stages) over a cluster of workers.
+//   run     start an experiment from a preset or a config file
+//   resume  continue one from its newest valid checkpoint
+//   report  rebuild the statistics and the HTML report of a run directory
 #include <thread>
 
 #include <CLI/CLI.hpp>
@@ -9,58 +12,77 @@
 #include "experiment/local_workers.h"
 #include "experiment/runner.h"
 
-int main(int argc, char** argv) {
-  using namespace evosig;
-  CLI::App app{"evosig master: the evolvability-signature experiments of Tarapore & Mouret (2015)"};
-  app.require_subcommand(1);
+namespace {
 
-  RunOptions run;
-  std::string preset, config_file;
-  run.local_workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  run.worker_binary = DefaultWorkerBinary();
-  CLI::App* run_cmd = app.add_subcommand("run", "Run an experiment from a preset or a config file");
-  auto* preset_opt = run_cmd->add_option("--preset", preset, "smoke, demo or paper")->check(CLI::IsMember(PresetNames()));
-  auto* config_opt = run_cmd->add_option("--config", config_file, "ExperimentConfig in protobuf text format")
-                         ->check(CLI::ExistingFile);
-  preset_opt->excludes(config_opt);
-  run_cmd->add_option("--out", run.out, "Run directory (must not hold a run yet)")->required();
-  run_cmd->add_option("--bind", run.bind, "Endpoint workers connect to")->capture_default_str();
-  run_cmd->add_option("--local-workers", run.local_workers, "Worker processes to start on this machine")
+using namespace evosig;
+
+// The options run and resume share: where to serve workers and which to start locally.
+void AddServeOptions(CLI::App* cmd, ServeOptions& o) {
+  cmd->add_option("--bind", o.bind, "Endpoint workers connect to")->capture_default_str();
+  cmd->add_option("--local-workers", o.local_workers, "Worker processes to start on this machine")
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
-  run_cmd->add_option("--worker-bin", run.worker_binary, "The evosig-worker binary for local workers")->capture_default_str();
-  run_cmd->add_flag("!--no-report", run.report, "Do not write the report at the end");
-  run_cmd->add_option("--python", run.python, "Interpreter with matplotlib for the report")->capture_default_str();
+  cmd->add_option("--worker-bin", o.worker_binary, "The evosig-worker binary for local workers")->capture_default_str();
+  cmd->add_flag("!--no-report", o.report, "Do not write the report at the end");
+  cmd->add_option("--python", o.python, "Interpreter with matplotlib for the report")->capture_default_str();
+}
 
+// Runs `body`, mapping exceptions to exit codes with a clear message.
+template <typename F>
+int Guarded(F&& body) {
+  try {
+    return body();
+  } catch (const InvalidConfig& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"evosig master: the evolvability-signature experiments of Tarapore & Mouret (2015)"};
+  app.require_subcommand(1);
   int exit_code = 0;
+
+  ServeOptions serve;
+  serve.local_workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  serve.worker_binary = DefaultWorkerBinary();
+
+  std::string preset, config_file;
+  CLI::App* run_cmd = app.add_subcommand("run", "Run an experiment from a preset or a config file");
+  auto* preset_opt = run_cmd->add_option("--preset", preset, "smoke, demo or paper")->check(CLI::IsMember(PresetNames()));
+  auto* config_opt =
+      run_cmd->add_option("--config", config_file, "ExperimentConfig in protobuf text format")->check(CLI::ExistingFile);
+  preset_opt->excludes(config_opt);
+  run_cmd->add_option("--out", serve.out, "Run directory (must not hold a run yet)")->required();
+  AddServeOptions(run_cmd, serve);
   run_cmd->callback([&] {
-    try {
+    exit_code = Guarded([&] {
       if (preset.empty() && config_file.empty()) throw InvalidConfig("give --preset NAME or --config FILE");
-      run.config = config_file.empty() ? Preset(preset) : LoadConfigFile(config_file);
-      if (config_file.empty()) ValidateConfig(run.config);
-      exit_code = RunExperiment(run);
-    } catch (const InvalidConfig& e) {
-      spdlog::error("{}", e.what());
-      exit_code = 2;
-    } catch (const std::exception& e) {
-      spdlog::error("{}", e.what());
-      exit_code = 1;
-    }
+      v1::ExperimentConfig config = config_file.empty() ? Preset(preset) : LoadConfigFile(config_file);
+      ValidateConfig(config);
+      return RunExperiment(config, serve);
+    });
   });
+
+  std::string resume_config;
+  CLI::App* resume_cmd = app.add_subcommand("resume", "Continue a run from its newest valid checkpoint");
+  resume_cmd->add_option("dir", serve.out, "Run directory")->required();
+  resume_cmd->add_option("--config", resume_config, "A changed config (only safe changes are accepted)")
+      ->check(CLI::ExistingFile);
+  AddServeOptions(resume_cmd, serve);
+  resume_cmd->callback([&] { exit_code = Guarded([&] { return ResumeExperiment(serve, resume_config); }); });
 
   std::filesystem::path report_dir;
   std::string python = "/usr/bin/python3";
   CLI::App* report_cmd = app.add_subcommand("report", "Recompute the statistics and write DIR/report/index.html");
   report_cmd->add_option("dir", report_dir, "Run directory")->required()->check(CLI::ExistingDirectory);
   report_cmd->add_option("--python", python, "Interpreter with matplotlib")->capture_default_str();
-  report_cmd->callback([&] {
-    try {
-      exit_code = analysis::RunReport(report_dir, python);
-    } catch (const std::exception& e) {
-      spdlog::error("{}", e.what());
-      exit_code = 1;
-    }
-  });
+  report_cmd->callback([&] { exit_code = Guarded([&] { return analysis::RunReport(report_dir, python); }); });
 
   CLI11_PARSE(app, argc, argv);
   return exit_code;

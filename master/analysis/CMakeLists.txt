@@ -5,7 +5,6 @@ find_package(fmt REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math distributions
 
 add_library(evosig_analysis STATIC
-  analysis/atomic_file.cc
   analysis/beneficial.cc
   analysis/csv_reader.cc
   analysis/descriptive.cc
@@ -20,9 +19,9 @@ add_library(evosig_analysis STATIC
   analysis/statistics_writer.cc)
 target_include_directories(evosig_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(evosig_analysis PUBLIC cxx_std_20)  # its headers use std::span
-# Only the header-only contact-bit helpers of common/util are used (no library to link).
+# common/util: the contact-bit helpers and the durable atomic file writer.
 target_include_directories(evosig_analysis PRIVATE ${evosig_SOURCE_DIR}/common)
-target_link_libraries(evosig_analysis PUBLIC Eigen3::Eigen fmt::fmt PRIVATE spdlog::spdlog Boost::headers)
+target_link_libraries(evosig_analysis PUBLIC Eigen3::Eigen fmt::fmt evosig_util PRIVATE spdlog::spdlog Boost::headers)
 # The report script runs from the source tree unless EVOSIG_REPORT_SCRIPT names another one.
 target_compile_definitions(evosig_analysis PRIVATE
   EVOSIG_REPORT_SCRIPT_DEFAULT="${evosig_SOURCE_DIR}/master/report/make_report.py")

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "experiment/algorithm_state.h"
+#include "experiment/part_marks.h"
 #include "experiment/recovery_job.h"
 #include "experiment/signature_job.h"
 #include "genome/encoding.h"
@@ -17,15 +19,39 @@ std::vector<const v1::EvaluationResult*> Outcomes(const HexapodNsga2& ea) {
 }
 }  // namespace
 
+HexapodNsga2 EvolutionJob::MakeAlgorithm(const ExperimentContext& context, v1::Encoding encoding,
+                                         const std::string& key, const v1::JobState* saved) {
+  const evolution::Nsga2Settings settings{context.config.evolution().population_size()};
+  auto variation = std::make_shared<evolution::GenomeVariation>(encoding, context.variation, 1.0);
+  if (saved) return HexapodNsga2::Restore(settings, variation, context.objectives, FromMessage(saved->evolution().algorithm()));
+  return HexapodNsga2(settings, variation, context.objectives, Rng(context.SeedFor(key)));
+}
+
 EvolutionJob::EvolutionJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding,
-                           std::uint32_t replicate)
+                           std::uint32_t replicate, const v1::JobState* saved)
     : context_(std::move(context)),
       encoding_(encoding),
       replicate_(replicate),
-      ea_(evolution::Nsga2Settings{context_->config.evolution().population_size()},
-          std::make_shared<evolution::GenomeVariation>(encoding, context_->variation, 1.0), context_->objectives,
-          Rng(context_->SeedFor(key()))),
-      rows_(context_->parts_dir / fmt::format("evolution_{}_{}.csv", EncodingName(encoding), ReplicateLabel(replicate))) {}
+      ea_(MakeAlgorithm(*context_, encoding, fmt::format("evolution/{}/{}", EncodingName(encoding), ReplicateLabel(replicate)),
+                        saved)),
+      rows_(context_->parts_dir / fmt::format("evolution_{}_{}.csv", EncodingName(encoding), ReplicateLabel(replicate))) {
+  if (saved) {
+    told_initial_ = saved->evolution().told_initial();
+    evaluations_ = saved->evolution().evaluations();
+  }
+  // Rows written after the checkpoint (or by an earlier attempt) are dropped: they will be redone.
+  rows_.TruncateTo(saved ? MarkedBytes(*saved, rows_) : 0);
+}
+
+void EvolutionJob::Save(v1::JobState& state) {
+  state.set_encoding(encoding_);
+  state.set_replicate(replicate_);
+  auto* e = state.mutable_evolution();
+  *e->mutable_algorithm() = ToMessage(ea_.State());
+  e->set_told_initial(told_initial_);
+  e->set_evaluations(evaluations_);
+  Mark(state, rows_);
+}
 
 std::string EvolutionJob::key() const {
   return fmt::format("evolution/{}/{}", EncodingName(encoding_), ReplicateLabel(replicate_));

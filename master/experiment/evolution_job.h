@@ -21,7 +21,9 @@ inline constexpr const char* kChampionsHeader = "encoding,replicate,displacement
 
 class EvolutionJob : public Job {
  public:
-  EvolutionJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding, std::uint32_t replicate);
+  // A fresh run, or (saved != nullptr) the run as a checkpoint recorded it.
+  EvolutionJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding, std::uint32_t replicate,
+               const v1::JobState* saved = nullptr);
 
   std::string key() const override;
   std::string stage() const override { return "evolution"; }
@@ -31,11 +33,15 @@ class EvolutionJob : public Job {
   void Complete(std::vector<v1::EvaluationResult> results) override;
   std::vector<std::unique_ptr<Job>> FollowUps() override;
   std::uint64_t evaluations_done() const override { return evaluations_; }
+  void Save(v1::JobState& state) override;
 
   const HexapodNsga2& algorithm() const { return ea_; }
 
  private:
   void RecordGeneration();
+
+  static HexapodNsga2 MakeAlgorithm(const ExperimentContext& context, v1::Encoding encoding, const std::string& key,
+                                    const v1::JobState* saved);
 
   std::shared_ptr<const ExperimentContext> context_;
   v1::Encoding encoding_;

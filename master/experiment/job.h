@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "proto/checkpoint.pb.h"
 #include "proto/evaluation.pb.h"
 #include "proto/genome.pb.h"
 
@@ -34,6 +35,9 @@ class Job {
   // Jobs that start once this one has finished (the signature and recoveries of a champion).
   virtual std::vector<std::unique_ptr<Job>> FollowUps() { return {}; }
   virtual std::uint64_t evaluations_done() const = 0;
+  // Everything needed to rebuild the job (RestoreJob in job_restore.h); makes its rows durable
+  // first, so the recorded part-file sizes are on disk.
+  virtual void Save(v1::JobState& state) = 0;
 };
 
 }  // namespace evosig

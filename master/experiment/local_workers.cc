@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -26,6 +27,8 @@ void LocalWorkers::Start(const std::string& binary, const std::string& endpoint,
     const pid_t pid = fork();
     if (pid < 0) throw std::runtime_error("fork failed while starting local workers");
     if (pid == 0) {
+      // Local workers die with their master, even when it is killed with SIGKILL.
+      prctl(PR_SET_PDEATHSIG, SIGTERM);
       const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
       if (fd >= 0) {
         dup2(fd, STDOUT_FILENO);
@@ -42,6 +45,7 @@ void LocalWorkers::Start(const std::string& binary, const std::string& endpoint,
 }
 
 void LocalWorkers::Stop(double grace_seconds) {
+  for (pid_t pid : pids_) kill(pid, SIGTERM);
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(grace_seconds);
   for (pid_t pid : pids_) {
     int status = 0;

@@ -18,7 +18,7 @@ class LocalWorkers {
 
   // Starts `count` copies of `binary --connect endpoint`, each logging to log_dir/worker-<i>.log.
   void Start(const std::string& binary, const std::string& endpoint, int count, const std::filesystem::path& log_dir);
-  // Waits up to `grace_seconds` for them to exit (after the broker told them to), then kills.
+  // Asks them to stop (SIGTERM), waits up to `grace_seconds`, then kills what is left.
   void Stop(double grace_seconds = 3.0);
   const std::vector<pid_t>& pids() const { return pids_; }
 

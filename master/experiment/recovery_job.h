@@ -22,6 +22,8 @@ class RecoveryJob : public Job {
   // `scenario` indexes config.recovery.scenarios; it is written 1-based as in the paper.
   RecoveryJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding, std::uint32_t replicate,
               int scenario, const v1::Genome& champion, double intact_displacement);
+  // The job as a checkpoint recorded it.
+  RecoveryJob(std::shared_ptr<const ExperimentContext> context, const v1::JobState& saved);
 
   std::string key() const override;
   std::string stage() const override { return "recovery"; }
@@ -30,9 +32,12 @@ class RecoveryJob : public Job {
   std::uint64_t batch_number() const override;
   void Complete(std::vector<v1::EvaluationResult> results) override;
   std::uint64_t evaluations_done() const override { return evaluations_; }
+  void Save(v1::JobState& state) override;
 
  private:
   std::string Label() const;
+  static std::string KeyOf(v1::Encoding encoding, std::uint32_t replicate, int scenario);
+  static std::string LabelOf(v1::Encoding encoding, std::uint32_t replicate, int scenario);
   static std::vector<v1::Genome> InitialMutants(const ExperimentContext& context, const std::string& key,
                                                 const v1::Genome& champion);
 

@@ -1,8 +1,5 @@
 #include "experiment/results_merge.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -13,35 +10,10 @@
 #include "experiment/recovery_job.h"
 #include "experiment/signature_job.h"
 #include "genome/encoding.h"
+#include "util/atomic_file.h"
 #include "util/proto_io.h"
 
 namespace evosig {
-
-void WriteFileAtomically(const std::filesystem::path& path, const std::string& contents) {
-  const auto tmp = path.string() + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw std::runtime_error("cannot write " + tmp);
-  std::size_t written = 0;
-  while (written < contents.size()) {
-    const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
-    if (n <= 0) {
-      ::close(fd);
-      throw std::runtime_error("cannot write " + tmp);
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) {
-    ::close(fd);
-    throw std::runtime_error("cannot sync " + tmp);
-  }
-  ::close(fd);
-  std::filesystem::rename(tmp, path);
-  const int dir = ::open(path.parent_path().c_str(), O_RDONLY | O_DIRECTORY);
-  if (dir >= 0) {
-    ::fsync(dir);
-    ::close(dir);
-  }
-}
 
 namespace {
 

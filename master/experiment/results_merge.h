@@ -13,7 +13,4 @@ void MergeResults(const ExperimentContext& context);
 // Total evaluations the config asks for, every stage included (for progress and ETA).
 std::uint64_t PlannedEvaluations(const v1::ExperimentConfig& config);
 
-// Writes `contents` to `path` through a temporary file, fsync and rename.
-void WriteFileAtomically(const std::filesystem::path& path, const std::string& contents);
-
 }  // namespace evosig

@@ -13,12 +13,17 @@
 #include "cluster/broker.h"
 #include "experiment/config.h"
 #include "experiment/context.h"
+#include "checkpoint/checkpoint_file.h"
+#include "experiment/checkpointer.h"
+#include "experiment/config_changes.h"
 #include "experiment/evolution_job.h"
+#include "experiment/job_restore.h"
 #include "experiment/local_workers.h"
 #include "experiment/results_merge.h"
 #include "experiment/scheduler.h"
 #include "sim/settings.h"
 #include "transport/protocol.h"
+#include "util/atomic_file.h"
 
 namespace evosig {
 namespace {
@@ -76,60 +81,126 @@ class ProgressLine {
   std::deque<std::pair<std::chrono::steady_clock::time_point, std::uint64_t>> samples_;
 };
 
-}  // namespace
-
-int RunExperiment(const RunOptions& options) {
+// Serves one incarnation of the master: from the jobs in `scheduler` to the end or to a signal.
+int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& options, Broker& broker,
+          Scheduler& scheduler, Checkpointer& checkpointer) {
+  const auto& config = context->config;
   const auto& out = options.out;
-  if (std::filesystem::exists(out / "config.textproto")) {
-    spdlog::error("{} already holds a run; use `evosig-master resume {}` to continue it", out.string(), out.string());
-    return 2;
-  }
-  std::filesystem::create_directories(out / "results" / "parts");
-  SetUpLogging(out / "log");
-  WriteFileAtomically(out / "config.textproto", ConfigToText(options.config));
-  std::signal(SIGTERM, OnStopSignal);
-  std::signal(SIGINT, OnStopSignal);
-  std::signal(SIGUSR1, OnStopSignal);
-
-  auto context = std::make_shared<const ExperimentContext>(options.config, out);
-  zmq::context_t zmq_context(1);
-  BrokerSettings broker_settings = BrokerSettingsOf(options.config);
-  broker_settings.bind = options.bind;
-  broker_settings.expected_build_id = BuildId();
-  broker_settings.expected_settings_hash = SimulationSettingsHash(DefaultSimulationSettings());
-  Broker broker(zmq_context, broker_settings);
-  WriteFileAtomically(out / "master.endpoint", broker.endpoint() + "\n");
-  spdlog::info("experiment '{}' ({} encodings x {} replicates) in {}; workers connect to {}", options.config.name(),
-               options.config.encodings_size(), options.config.replicates(), out.string(), broker.endpoint());
-
   LocalWorkers workers;
   workers.Start(options.worker_binary, broker.endpoint(), options.local_workers, out / "log");
 
   const auto started = std::chrono::steady_clock::now();
-  Scheduler scheduler(broker, options.config, options.config.seed());
-  for (int e : options.config.encodings())
-    for (std::uint32_t r = 0; r < options.config.replicates(); ++r)
-      scheduler.Add(std::make_unique<EvolutionJob>(context, static_cast<v1::Encoding>(e), r));
-  ProgressLine progress(PlannedEvaluations(options.config), broker, scheduler);
-  const auto outcome = scheduler.Run(g_stop, std::ref(progress));
+  const std::uint64_t done_before = scheduler.progress().evaluations_done;
+  ProgressLine progress(PlannedEvaluations(config), broker, scheduler);
+  checkpointer.Write(scheduler, scheduler.progress());  // resumable from the first second
+  const auto outcome = scheduler.Run(g_stop, std::ref(progress), [&](const SchedulerProgress& p) {
+    checkpointer.MaybeWrite(scheduler, p);
+  });
+  checkpointer.Write(scheduler, scheduler.progress());
 
   if (outcome == Scheduler::Outcome::kStopped) {
-    spdlog::warn("stopped by a signal; in-flight evaluations are abandoned");
-    broker.ShutdownWorkers("the master stopped");
+    // Remote workers are not told to stop: to them the master's absence is a pause.
+    spdlog::warn("stopped by a signal after a checkpoint; continue with `evosig-master resume {}`", out.string());
     workers.Stop();
     return 0;
   }
   MergeResults(*context);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  spdlog::info("all stages finished: {} evaluations ({} failed) in {:.2f} s ({:.1f} evals/s); results in {}",
-               scheduler.progress().evaluations_done, scheduler.progress().evaluations_failed, seconds,
-               scheduler.progress().evaluations_done / std::max(seconds, 1e-9), (out / "results").string());
+  const auto& p = scheduler.progress();
+  spdlog::info("all stages finished: {} evaluations ({} failed); this session {} in {:.2f} s ({:.1f} evals/s); results in {}",
+               p.evaluations_done, p.evaluations_failed, p.evaluations_done - done_before, seconds,
+               (p.evaluations_done - done_before) / std::max(seconds, 1e-9), (out / "results").string());
   broker.ShutdownWorkers("the experiment is finished");
   workers.Stop();
   if (!options.report) return 0;
   const int report = analysis::RunReport(out, options.python);
   if (report == 0) spdlog::info("report: {}", (out / "report" / "index.html").string());
   return report;
+}
+
+std::unique_ptr<Broker> StartBroker(zmq::context_t& zmq_context, const v1::ExperimentConfig& config,
+                                    const ServeOptions& options) {
+  BrokerSettings settings = BrokerSettingsOf(config);
+  settings.bind = options.bind;
+  settings.expected_build_id = BuildId();
+  settings.expected_settings_hash = SimulationSettingsHash(DefaultSimulationSettings());
+  auto broker = std::make_unique<Broker>(zmq_context, settings);
+  WriteFileAtomically(options.out / "master.endpoint", broker->endpoint() + "\n");
+  spdlog::info("experiment '{}' ({} encodings x {} replicates) in {}; workers connect to {}", config.name(),
+               config.encodings_size(), config.replicates(), options.out.string(), broker->endpoint());
+  return broker;
+}
+
+void CatchStopSignals() {
+  std::signal(SIGTERM, OnStopSignal);
+  std::signal(SIGINT, OnStopSignal);
+  std::signal(SIGUSR1, OnStopSignal);
+}
+
+}  // namespace
+
+int RunExperiment(const v1::ExperimentConfig& config, const ServeOptions& options) {
+  const auto& out = options.out;
+  if (std::filesystem::exists(out / "config.textproto") || std::filesystem::exists(out / "checkpoint")) {
+    spdlog::error("{} already holds a run; use `evosig-master resume {}` to continue it", out.string(), out.string());
+    return 2;
+  }
+  std::filesystem::create_directories(out / "results" / "parts");
+  SetUpLogging(out / "log");
+  CatchStopSignals();
+  WriteFileAtomically(out / "config.textproto", ConfigToText(config));
+  auto context = std::make_shared<const ExperimentContext>(config, out);
+  zmq::context_t zmq_context(1);
+  auto broker = StartBroker(zmq_context, config, options);
+  Scheduler scheduler(*broker, context->config, config.seed());
+  for (int e : config.encodings())
+    for (std::uint32_t r = 0; r < config.replicates(); ++r)
+      scheduler.Add(std::make_unique<EvolutionJob>(context, static_cast<v1::Encoding>(e), r));
+  Checkpointer checkpointer(out, context->config, nullptr);
+  return Serve(context, options, *broker, scheduler, checkpointer);
+}
+
+int ResumeExperiment(const ServeOptions& options, const std::string& config_file) {
+  const auto& out = options.out;
+  if (!std::filesystem::is_directory(out)) {
+    spdlog::error("no run directory {}", out.string());
+    return 2;
+  }
+  SetUpLogging(out / "log");
+  CatchStopSignals();
+  v1::Checkpoint checkpoint;
+  try {
+    checkpoint = LoadNewestCheckpoint(out / "checkpoint");
+    ValidateConfig(checkpoint.config());
+  } catch (const std::exception& e) {
+    spdlog::error("cannot resume {}: {}", out.string(), e.what());
+    return 2;
+  }
+  v1::ExperimentConfig config = checkpoint.config();
+  if (!config_file.empty()) {
+    const v1::ExperimentConfig wanted = LoadConfigFile(config_file);  // InvalidConfig reaches main
+    for (const auto& path : ResumeConfigChanges(checkpoint, wanted)) spdlog::warn("resume with a changed config: {}", path);
+    config = wanted;
+    WriteFileAtomically(out / "config.textproto", ConfigToText(config));
+  }
+  spdlog::info("resuming from checkpoint {} ({} evaluations done)", checkpoint.sequence(), checkpoint.evaluations_done());
+  auto context = std::make_shared<const ExperimentContext>(config, out);
+  zmq::context_t zmq_context(1);
+  auto broker = StartBroker(zmq_context, config, options);
+  Scheduler scheduler(*broker, context->config, config.seed());
+  try {
+    for (const auto& state : checkpoint.jobs())
+      scheduler.Add(RestoreJob(context, state), {state.partial().begin(), state.partial().end()});
+  } catch (const std::exception& e) {
+    spdlog::error("cannot resume {}: the checkpoint does not fit the experiment: {}", out.string(), e.what());
+    return 2;
+  }
+  SchedulerProgress progress;
+  progress.evaluations_done = checkpoint.evaluations_done();
+  progress.evaluations_failed = checkpoint.evaluations_failed();
+  scheduler.set_progress(progress);
+  Checkpointer checkpointer(out, context->config, &checkpoint);
+  return Serve(context, options, *broker, scheduler, checkpointer);
 }
 
 }  // namespace evosig

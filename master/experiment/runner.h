@@ -1,5 +1,6 @@
-// `evosig-master run`: prepares the run directory, starts the broker (and local workers), runs
-// every stage of every (encoding, replicate) concurrently, and writes the result tables.
+// `evosig-master run` and `resume`: prepare (or reopen) the run directory, start the broker and
+// local workers, run every stage of every (encoding, replicate) concurrently with checkpoints,
+// and write the result tables and the report.
 #pragma once
 
 #include <filesystem>
@@ -9,8 +10,7 @@
 
 namespace evosig {
 
-struct RunOptions {
-  v1::ExperimentConfig config;          // complete and validated
+struct ServeOptions {
   std::filesystem::path out;            // the run directory
   std::string bind = "tcp://127.0.0.1:0";
   int local_workers = 0;
@@ -19,7 +19,11 @@ struct RunOptions {
   std::string python = "/usr/bin/python3";
 };
 
-// Exit codes: 0 finished or stopped by a signal (resumable), 1 failure, 2 bad usage/input.
-int RunExperiment(const RunOptions& options);
+// Exit codes: 0 finished, or stopped by a signal after a checkpoint (resumable); 1 failure;
+// 2 bad usage or input (config, run directory, checkpoint).
+int RunExperiment(const v1::ExperimentConfig& config, const ServeOptions& options);
+// `config_file` empty: the checkpoint's config. Otherwise it must differ only in what is safe to
+// change on resume (see ResumeConfigChanges in config_changes.h).
+int ResumeExperiment(const ServeOptions& options, const std::string& config_file);
 
 }  // namespace evosig

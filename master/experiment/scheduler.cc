@@ -39,16 +39,27 @@ Scheduler::Scheduler(Broker& broker, const v1::ExperimentConfig& config, std::ui
   id_prefix_ = (static_cast<std::uint64_t>(entropy()) & 0xffffULL) << 48;
 }
 
-void Scheduler::Add(std::unique_ptr<Job> job) { jobs_.push_back(std::move(job)); }
+void Scheduler::Add(std::unique_ptr<Job> job, std::vector<v1::PartialResult> partial) {
+  jobs_.push_back(std::move(job));
+  if (!partial.empty()) restored_partial_[jobs_.size() - 1] = std::move(partial);
+}
 
-void Scheduler::StartBatch(std::size_t index) {
+void Scheduler::StartBatch(std::size_t index, std::vector<v1::PartialResult> partial) {
   Job& job = *jobs_[index];
   std::vector<TaskSpec> batch = job.Batch();
   Running& running = running_[index];
   running.results.assign(batch.size(), std::nullopt);
   running.missing = batch.size();
+  for (auto& p : partial) {
+    if (p.position() >= batch.size() || running.results[p.position()]) continue;
+    running.results[p.position()] = std::move(*p.mutable_result());
+    --running.missing;
+  }
+  ++progress_.jobs_running;
+  if (running.missing == 0) return FinishBatch(index);
   const std::uint64_t job_hash = KeyHash(job.key());
   for (std::size_t i = 0; i < batch.size(); ++i) {
+    if (running.results[i]) continue;
     v1::EvaluationTask task;
     const std::uint64_t id = id_prefix_ | (next_id_++ & 0xffffffffffffULL);
     task.set_task_id(id);
@@ -60,7 +71,6 @@ void Scheduler::StartBatch(std::size_t index) {
     owners_[id] = {index, i};
     broker_.Submit(std::move(task));
   }
-  ++progress_.jobs_running;
 }
 
 void Scheduler::Accept(const CompletedTask& completed) {
@@ -82,12 +92,17 @@ void Scheduler::Accept(const CompletedTask& completed) {
   }
   ++progress_.evaluations_done;
   if (--running.missing > 0) return;
+  FinishBatch(index);
+}
 
+void Scheduler::FinishBatch(std::size_t index) {
+  Running& running = running_[index];
   std::vector<v1::EvaluationResult> results;
   results.reserve(running.results.size());
   for (auto& r : running.results) results.push_back(std::move(*r));
   running_.erase(index);
   --progress_.jobs_running;
+  ++progress_.batches_done;
   Job& job = *jobs_[index];
   job.Complete(std::move(results));
   if (!job.Finished()) {
@@ -102,13 +117,20 @@ void Scheduler::Accept(const CompletedTask& completed) {
 }
 
 Scheduler::Outcome Scheduler::Run(const std::atomic<bool>& stop,
-                                  const std::function<void(const SchedulerProgress&)>& tick) {
-  for (std::size_t i = 0; i < jobs_.size(); ++i)
-    if (!jobs_[i]->Finished() && !running_.count(i)) StartBatch(i);
+                                  const std::function<void(const SchedulerProgress&)>& tick,
+                                  const std::function<void(const SchedulerProgress&)>& between_batches) {
+  const std::size_t initial = jobs_.size();  // StartBatch may add follow-ups
+  for (std::size_t i = 0; i < initial; ++i) {
+    if (jobs_[i]->Finished() || running_.count(i)) continue;
+    auto partial = std::move(restored_partial_[i]);
+    restored_partial_.erase(i);
+    StartBatch(i, std::move(partial));
+  }
   auto last_tick = std::chrono::steady_clock::now();
   while (!running_.empty()) {
     if (stop) return Outcome::kStopped;
     for (const auto& completed : broker_.Poll(std::chrono::milliseconds(100))) Accept(completed);
+    if (between_batches) between_batches(progress_);
     const auto now = std::chrono::steady_clock::now();
     if (now - last_tick >= std::chrono::seconds(1)) {
       tick(progress_);
@@ -117,6 +139,22 @@ Scheduler::Outcome Scheduler::Run(const std::atomic<bool>& stop,
   }
   tick(progress_);
   return Outcome::kFinished;
+}
+
+std::vector<v1::JobState> Scheduler::Snapshot() {
+  std::vector<v1::JobState> states(jobs_.size());
+  for (std::size_t i = 0; i < jobs_.size(); ++i) {
+    jobs_[i]->Save(states[i]);
+    auto running = running_.find(i);
+    if (running == running_.end()) continue;
+    for (std::size_t p = 0; p < running->second.results.size(); ++p) {
+      if (!running->second.results[p]) continue;
+      auto* partial = states[i].add_partial();
+      partial->set_position(static_cast<std::uint32_t>(p));
+      *partial->mutable_result() = *running->second.results[p];
+    }
+  }
+  return states;
 }
 
 }  // namespace evosig

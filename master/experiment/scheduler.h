@@ -18,6 +18,7 @@
 namespace evosig {
 
 struct SchedulerProgress {
+  std::uint64_t batches_done = 0;  // completed batches (generations) of all jobs, this incarnation
   std::uint64_t evaluations_done = 0;
   std::uint64_t evaluations_failed = 0;  // tasks given up on after max_attempts
   std::size_t jobs_running = 0;
@@ -30,10 +31,17 @@ class Scheduler {
 
   Scheduler(Broker& broker, const v1::ExperimentConfig& config, std::uint64_t seed);
 
-  void Add(std::unique_ptr<Job> job);
-  // Until every job (and follow-up) has finished, or `stop` becomes true (then in-flight batches
-  // are abandoned; they are re-done on resume). `tick` is called about once a second.
-  Outcome Run(const std::atomic<bool>& stop, const std::function<void(const SchedulerProgress&)>& tick);
+  // `partial`: results of the job's current batch already in (from a checkpoint); not sent again.
+  void Add(std::unique_ptr<Job> job, std::vector<v1::PartialResult> partial = {});
+  // Until every job (and follow-up) has finished, or `stop` becomes true (then in-flight
+  // evaluations are abandoned; Snapshot keeps the results already in). `tick` is called about
+  // once a second, `between_batches` after every loop turn, when no job is inside Complete.
+  Outcome Run(const std::atomic<bool>& stop, const std::function<void(const SchedulerProgress&)>& tick,
+              const std::function<void(const SchedulerProgress&)>& between_batches = {});
+
+  // Every job's state with the results of its current batch that are already in.
+  std::vector<v1::JobState> Snapshot();
+  void set_progress(const SchedulerProgress& progress) { progress_ = progress; }
 
   const std::vector<std::unique_ptr<Job>>& jobs() const { return jobs_; }
   const SchedulerProgress& progress() const { return progress_; }
@@ -43,7 +51,8 @@ class Scheduler {
     std::vector<std::optional<v1::EvaluationResult>> results;
     std::size_t missing = 0;
   };
-  void StartBatch(std::size_t job_index);
+  void StartBatch(std::size_t job_index, std::vector<v1::PartialResult> partial = {});
+  void FinishBatch(std::size_t job_index);
   void Accept(const CompletedTask& completed);
 
   Broker& broker_;
@@ -53,6 +62,7 @@ class Scheduler {
   std::uint64_t next_id_ = 0;
   std::vector<std::unique_ptr<Job>> jobs_;
   std::unordered_map<std::size_t, Running> running_;  // by job index
+  std::unordered_map<std::size_t, std::vector<v1::PartialResult>> restored_partial_;
   std::unordered_map<std::uint64_t, std::pair<std::size_t, std::size_t>> owners_;  // task id -> (job, position)
   SchedulerProgress progress_;
 };

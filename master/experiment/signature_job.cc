@@ -10,8 +10,14 @@
 namespace evosig {
 
 SignatureJob::SignatureJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding,
-                           std::uint32_t replicate, v1::Genome champion, v1::EvaluationResult champion_result)
-    : context_(std::move(context)), encoding_(encoding), replicate_(replicate), parent_(std::move(champion_result)) {
+                           std::uint32_t replicate, v1::Genome champion, v1::EvaluationResult champion_result,
+                           bool done)
+    : context_(std::move(context)),
+      encoding_(encoding),
+      replicate_(replicate),
+      champion_(champion),
+      parent_(std::move(champion_result)),
+      done_(done) {
   // One application of the mutation operator per mutant (SPEC §6.3), from the job's own stream.
   Rng rng(context_->SeedFor(key()));
   const auto& signature = context_->config.signature();
@@ -22,6 +28,15 @@ SignatureJob::SignatureJob(std::shared_ptr<const ExperimentContext> context, v1:
       mutants_.push_back(std::move(mutant));
       intensities_.push_back(k);
     }
+}
+
+void SignatureJob::Save(v1::JobState& state) {
+  state.set_encoding(encoding_);
+  state.set_replicate(replicate_);
+  auto* s = state.mutable_signature();
+  *s->mutable_champion() = champion_;
+  *s->mutable_champion_result() = parent_;
+  s->set_done(done_);
 }
 
 std::string SignatureJob::key() const {

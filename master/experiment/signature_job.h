@@ -16,7 +16,7 @@ inline constexpr const char* kSignatureHeader =
 class SignatureJob : public Job {
  public:
   SignatureJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding, std::uint32_t replicate,
-               v1::Genome champion, v1::EvaluationResult champion_result);
+               v1::Genome champion, v1::EvaluationResult champion_result, bool done = false);
 
   std::string key() const override;
   std::string stage() const override { return "signature"; }
@@ -25,11 +25,13 @@ class SignatureJob : public Job {
   std::uint64_t batch_number() const override { return 0; }
   void Complete(std::vector<v1::EvaluationResult> results) override;
   std::uint64_t evaluations_done() const override { return done_ ? mutants_.size() : 0; }
+  void Save(v1::JobState& state) override;
 
  private:
   std::shared_ptr<const ExperimentContext> context_;
   v1::Encoding encoding_;
   std::uint32_t replicate_;
+  v1::Genome champion_;
   v1::EvaluationResult parent_;
   std::vector<v1::Genome> mutants_;     // intensity-major, in config order
   std::vector<double> intensities_;     // of each mutant

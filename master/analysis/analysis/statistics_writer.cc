@@ -10,7 +10,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "analysis/atomic_file.h"
+#include "util/atomic_file.h"
 #include "analysis/descriptive.h"
 #include "analysis/kde.h"
 #include "analysis/rank_tests.h"

@@ -1,0 +1,51 @@
+#include "util/atomic_file.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace evosig {
+
+void SyncDirectory(const std::filesystem::path& dir) {
+  const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+void WriteFileAtomically(const std::filesystem::path& path, std::string_view content,
+                         const std::function<void()>& before_rename) {
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  const std::string tmp = path.string() + ".tmp";
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
+  std::size_t written = 0;
+  while (written < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      throw std::runtime_error("cannot write " + tmp + ": " + why);
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  // A failed fsync is not retried: the page cache may already have dropped the data.
+  if (::fsync(fd) != 0) {
+    const std::string why = std::strerror(errno);
+    ::close(fd);
+    throw std::runtime_error("cannot sync " + tmp + ": " + why);
+  }
+  ::close(fd);
+  if (before_rename) before_rename();
+  std::error_code error;
+  std::filesystem::rename(tmp, path, error);
+  if (error) throw std::runtime_error("cannot rename " + tmp + " to " + path.string() + ": " + error.message());
+  SyncDirectory(path.parent_path());
+}
+
+}  // namespace evosig
