@@ -27,3 +27,11 @@ add_dependencies(cluster_tests evosig-master evosig-worker)
 # One CTest entry: the suite shares one reference run instead of repeating it per test.
 add_test(NAME cluster_tests COMMAND cluster_tests)
 set_tests_properties(cluster_tests PROPERTIES TIMEOUT 900)
+
+add_executable(checkpoint_tests checkpoint/checkpoint_file_test.cc checkpoint/resume_test.cc)
+target_link_libraries(checkpoint_tests PRIVATE evosig_checkpoint evosig_util GTest::gtest_main)
+target_compile_definitions(checkpoint_tests PRIVATE EVOSIG_MASTER_BIN="$<TARGET_FILE:evosig-master>"
+  EVOSIG_WORKER_BIN="$<TARGET_FILE:evosig-worker>")
+add_dependencies(checkpoint_tests evosig-master evosig-worker)
+add_test(NAME checkpoint_tests COMMAND checkpoint_tests)
+set_tests_properties(checkpoint_tests PROPERTIES TIMEOUT 1200)
