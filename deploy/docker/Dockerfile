@@ -1,0 +1,45 @@
+# evosig image: evosig-master, evosig-worker and the report script, on Debian 12.
+#
+#   docker build -f deploy/docker/Dockerfile -t evosig:dev .        (from the repository root)
+#
+# The build context must include .git: the build id (git hash at configure time) goes into every
+# hello, and a master refuses workers with another build id, so master and workers must come from
+# the same image. Dockerfile.dockerignore (next to this file, read by BuildKit) keeps build trees out.
+#
+# NOTE: no Docker engine runs on the development machines or in CI, so this image is not built
+# there. deploy/k8s/check_manifests.py checks statically that the build stage uses
+# deploy/install-deps.sh and that RUNTIME_PACKAGES covers every library the binaries link.
+
+# ---- build stage: the same packages as every developer machine (deploy/install-deps.sh) ----
+FROM debian:12-slim AS build
+# Package scripts must not start services (install-deps.sh also brings slurm and munge for a test).
+RUN printf '#!/bin/sh\nexit 101\n' > /usr/sbin/policy-rc.d && chmod +x /usr/sbin/policy-rc.d
+COPY deploy/install-deps.sh /tmp/install-deps.sh
+RUN bash /tmp/install-deps.sh && rm -rf /var/lib/apt/lists/*
+COPY . /src
+WORKDIR /src
+RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DEVOSIG_BUILD_TESTS=OFF -DEVOSIG_BUILD_BENCHMARKS=OFF \
+ && cmake --build /build -j"$(nproc)" --target evosig-master evosig-worker \
+ && install -D -m 755 /build/master/evosig-master /out/usr/local/bin/evosig-master \
+ && install -D -m 755 /build/worker/evosig-worker /out/usr/local/bin/evosig-worker \
+ && install -D -m 644 master/report/make_report.py /out/usr/local/share/evosig/make_report.py
+
+# ---- runtime stage: only the shared libraries the binaries link, plus the report's Python ----
+FROM debian:12-slim
+# Every package that provides a library in `objdump -p evosig-* | grep NEEDED` (check_manifests.py
+# verifies this against ldd + dpkg -S), plus the report's interpreter and modules. libc6, libgcc-s1
+# and libstdc++6 are in debian:12-slim already; they are listed to make the set explicit.
+ARG RUNTIME_PACKAGES="libc6 libgcc-s1 libstdc++6 libode8 libzmq5 libprotobuf32 libspdlog1.10 libfmt9 python3 python3-numpy python3-matplotlib"
+RUN apt-get update -qq \
+ && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $RUNTIME_PACKAGES \
+ && rm -rf /var/lib/apt/lists/* \
+ && groupadd --gid 10001 evosig && useradd --uid 10001 --gid 10001 --home-dir /data --no-create-home evosig
+COPY --from=build /out/ /
+ENV EVOSIG_REPORT_SCRIPT=/usr/local/share/evosig/make_report.py \
+    MPLCONFIGDIR=/tmp
+USER 10001:10001
+WORKDIR /data
+# The master listens on 5555 when bound with --bind tcp://*:5555 (see deploy/k8s/).
+EXPOSE 5555
+# No ENTRYPOINT: the command names the program (evosig-master ... or evosig-worker ...).
+CMD ["evosig-master", "--help"]
