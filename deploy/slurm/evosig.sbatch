@@ -16,7 +16,7 @@
 #   BIND            the master's --bind (default tcp://127.0.0.1:0 on one node, tcp://*:0 otherwise:
 #                   an ephemeral port, published in RUN_DIR/master.endpoint)
 #   WORKER_CAPACITY tasks a worker holds at once (default 2)
-#   REPORT=0        no report at the end (passes --no-report to `run`); PYTHON: interpreter for it
+#   REPORT=0        no report at the end (--no-report); PYTHON: the report's interpreter (--python)
 #   REQUEUE=0       do not requeue itself after the time-limit signal
 #   MASTER_ARGS / WORKER_ARGS  extra arguments, split on spaces
 #
@@ -108,9 +108,9 @@ else
   if [ -n "${CONFIG:-}" ]; then master_cmd+=(--config "$(realpath "$CONFIG")")
   elif [ -n "${PRESET:-}" ]; then master_cmd+=(--preset "$PRESET")
   else die "a new run needs PRESET or CONFIG"; fi
-  [ "$REPORT" = 0 ] && master_cmd+=(--no-report)
-  [ -n "${PYTHON:-}" ] && master_cmd+=(--python "$PYTHON")
 fi
+[ "$REPORT" = 0 ] && master_cmd+=(--no-report)
+[ -n "${PYTHON:-}" ] && master_cmd+=(--python "$PYTHON")
 # shellcheck disable=SC2206  # MASTER_ARGS/WORKER_ARGS are split on purpose
 master_cmd+=(--bind "$BIND" --local-workers 0 "${master_args[@]}" ${MASTER_ARGS:-})
 
