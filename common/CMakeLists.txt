@@ -32,7 +32,7 @@ add_library(evosig_util STATIC util/proto_io.cc util/atomic_file.cc)
 target_include_directories(evosig_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evosig_util PUBLIC protobuf::libprotobuf)
 
-add_library(evosig_transport STATIC transport/protocol.cc)
+add_library(evosig_transport STATIC transport/protocol.cc transport/curve_keys.cc)
 target_include_directories(evosig_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evosig_transport PUBLIC evosig_proto cppzmq)
 target_compile_definitions(evosig_transport PRIVATE EVOSIG_BUILD_ID="${EVOSIG_GIT_HASH}")

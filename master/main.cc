@@ -23,6 +23,8 @@ void AddServeOptions(CLI::App* cmd, ServeOptions& o) {
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
   cmd->add_option("--worker-bin", o.worker_binary, "The evosig-worker binary for local workers")->capture_default_str();
+  cmd->add_flag("--curve", o.curve, "Encrypt and authenticate workers with CURVE keys in DIR/keys");
+  cmd->add_flag("--insecure", o.insecure, "Allow a non-loopback bind without authentication (trusted networks only)");
   cmd->add_flag("!--no-report", o.report, "Do not write the report at the end");
   cmd->add_option("--python", o.python, "Interpreter with matplotlib for the report")->capture_default_str();
 }

@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include "eval_command.h"
+#include "transport/curve_keys.h"
 #include "worker_loop.h"
 
 int main(int argc, char** argv) {
@@ -17,13 +18,39 @@ int main(int argc, char** argv) {
   app.add_option("--max-silence", options.max_silence_seconds, "Exit after the master is silent this long (s)")
       ->capture_default_str();
   app.add_flag("--synthetic", options.synthetic, "Benchmark only: answer tasks at once without simulating");
+  auto* master_key = app.add_option("--master-key", options.master_key_file, "CURVE: the master's public key file")
+                         ->check(CLI::ExistingFile);
+  auto* key = app.add_option("--key", options.key_file, "CURVE: this worker's secret key file")->check(CLI::ExistingFile);
+  master_key->needs(key);
+  key->needs(master_key);
+
+  std::string keygen_prefix;
+  CLI::App* keygen = app.add_subcommand("keygen", "Make a CURVE key pair: PREFIX.key (secret) and PREFIX.pub");
+  keygen->add_option("--out", keygen_prefix, "Path prefix of the two files")->required();
+  keygen->callback([&] {
+    evosig::WriteKeyPair(keygen_prefix, evosig::GenerateCurveKeyPair());
+    std::printf("wrote %s.key (keep it secret) and %s.pub (give it to the master's keys/authorized/)\n",
+                keygen_prefix.c_str(), keygen_prefix.c_str());
+  });
   int exit_code = 0;
   evosig::AddEvalCommand(app, exit_code);
-  CLI11_PARSE(app, argc, argv);
-  if (app.got_subcommand("eval")) return exit_code;
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+  if (app.got_subcommand("eval") || app.got_subcommand("keygen")) return exit_code;
   if (options.endpoint.empty()) {
     std::fprintf(stderr, "%s", app.help().c_str());
     return 2;
   }
-  return evosig::RunWorker(options);
+  try {
+    return evosig::RunWorker(options);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
 }

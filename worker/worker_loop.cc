@@ -14,6 +14,7 @@
 
 #include "evaluator_thread.h"
 #include "sim/settings.h"
+#include "transport/curve_keys.h"
 #include "transport/protocol.h"
 
 namespace evosig {
@@ -35,7 +36,13 @@ std::string HostName() {
 class MasterConnection {
  public:
   MasterConnection(zmq::context_t& context, const WorkerOptions& options)
-      : context_(context), options_(options) {}
+      : context_(context), options_(options) {
+    if (!options.master_key_file.empty()) {
+      master_key_ = ReadKeyFile(options.master_key_file);
+      secret_key_ = ReadKeyFile(options.key_file);
+      public_key_ = PublicKeyOf(secret_key_);
+    }
+  }
 
   void Open() {
     socket_ = std::make_unique<zmq::socket_t>(context_, zmq::socket_type::dealer);
@@ -43,6 +50,11 @@ class MasterConnection {
     socket_->set(zmq::sockopt::maxmsgsize, kMaxMessageBytes);
     socket_->set(zmq::sockopt::reconnect_ivl, 1000);
     socket_->set(zmq::sockopt::reconnect_ivl_max, 32000);
+    if (!master_key_.empty()) {
+      socket_->set(zmq::sockopt::curve_serverkey, master_key_);
+      socket_->set(zmq::sockopt::curve_publickey, public_key_);
+      socket_->set(zmq::sockopt::curve_secretkey, secret_key_);
+    }
     std::random_device entropy;  // routing ids only need to differ, not to be reproducible
     socket_->set(zmq::sockopt::routing_id,
                  "w-" + HostName() + "-" + std::to_string(getpid()) + "-" + std::to_string(entropy()));
@@ -75,6 +87,7 @@ class MasterConnection {
   zmq::context_t& context_;
   const WorkerOptions& options_;
   std::unique_ptr<zmq::socket_t> socket_;
+  std::string master_key_, public_key_, secret_key_;
   bool welcomed_ = false;
   milliseconds interval_{1000};
   std::uint32_t liveness_ = 5;

@@ -13,6 +13,8 @@ struct WorkerOptions {
   std::uint32_t capacity = 2;        // tasks held at once: one evaluating, one queued
   double max_silence_seconds = 600;  // exit when the master has been silent this long
   bool synthetic = false;            // benchmark only: answer at once without simulating
+  std::string master_key_file;       // CURVE: the master's public key (DIR/keys/master.pub)
+  std::string key_file;              // CURVE: this worker's secret key (from `evosig-worker keygen`)
 };
 
 // Exit codes: 0 shutdown (by the master, a signal or master silence), 3 refused by the master.

@@ -4,6 +4,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "cluster/bind_address.h"
 #include "sim/settings.h"
 #include "transport/protocol.h"
 #include "util/contact_bits.h"
@@ -39,10 +40,13 @@ Broker::Broker(zmq::context_t& context, BrokerSettings settings)
   socket_.set(zmq::sockopt::maxmsgsize, kMaxMessageBytes);
   socket_.set(zmq::sockopt::sndhwm, 0);
   socket_.set(zmq::sockopt::rcvhwm, 0);
+  if (!settings_.curve_secret_key.empty()) {
+    socket_.set(zmq::sockopt::curve_server, 1);
+    socket_.set(zmq::sockopt::curve_secretkey, settings_.curve_secret_key);
+    socket_.set(zmq::sockopt::zap_domain, "evosig");
+  }
   socket_.bind(settings_.bind);
-  endpoint_ = socket_.get(zmq::sockopt::last_endpoint);
-  const auto any = endpoint_.find("0.0.0.0");
-  if (any != std::string::npos) endpoint_.replace(any, 7, "127.0.0.1");
+  endpoint_ = AdvertisedEndpoint(socket_.get(zmq::sockopt::last_endpoint));
   last_beat_ = Clock::now();
 }
 

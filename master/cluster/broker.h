@@ -32,6 +32,9 @@ struct BrokerSettings {
   std::uint32_t max_attempts = 3;         // failures before a task completes as failed
   std::string expected_build_id;          // empty: accept any build
   std::uint64_t expected_settings_hash = 0;  // 0: accept any
+  // Z85 CURVE secret key: the socket is a CURVE server and a ZapAuthenticator (zap_authenticator.h)
+  // must already serve the context. Empty: no encryption or authentication.
+  std::string curve_secret_key;
 };
 
 struct CompletedTask {
@@ -54,7 +57,7 @@ class Broker {
   Broker(zmq::context_t& context, BrokerSettings settings);
   ~Broker();
 
-  // The endpoint workers should connect to (the bound port resolved, "*" shown as 127.0.0.1).
+  // The endpoint workers should connect to (the bound port resolved, "*" as this host's address).
   const std::string& endpoint() const { return endpoint_; }
 
   // The task's id must be unique among outstanding tasks.

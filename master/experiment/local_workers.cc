@@ -17,7 +17,9 @@ namespace evosig {
 LocalWorkers::~LocalWorkers() { Stop(0.5); }
 
 void LocalWorkers::Start(const std::string& binary, const std::string& endpoint, int count,
-                         const std::filesystem::path& log_dir) {
+                         const std::filesystem::path& log_dir, const std::vector<std::string>& extra) {
+  std::vector<std::string> args = {binary, "--connect", endpoint, "--max-silence", "60"};
+  args.insert(args.end(), extra.begin(), extra.end());
   if (count <= 0) return;
   if (access(binary.c_str(), X_OK) != 0)
     throw std::runtime_error("worker binary " + binary + " is not executable (use --worker-bin)");
@@ -35,8 +37,10 @@ void LocalWorkers::Start(const std::string& binary, const std::string& endpoint,
         dup2(fd, STDERR_FILENO);
         ::close(fd);
       }
-      // Local workers exit soon after their master disappears.
-      execl(binary.c_str(), binary.c_str(), "--connect", endpoint.c_str(), "--max-silence", "60", nullptr);
+      std::vector<char*> argv;
+      for (auto& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execv(binary.c_str(), argv.data());
       _exit(127);
     }
     pids_.push_back(pid);

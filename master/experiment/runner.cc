@@ -10,7 +10,10 @@
 #include <spdlog/spdlog.h>
 
 #include "analysis/report_runner.h"
+#include "cluster/bind_address.h"
 #include "cluster/broker.h"
+#include "cluster/zap_authenticator.h"
+#include "transport/curve_keys.h"
 #include "experiment/config.h"
 #include "experiment/context.h"
 #include "checkpoint/checkpoint_file.h"
@@ -87,7 +90,10 @@ int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& 
   const auto& config = context->config;
   const auto& out = options.out;
   LocalWorkers workers;
-  workers.Start(options.worker_binary, broker.endpoint(), options.local_workers, out / "log");
+  std::vector<std::string> worker_keys;
+  if (options.curve)
+    worker_keys = {"--master-key", (out / "keys" / "master.pub").string(), "--key", (out / "keys" / "local-worker.key").string()};
+  workers.Start(options.worker_binary, broker.endpoint(), options.local_workers, out / "log", worker_keys);
 
   const auto started = std::chrono::steady_clock::now();
   const std::uint64_t done_before = scheduler.progress().evaluations_done;
@@ -118,17 +124,48 @@ int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& 
   return report;
 }
 
-std::unique_ptr<Broker> StartBroker(zmq::context_t& zmq_context, const v1::ExperimentConfig& config,
-                                    const ServeOptions& options) {
+// The master's CURVE keys (made on first start) and a key for its local workers, authorized.
+std::string EnsureCurveKeys(const std::filesystem::path& keys) {
+  std::filesystem::create_directories(keys / "authorized");
+  if (!std::filesystem::exists(keys / "master.key")) WriteKeyPair(keys / "master", GenerateCurveKeyPair());
+  if (!std::filesystem::exists(keys / "local-worker.key")) {
+    const auto local = GenerateCurveKeyPair();
+    WriteKeyPair(keys / "local-worker", local);
+    WriteKeyPair(keys / "authorized" / "local-worker", {local.public_key, ""});
+    std::filesystem::remove(keys / "authorized" / "local-worker.key");
+  }
+  return ReadKeyFile(keys / "master.key");
+}
+
+// A master's network front: the ZAP handler (with CURVE) and the broker. Refuses to listen
+// beyond loopback without authentication unless told --insecure.
+struct Front {
+  std::unique_ptr<ZapAuthenticator> zap;
+  std::unique_ptr<Broker> broker;
+};
+
+void CheckBindPolicy(const ServeOptions& options) {
+  if (!options.curve && !options.insecure && !IsLoopbackEndpoint(options.bind))
+    throw InvalidConfig("refusing to bind " + options.bind + " without authentication: pass --curve (workers then need "
+                        "keys, see docs/deployment.md) or, on a trusted network only, --insecure");
+}
+
+Front StartFront(zmq::context_t& zmq_context, const v1::ExperimentConfig& config, const ServeOptions& options) {
   BrokerSettings settings = BrokerSettingsOf(config);
   settings.bind = options.bind;
   settings.expected_build_id = BuildId();
   settings.expected_settings_hash = SimulationSettingsHash(DefaultSimulationSettings());
-  auto broker = std::make_unique<Broker>(zmq_context, settings);
-  WriteFileAtomically(options.out / "master.endpoint", broker->endpoint() + "\n");
-  spdlog::info("experiment '{}' ({} encodings x {} replicates) in {}; workers connect to {}", config.name(),
-               config.encodings_size(), config.replicates(), options.out.string(), broker->endpoint());
-  return broker;
+  Front front;
+  if (options.curve) {
+    settings.curve_secret_key = EnsureCurveKeys(options.out / "keys");
+    front.zap = std::make_unique<ZapAuthenticator>(zmq_context, options.out / "keys" / "authorized");
+  }
+  front.broker = std::make_unique<Broker>(zmq_context, settings);
+  WriteFileAtomically(options.out / "master.endpoint", front.broker->endpoint() + "\n");
+  spdlog::info("experiment '{}' ({} encodings x {} replicates) in {}; workers connect to {}{}", config.name(),
+               config.encodings_size(), config.replicates(), options.out.string(), front.broker->endpoint(),
+               options.curve ? " with CURVE (master key: " + (options.out / "keys" / "master.pub").string() + ")" : "");
+  return front;
 }
 
 void CatchStopSignals() {
@@ -140,6 +177,7 @@ void CatchStopSignals() {
 }  // namespace
 
 int RunExperiment(const v1::ExperimentConfig& config, const ServeOptions& options) {
+  CheckBindPolicy(options);
   const auto& out = options.out;
   if (std::filesystem::exists(out / "config.textproto") || std::filesystem::exists(out / "checkpoint")) {
     spdlog::error("{} already holds a run; use `evosig-master resume {}` to continue it", out.string(), out.string());
@@ -151,16 +189,18 @@ int RunExperiment(const v1::ExperimentConfig& config, const ServeOptions& option
   WriteFileAtomically(out / "config.textproto", ConfigToText(config));
   auto context = std::make_shared<const ExperimentContext>(config, out);
   zmq::context_t zmq_context(1);
-  auto broker = StartBroker(zmq_context, config, options);
-  Scheduler scheduler(*broker, context->config, config.seed());
+  auto front = StartFront(zmq_context, config, options);
+  Broker& broker = *front.broker;
+  Scheduler scheduler(broker, context->config, config.seed());
   for (int e : config.encodings())
     for (std::uint32_t r = 0; r < config.replicates(); ++r)
       scheduler.Add(std::make_unique<EvolutionJob>(context, static_cast<v1::Encoding>(e), r));
   Checkpointer checkpointer(out, context->config, nullptr);
-  return Serve(context, options, *broker, scheduler, checkpointer);
+  return Serve(context, options, broker, scheduler, checkpointer);
 }
 
 int ResumeExperiment(const ServeOptions& options, const std::string& config_file) {
+  CheckBindPolicy(options);
   const auto& out = options.out;
   if (!std::filesystem::is_directory(out)) {
     spdlog::error("no run directory {}", out.string());
@@ -186,8 +226,9 @@ int ResumeExperiment(const ServeOptions& options, const std::string& config_file
   spdlog::info("resuming from checkpoint {} ({} evaluations done)", checkpoint.sequence(), checkpoint.evaluations_done());
   auto context = std::make_shared<const ExperimentContext>(config, out);
   zmq::context_t zmq_context(1);
-  auto broker = StartBroker(zmq_context, config, options);
-  Scheduler scheduler(*broker, context->config, config.seed());
+  auto front = StartFront(zmq_context, config, options);
+  Broker& broker = *front.broker;
+  Scheduler scheduler(broker, context->config, config.seed());
   try {
     for (const auto& state : checkpoint.jobs())
       scheduler.Add(RestoreJob(context, state), {state.partial().begin(), state.partial().end()});
@@ -200,7 +241,7 @@ int ResumeExperiment(const ServeOptions& options, const std::string& config_file
   progress.evaluations_failed = checkpoint.evaluations_failed();
   scheduler.set_progress(progress);
   Checkpointer checkpointer(out, context->config, &checkpoint);
-  return Serve(context, options, *broker, scheduler, checkpointer);
+  return Serve(context, options, broker, scheduler, checkpointer);
 }
 
 }  // namespace evosig

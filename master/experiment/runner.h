@@ -15,6 +15,8 @@ struct ServeOptions {
   std::string bind = "tcp://127.0.0.1:0";
   int local_workers = 0;
   std::string worker_binary;
+  bool curve = false;                   // CURVE encryption + authorized worker keys (DIR/keys)
+  bool insecure = false;                // allow a non-loopback bind without CURVE
   bool report = true;                   // write the report at the end
   std::string python = "/usr/bin/python3";
 };

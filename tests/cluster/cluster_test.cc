@@ -169,3 +169,54 @@ TEST_F(Cluster, RunRefusesADirectoryThatHoldsARun) {
 
 }  // namespace
 }  // namespace evosig
+
+namespace evosig {
+namespace {
+
+TEST_F(Cluster, NonLoopbackBindNeedsCurveOrAnExplicitInsecure) {
+  const auto dir = FreshRunDir("insecure");
+  std::filesystem::create_directories(dir);
+  auto args = MasterRun(dir, 0);
+  args.insert(args.end(), {"--bind", "tcp://*:0"});
+  Process master(args, (dir / "master.out").string());
+  EXPECT_EQ(master.Wait(std::chrono::seconds(20)), 2);
+  EXPECT_NE(ReadFile(dir / "master.out").find("without authentication: pass --curve"), std::string::npos)
+      << ReadFile(dir / "master.out");
+  EXPECT_FALSE(std::filesystem::exists(dir / "config.textproto"));  // nothing started
+}
+
+TEST_F(Cluster, WithCurveOnlyAuthorizedWorkersGetTasksOrSubmitResults) {
+  const auto dir = FreshRunDir("curve");
+  std::filesystem::create_directories(dir);
+  const auto stranger = dir.parent_path() / (dir.filename().string() + "_stranger");
+  Process keygen({kWorker, "keygen", "--out", stranger.string()}, (dir / "keygen.out").string());
+  ASSERT_EQ(keygen.Wait(std::chrono::seconds(10)), 0);
+  auto args = MasterRun(dir, 1);  // its local worker is authorized automatically
+  args.push_back("--curve");
+  Process master(args, (dir / "master.out").string());
+  ASSERT_TRUE(WaitForFile(dir / "master.endpoint", std::chrono::seconds(20)));
+  const std::string endpoint = ReadFile(dir / "master.endpoint").substr(0, ReadFile(dir / "master.endpoint").find('\n'));
+  // A worker with a key the master never authorized, and one with no keys at all.
+  Process unauthorized({kWorker, "--connect", endpoint, "--master-key", (dir / "keys" / "master.pub").string(), "--key",
+                        stranger.string() + ".key", "--max-silence", "20"},
+                       (dir / "unauthorized.out").string());
+  Process plaintext({kWorker, "--connect", endpoint, "--max-silence", "20"}, (dir / "plaintext.out").string());
+  // A plaintext peer guessing task ids.
+  RogueClient rogue(endpoint);
+  auto result = MakeEnvelope();
+  for (std::uint64_t id = 0; id < 500; ++id) {
+    result.mutable_outcome()->mutable_result()->set_task_id(id);
+    rogue.Send(result);
+  }
+  ASSERT_EQ(master.Wait(std::chrono::seconds(240)), 0) << ReadFile(dir / "master.out");
+  const std::string log = ReadFile(dir / "log" / "master.log");
+  std::size_t joined = 0;
+  for (auto at = log.find("joined"); at != std::string::npos; at = log.find("joined", at + 1)) ++joined;
+  EXPECT_EQ(joined, 1u) << log;  // only the authorized local worker
+  EXPECT_NE(log.find("is not in"), std::string::npos) << "the unauthorized key was not refused";
+  EXPECT_EQ(log.find("dropped"), std::string::npos) << "plaintext frames reached the broker";
+  ExpectSameResults(TreeContents(dir / "results"));
+}
+
+}  // namespace
+}  // namespace evosig
