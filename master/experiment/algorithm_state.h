@@ -1,7 +1,7 @@
 // NSGA-II state <-> its checkpoint message.
 #pragma once
 
-#include "experiment/evolution_job.h"
+#include "experiment/nsga2_job.h"
 #include "proto/checkpoint.pb.h"
 
 namespace evosig {

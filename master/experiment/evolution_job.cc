@@ -19,61 +19,32 @@ std::vector<const v1::EvaluationResult*> Outcomes(const HexapodNsga2& ea) {
 }
 }  // namespace
 
-HexapodNsga2 EvolutionJob::MakeAlgorithm(const ExperimentContext& context, v1::Encoding encoding,
-                                         const std::string& key, const v1::JobState* saved) {
-  const evolution::Nsga2Settings settings{context.config.evolution().population_size()};
-  auto variation = std::make_shared<evolution::GenomeVariation>(encoding, context.variation, 1.0);
-  if (saved) return HexapodNsga2::Restore(settings, variation, context.objectives, FromMessage(saved->evolution().algorithm()));
-  return HexapodNsga2(settings, variation, context.objectives, Rng(context.SeedFor(key)));
+namespace {
+std::string Key(v1::Encoding encoding, std::uint32_t replicate) {
+  return fmt::format("evolution/{}/{}", EncodingName(encoding), ReplicateLabel(replicate));
 }
+std::filesystem::path RowsPath(const ExperimentContext& context, v1::Encoding encoding, std::uint32_t replicate) {
+  return context.parts_dir / fmt::format("evolution_{}_{}.csv", EncodingName(encoding), ReplicateLabel(replicate));
+}
+}  // namespace
 
 EvolutionJob::EvolutionJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding,
                            std::uint32_t replicate, const v1::JobState* saved)
-    : context_(std::move(context)),
-      encoding_(encoding),
-      replicate_(replicate),
-      ea_(MakeAlgorithm(*context_, encoding, fmt::format("evolution/{}/{}", EncodingName(encoding), ReplicateLabel(replicate)),
-                        saved)),
-      rows_(context_->parts_dir / fmt::format("evolution_{}_{}.csv", EncodingName(encoding), ReplicateLabel(replicate))) {
-  if (saved) {
-    told_initial_ = saved->evolution().told_initial();
-    evaluations_ = saved->evolution().evaluations();
-  }
-  // Rows written after the checkpoint (or by an earlier attempt) are dropped: they will be redone.
-  rows_.TruncateTo(saved ? MarkedBytes(*saved, rows_) : 0);
-}
+    : Nsga2Job(context, encoding, replicate,
+               saved ? RestoreAlgorithm(*context, encoding, saved->evolution().algorithm())
+                     : MakeAlgorithm(*context, encoding, context->SeedFor(Key(encoding, replicate))),
+               {}, context->config.evolution().generations(), RowsPath(*context, encoding, replicate),
+               saved ? Nsga2JobProgress{saved->evolution().told_initial(), saved->evolution().evaluations()}
+                     : Nsga2JobProgress{},
+               saved ? MarkedBytes(*saved, RowsPath(*context, encoding, replicate)) : 0) {}
+
+std::string EvolutionJob::key() const { return Key(encoding_, replicate_); }
 
 void EvolutionJob::Save(v1::JobState& state) {
   state.set_encoding(encoding_);
   state.set_replicate(replicate_);
-  auto* e = state.mutable_evolution();
-  *e->mutable_algorithm() = ToMessage(ea_.State());
-  e->set_told_initial(told_initial_);
-  e->set_evaluations(evaluations_);
+  SaveAlgorithm(*state.mutable_evolution());
   Mark(state, rows_);
-}
-
-std::string EvolutionJob::key() const {
-  return fmt::format("evolution/{}/{}", EncodingName(encoding_), ReplicateLabel(replicate_));
-}
-
-bool EvolutionJob::Finished() const {
-  return told_initial_ && ea_.generation() >= context_->config.evolution().generations();
-}
-
-std::vector<TaskSpec> EvolutionJob::Batch() {
-  std::vector<TaskSpec> batch;
-  for (const auto& genome : ea_.Ask()) batch.push_back({genome, {}});
-  return batch;
-}
-
-std::uint64_t EvolutionJob::batch_number() const { return told_initial_ ? ea_.generation() + 1 : 0; }
-
-void EvolutionJob::Complete(std::vector<v1::EvaluationResult> results) {
-  evaluations_ += results.size();
-  ea_.Tell(std::move(results));
-  told_initial_ = true;
-  RecordGeneration();
 }
 
 void EvolutionJob::RecordGeneration() {
@@ -92,7 +63,7 @@ void EvolutionJob::RecordGeneration() {
   // mean_obj2 averages the living (the dead carry the dead value, not a diversity).
   rows_.AppendLine(fmt::format("{},{},{},{},{},{},{},{}", EncodingName(encoding_), replicate_, ea_.generation(),
                                best.forward_displacement(), best.angle_degrees(), best_obj0,
-                               living ? obj2_sum / living : 0.0, evaluations_));
+                               living ? obj2_sum / living : 0.0, progress_.evaluations));
 }
 
 std::vector<std::unique_ptr<Job>> EvolutionJob::FollowUps() {

@@ -14,9 +14,9 @@ inline void Mark(v1::JobState& state, PartFile& file) {
   mark->set_bytes(file.size());
 }
 
-// The recorded size of `file`, 0 if the state has none.
-inline std::uint64_t MarkedBytes(const v1::JobState& state, const PartFile& file) {
-  const std::string name = file.path().filename().string();
+// The recorded size of the part file at `path`, 0 if the state has none.
+inline std::uint64_t MarkedBytes(const v1::JobState& state, const std::filesystem::path& path) {
+  const std::string name = path.filename().string();
   for (const auto& mark : state.parts())
     if (mark.name() == name) return mark.bytes();
   return 0;

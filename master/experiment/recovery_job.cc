@@ -4,16 +4,29 @@
 
 #include <fmt/format.h>
 
-#include "analysis/recovery_metrics.h"
-#include "experiment/algorithm_state.h"
 #include "experiment/part_marks.h"
 #include "genome/encoding.h"
 
 namespace evosig {
 
+namespace {
 
-std::vector<v1::Genome> RecoveryJob::InitialMutants(const ExperimentContext& context, const std::string& key,
-                                                    const v1::Genome& champion) {
+std::string Label(v1::Encoding encoding, std::uint32_t replicate, int scenario) {
+  return fmt::format("{}_{}_s{}", EncodingName(encoding), ReplicateLabel(replicate), scenario + 1);
+}
+std::string Key(v1::Encoding encoding, std::uint32_t replicate, int scenario) {
+  return fmt::format("recovery/{}/{}/s{}", EncodingName(encoding), ReplicateLabel(replicate), scenario + 1);
+}
+std::filesystem::path RowsPath(const ExperimentContext& c, v1::Encoding encoding, std::uint32_t replicate, int scenario) {
+  return c.parts_dir / fmt::format("recovery_{}.csv", Label(encoding, replicate, scenario));
+}
+std::vector<std::uint32_t> ScenarioLegs(const ExperimentContext& context, int scenario) {
+  const auto& legs = context.config.recovery().scenarios(scenario).removed_legs();
+  return {legs.begin(), legs.end()};
+}
+// The initial population: mutants of the champion at the recovery intensity, from their own stream.
+std::vector<v1::Genome> InitialMutants(const ExperimentContext& context, const std::string& key,
+                                       const v1::Genome& champion) {
   Rng rng(context.SeedFor(key + "/initial"));
   std::vector<v1::Genome> mutants;
   for (std::uint32_t i = 0; i < context.config.evolution().population_size(); ++i) {
@@ -24,87 +37,46 @@ std::vector<v1::Genome> RecoveryJob::InitialMutants(const ExperimentContext& con
   return mutants;
 }
 
-namespace {
-std::vector<std::uint32_t> ScenarioLegs(const ExperimentContext& context, int scenario) {
-  const auto& legs = context.config.recovery().scenarios(scenario).removed_legs();
-  return {legs.begin(), legs.end()};
-}
 }  // namespace
 
 RecoveryJob::RecoveryJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding,
                          std::uint32_t replicate, int scenario, const v1::Genome& champion, double intact_displacement)
-    : context_(std::move(context)),
-      encoding_(encoding),
-      replicate_(replicate),
+    : Nsga2Job(context, encoding, replicate,
+               MakeAlgorithm(*context, encoding, context->SeedFor(Key(encoding, replicate, scenario)),
+                             InitialMutants(*context, Key(encoding, replicate, scenario), champion)),
+               ScenarioLegs(*context, scenario), context->config.recovery().generations(),
+               RowsPath(*context, encoding, replicate, scenario), {}, 0),
       scenario_(scenario),
-      removed_legs_(ScenarioLegs(*context_, scenario)),
-      intact_displacement_(intact_displacement),
-      ea_(evolution::Nsga2Settings{context_->config.evolution().population_size()},
-          std::make_shared<evolution::GenomeVariation>(encoding, context_->variation, 1.0), context_->objectives,
-          Rng(context_->SeedFor(KeyOf(encoding, replicate, scenario))),
-          InitialMutants(*context_, KeyOf(encoding, replicate, scenario), champion)),
-      rows_(context_->parts_dir / fmt::format("recovery_{}.csv", LabelOf(encoding, replicate, scenario))) {
-  rows_.TruncateTo(0);  // rows of an earlier attempt after the last checkpoint are redone
-}
+      intact_displacement_(intact_displacement) {}
 
 RecoveryJob::RecoveryJob(std::shared_ptr<const ExperimentContext> context, const v1::JobState& saved)
-    : context_(std::move(context)),
-      encoding_(saved.encoding()),
-      replicate_(saved.replicate()),
+    : Nsga2Job(context, saved.encoding(), saved.replicate(),
+               RestoreAlgorithm(*context, saved.encoding(), saved.recovery().algorithm()),
+               ScenarioLegs(*context, static_cast<int>(saved.recovery().scenario())),
+               context->config.recovery().generations(),
+               RowsPath(*context, saved.encoding(), saved.replicate(), static_cast<int>(saved.recovery().scenario())),
+               Nsga2JobProgress{saved.recovery().told_initial(), saved.recovery().evaluations()},
+               MarkedBytes(saved, RowsPath(*context, saved.encoding(), saved.replicate(),
+                                           static_cast<int>(saved.recovery().scenario())))),
       scenario_(static_cast<int>(saved.recovery().scenario())),
-      removed_legs_(ScenarioLegs(*context_, scenario_)),
-      intact_displacement_(saved.recovery().intact_displacement()),
-      ea_(HexapodNsga2::Restore(evolution::Nsga2Settings{context_->config.evolution().population_size()},
-                                std::make_shared<evolution::GenomeVariation>(encoding_, context_->variation, 1.0),
-                                context_->objectives, FromMessage(saved.recovery().algorithm()))),
-      told_initial_(saved.recovery().told_initial()),
-      evaluations_(saved.recovery().evaluations()),
-      rows_(context_->parts_dir / fmt::format("recovery_{}.csv", LabelOf(encoding_, replicate_, scenario_))) {
+      intact_displacement_(saved.recovery().intact_displacement()) {
   for (int g = 0; g < saved.recovery().proportions_size(); ++g) proportions_.push_back({g, saved.recovery().proportions(g)});
-  rows_.TruncateTo(MarkedBytes(saved, rows_));
 }
+
+std::string RecoveryJob::key() const { return Key(encoding_, replicate_, scenario_); }
 
 void RecoveryJob::Save(v1::JobState& state) {
   state.set_encoding(encoding_);
   state.set_replicate(replicate_);
   auto* r = state.mutable_recovery();
-  *r->mutable_algorithm() = ToMessage(ea_.State());
-  r->set_told_initial(told_initial_);
-  r->set_evaluations(evaluations_);
+  SaveAlgorithm(*r);
   for (const auto& point : proportions_) r->add_proportions(point.proportion);
   r->set_scenario(static_cast<std::uint32_t>(scenario_));
   r->set_intact_displacement(intact_displacement_);
   Mark(state, rows_);
 }
 
-std::string RecoveryJob::LabelOf(v1::Encoding encoding, std::uint32_t replicate, int scenario) {
-  return fmt::format("{}_{}_s{}", EncodingName(encoding), ReplicateLabel(replicate), scenario + 1);
-}
-
-std::string RecoveryJob::KeyOf(v1::Encoding encoding, std::uint32_t replicate, int scenario) {
-  return fmt::format("recovery/{}/{}/s{}", EncodingName(encoding), ReplicateLabel(replicate), scenario + 1);
-}
-
-std::string RecoveryJob::Label() const { return LabelOf(encoding_, replicate_, scenario_); }
-
-std::string RecoveryJob::key() const { return KeyOf(encoding_, replicate_, scenario_); }
-
-bool RecoveryJob::Finished() const {
-  return told_initial_ && ea_.generation() >= context_->config.recovery().generations();
-}
-
-std::vector<TaskSpec> RecoveryJob::Batch() {
-  std::vector<TaskSpec> batch;
-  for (const auto& genome : ea_.Ask()) batch.push_back({genome, removed_legs_});
-  return batch;
-}
-
-std::uint64_t RecoveryJob::batch_number() const { return told_initial_ ? ea_.generation() + 1 : 0; }
-
-void RecoveryJob::Complete(std::vector<v1::EvaluationResult> results) {
-  evaluations_ += results.size();
-  ea_.Tell(std::move(results));
-  told_initial_ = true;
+void RecoveryJob::RecordGeneration() {
   // Best forward displacement among the living whose trajectory stays within the champion rule's
   // angle; 0 when none does.
   double best = 0;
@@ -118,17 +90,16 @@ void RecoveryJob::Complete(std::vector<v1::EvaluationResult> results) {
   proportions_.push_back({static_cast<int>(ea_.generation()), proportion});
   rows_.AppendLine(fmt::format("{},{},{},{},{},{}", EncodingName(encoding_), replicate_, scenario_ + 1,
                                ea_.generation(), best, proportion));
-  if (Finished()) {
-    rows_.Sync();
-    PartFile summary(context_->parts_dir / fmt::format("recovery_summary_{}.csv", Label()));
-    summary.TruncateTo(0);
-    const auto& recovery = context_->config.recovery();
-    summary.AppendLine(fmt::format("{},{},{},{},{}", EncodingName(encoding_), replicate_, scenario_ + 1,
-                                   analysis::GenerationsToThreshold(proportions_, recovery.threshold(),
-                                                                    static_cast<int>(recovery.generations())),
-                                   analysis::FinalProportion(proportions_)));
-    summary.Sync();
-  }
+  if (!Finished()) return;
+  rows_.Sync();
+  PartFile summary(context_->parts_dir / fmt::format("recovery_summary_{}.csv", Label(encoding_, replicate_, scenario_)));
+  summary.TruncateTo(0);
+  const auto& recovery = context_->config.recovery();
+  summary.AppendLine(fmt::format("{},{},{},{},{}", EncodingName(encoding_), replicate_, scenario_ + 1,
+                                 analysis::GenerationsToThreshold(proportions_, recovery.threshold(),
+                                                                  static_cast<int>(recovery.generations())),
+                                 analysis::FinalProportion(proportions_)));
+  summary.Sync();
 }
 
 }  // namespace evosig

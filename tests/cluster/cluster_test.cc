@@ -100,7 +100,7 @@ TEST_F(Cluster, MalformedMessagesAreDroppedAndChangeNothing) {
   std::filesystem::create_directories(dir);
   Process master(MasterRun(dir, 2), (dir / "master.out").string());
   ASSERT_TRUE(WaitForFile(dir / "master.endpoint", std::chrono::seconds(20)));
-  const std::string endpoint = ReadFile(dir / "master.endpoint").substr(0, ReadFile(dir / "master.endpoint").find('\n'));
+  const std::string endpoint = EndpointOf(dir);
   RogueClient rogue(endpoint);
   std::mt19937_64 noise(7);
   for (int i = 0; i < 50; ++i) {
@@ -134,7 +134,7 @@ TEST_F(Cluster, WorkerOfAnotherProtocolVersionIsRefusedWithTheReason) {
   std::filesystem::create_directories(dir);
   Process master(MasterRun(dir, 0), (dir / "master.out").string());
   ASSERT_TRUE(WaitForFile(dir / "master.endpoint", std::chrono::seconds(20)));
-  const std::string endpoint = ReadFile(dir / "master.endpoint").substr(0, ReadFile(dir / "master.endpoint").find('\n'));
+  const std::string endpoint = EndpointOf(dir);
   RogueClient old_worker(endpoint);
   auto hello = MakeEnvelope();
   hello.set_protocol_version(kProtocolVersion + 1);
@@ -195,7 +195,7 @@ TEST_F(Cluster, WithCurveOnlyAuthorizedWorkersGetTasksOrSubmitResults) {
   args.push_back("--curve");
   Process master(args, (dir / "master.out").string());
   ASSERT_TRUE(WaitForFile(dir / "master.endpoint", std::chrono::seconds(20)));
-  const std::string endpoint = ReadFile(dir / "master.endpoint").substr(0, ReadFile(dir / "master.endpoint").find('\n'));
+  const std::string endpoint = EndpointOf(dir);
   // A worker with a key the master never authorized, and one with no keys at all.
   Process unauthorized({kWorker, "--connect", endpoint, "--master-key", (dir / "keys" / "master.pub").string(), "--key",
                         stranger.string() + ".key", "--max-silence", "20"},

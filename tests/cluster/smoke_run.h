@@ -26,9 +26,14 @@ inline std::vector<std::string> MasterRun(const std::filesystem::path& dir, int 
           "--no-report"};
 }
 
+// The endpoint a running master wrote to its rendezvous file.
+inline std::string EndpointOf(const std::filesystem::path& dir) {
+  const std::string text = ReadFile(dir / "master.endpoint");
+  return text.substr(0, text.find('\n'));
+}
+
 inline std::vector<std::string> WorkerFor(const std::filesystem::path& dir) {
-  return {kWorker, "--connect", ReadFile(dir / "master.endpoint").substr(0, ReadFile(dir / "master.endpoint").find('\n')),
-          "--max-silence", "30"};
+  return {kWorker, "--connect", EndpointOf(dir), "--max-silence", "30"};
 }
 
 // The smoke experiment with local workers, run to completion; returns its results tree.
