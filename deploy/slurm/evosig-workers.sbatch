@@ -7,10 +7,12 @@
 #          deploy/slurm/evosig-workers.sbatch
 #
 # Each array task waits for RUN_DIR/master.endpoint (the master's rendezvous file) and runs one worker
-# step against it. When the master stops (finished, or checkpointed for a requeue) the worker exits 0;
-# the task then waits for a *new* endpoint (the master job rewrites the file on every start) and
-# connects again, until the run has results or no master appears within WAIT_SECONDS. So the array
-# outlives the master's requeues. RUN_DIR must be on a file system that both jobs see.
+# step against it. A master that stops for a checkpoint is a pause to the worker: it reconnects with
+# back-off. If the master comes back on another address (evosig.sbatch binds port 0 by default and
+# rewrites the file on every start), the task restarts its worker on the new endpoint. The worker exits
+# 0 when the run is finished (or after MAX_SILENCE without a master); the task then ends if the run has
+# results, else waits up to WAIT_SECONDS for a new endpoint. So the array outlives the master's
+# requeues. RUN_DIR must be on a file system that both jobs see.
 #
 # Parameters (environment):
 #   RUN_DIR          run directory of the master (required)
@@ -74,14 +76,25 @@ while true; do
   srun -n1 "$WORKER_BIN" --connect "$endpoint" --capacity "$WORKER_CAPACITY" --max-silence "$MAX_SILENCE" \
     "${security[@]}" ${WORKER_ARGS:-} &
   pid=$!
+  # A restarted master on a fixed port is found again by the worker itself (a pause). One that came
+  # back on another address rewrites the endpoint file: follow it.
+  moved=0
+  while kill -0 "$pid" 2> /dev/null; do
+    sleep 2
+    if [ -s "$RUN_DIR/master.endpoint" ] && [ "$(head -n1 "$RUN_DIR/master.endpoint")" != "$endpoint" ]; then
+      log "the master moved to $(head -n1 "$RUN_DIR/master.endpoint"); reconnecting"
+      moved=1
+      kill -TERM "$pid" 2> /dev/null
+      break
+    fi
+  done
   wait "$pid"
   rc=$?
   pid=""
+  [ "$moved" = 1 ] && { last_mtime=0; continue; }
   case $rc in
-    0) log "worker exited 0 (the master stopped or went silent)" ;;
+    0) log "worker exited 0 (the run is finished, or the master was silent for ${MAX_SILENCE}s)" ;;
     3) log "worker refused by the master (exit 3: build or key mismatch); giving up"; exit 3 ;;
-    *) log "worker failed with exit code $rc; retrying"; sleep 5 ;;
+    *) log "worker failed with exit code $rc; retrying"; sleep 5; last_mtime=0 ;;
   esac
-  # A master that went silent without rewriting the endpoint: allow the same file once more after a failure.
-  [ "$rc" -ne 0 ] && last_mtime=$((last_mtime - 1))
 done

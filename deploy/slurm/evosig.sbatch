@@ -185,8 +185,9 @@ while true; do
 done
 log "master step ended with exit code $rc"
 
-# Workers exit 0 on the master's shutdown message; stop any that did not hear it.
-for _ in $(seq 1 20); do
+# Workers exit 0 on the master's shutdown message at the end of a run; after a checkpoint stop they
+# wait for the master to come back (a pause), so stop the worker steps that are still running.
+for _ in $(seq 1 5); do
   alive=0
   for p in "${slot_pids[@]}"; do kill -0 "$p" 2>/dev/null && alive=1; done
   [ "$alive" = 0 ] && break

@@ -14,7 +14,10 @@
 #      the master checkpoints and exits 0, the script requeues the job, the job restarts and resumes;
 #      results/ must again equal the reference, and the job must show Restarts>=1;
 #   3. a hard `scontrol requeue` in the middle of a run (Slurm SIGTERMs every step, the master
-#      checkpoints on SIGTERM): the restarted job resumes and results/ must equal the reference.
+#      checkpoints on SIGTERM): the restarted job resumes and results/ must equal the reference;
+#   4. a master job without workers plus a one-task evosig-workers.sbatch array reading
+#      master.endpoint; USR1-requeue of the master: the worker follows the master's new endpoint,
+#      both jobs complete, results/ must equal the reference.
 # Prints PASS/FAIL lines, exits non-zero on any failure, and stops every daemon and job it started.
 # EVOSIG_SLURM_TEST_KEEP=1 keeps the temp dir (logs) for inspection.
 set -uo pipefail
@@ -133,10 +136,8 @@ wait_job_done() {  # wait_job_done JOBID TIMEOUT: until COMPLETED/FAILED/...; pr
   while [ "$waited" -lt "$limit" ]; do
     st=$(job_field "$id" JobState)
     case "$st" in COMPLETED | FAILED | CANCELLED | TIMEOUT | NODE_FAIL | OUT_OF_MEMORY | BOOT_FAIL | DEADLINE) break ;; esac
-    # A requeued job waits for its BeginTime; make it eligible now (cred_expire already keeps it short).
-    if [ "$st" = PENDING ] && [ "$(job_field "$id" Reason)" = BeginTime ]; then
-      scontrol update jobid="$id" StartTime=now > /dev/null 2>&1
-    fi
+    # A requeued job waits cred_expire (10 s here) for its BeginTime. Do not force StartTime=now: a
+    # job started before its old credential expired is killed ("Job credential revoked").
     sleep 1
     waited=$((waited + 1))
   done
@@ -223,6 +224,34 @@ if wait_evolution_rows requeue "$job"; then
   compare requeue
 else
   fail "requeue: evolution never wrote rows (job $job $(job_field "$job" JobState))"
+fi
+
+# ---- 4. master job without workers + a worker array that connects back through master.endpoint ------
+say "4: master job (WORKERS=0) + evosig-workers.sbatch array, USR1 requeue of the master in the middle"
+mjob=$(sbatch --parsable --ntasks=1 --output="$tmp/array.slurm.out" \
+  --export=ALL,RUN_DIR="$tmp/array",PRESET=smoke,WORKERS=0,EVOSIG_BIN_DIR="$build",REPORT=0 \
+  "$here/evosig.sbatch") || fatal "sbatch failed"
+jobs_submitted+=("$mjob")
+# One array task: with 2 CPUs, a second one could take the CPU the requeued master needs.
+wjob=$(sbatch --parsable --array=0-0 --output="$tmp/array-workers-%a.slurm.out" \
+  --export=ALL,RUN_DIR="$tmp/array",EVOSIG_BIN_DIR="$build",WAIT_SECONDS=120,MAX_SILENCE=60 \
+  "$here/evosig-workers.sbatch") || fatal "sbatch failed"
+jobs_submitted+=("$wjob")
+if wait_evolution_rows array "$mjob"; then
+  scancel --signal=USR1 --batch "$mjob"
+  say "4: sent USR1 to master job $mjob"
+  st=$(wait_job_done "$mjob" 300)
+  wst=$(wait_job_done "$wjob" 120)
+  restarts=$(job_field "$mjob" Restarts)
+  if [ "$st" = COMPLETED ] && [ "${restarts:-0}" -ge 1 ] && [ "$wst" = COMPLETED ] \
+    && grep -q "reconnecting" "$tmp/array-workers-0.slurm.out"; then
+    pass "array: master job $mjob requeued and resumed (Restarts=$restarts); worker array $wjob followed the new endpoint and COMPLETED"
+  else
+    fail "array: master $mjob $st Restarts=${restarts:-?}, workers $wjob $wst; workers: $(tail -n 10 "$tmp/array-workers-0.slurm.out" 2> /dev/null)"
+  fi
+  compare array
+else
+  fail "array: evolution never wrote rows (job $mjob $(job_field "$mjob" JobState))"
 fi
 
 say "done in $(( $(date +%s) - t_start ))s with $failures failure(s)"
