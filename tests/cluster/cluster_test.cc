@@ -220,3 +220,28 @@ TEST_F(Cluster, WithCurveOnlyAuthorizedWorkersGetTasksOrSubmitResults) {
 
 }  // namespace
 }  // namespace evosig
+
+namespace evosig {
+namespace {
+
+TEST_F(Cluster, ReportOfTheSmokeExperimentHoldsEveryFigureAndTable) {
+  const auto dir = RunDirFor("reference_2workers");
+  Process report({kMaster, "report", dir.string()}, (dir / "report.out").string());
+  ASSERT_EQ(report.Wait(std::chrono::seconds(300)), 0) << ReadFile(dir / "report.out");
+  const std::string html = ReadFile(dir / "report" / "index.html");
+  for (const char* id : {"fig-performance-timeline", "fig-final-performance", "fig-signature-density", "fig-beneficial",
+                         "fig-beneficial-strict", "fig-signature-intensities", "fig-recovery-timeline",
+                         "fig-recovery-proportion", "fig-recovery-generations", "fig-champion-gaits"}) {
+    EXPECT_NE(html.find(std::string("id=\"") + id + "\""), std::string::npos) << id;
+    EXPECT_TRUE(std::filesystem::exists(dir / "report" / "figures" / (std::string(id) + ".svg"))) << id;
+  }
+  for (const char* table : {"Table S1", "Table S2", "Table S3", "Table S4", "Table S5", "Kruskal"})
+    EXPECT_NE(html.find(table), std::string::npos) << table;
+  for (const char* stats : {"s1_final_performance.csv", "s2_beneficial_mutations.csv", "s3_recovery_scenario1.csv",
+                            "s4_recovery_scenario2.csv", "s5_recovery_scenario3.csv", "kruskal_wallis.csv", "medians.csv"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "results" / "stats" / stats)) << stats;
+  EXPECT_TRUE(std::filesystem::exists(dir / "results" / "beneficial.csv"));
+}
+
+}  // namespace
+}  // namespace evosig

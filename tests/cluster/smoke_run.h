@@ -14,8 +14,12 @@ namespace evosig::testing {
 inline const std::string kMaster = EVOSIG_MASTER_BIN;
 inline const std::string kWorker = EVOSIG_WORKER_BIN;
 
+inline std::filesystem::path RunDirFor(const std::string& name) {
+  return std::filesystem::path(::testing::TempDir()) / ("evosig_" + name + "_" + std::to_string(getpid()));
+}
+
 inline std::filesystem::path FreshRunDir(const std::string& name) {
-  const auto dir = std::filesystem::path(::testing::TempDir()) / ("evosig_" + name + "_" + std::to_string(getpid()));
+  const auto dir = RunDirFor(name);
   std::filesystem::remove_all(dir);
   return dir;
 }
