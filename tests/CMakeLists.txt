@@ -35,3 +35,7 @@ target_compile_definitions(checkpoint_tests PRIVATE EVOSIG_MASTER_BIN="$<TARGET_
 add_dependencies(checkpoint_tests evosig-master evosig-worker)
 add_test(NAME checkpoint_tests COMMAND checkpoint_tests)
 set_tests_properties(checkpoint_tests PROPERTIES TIMEOUT 1200)
+
+add_executable(experiment_tests experiment/config_test.cc experiment/gait_frequency_test.cc)
+target_link_libraries(experiment_tests PRIVATE evosig_experiment evosig_eval GTest::gtest_main)
+gtest_discover_tests(experiment_tests)

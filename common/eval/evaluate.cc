@@ -69,6 +69,12 @@ void Simulate(const v1::EvaluationTask& task, const RobotState& start, v1::Evalu
   for (int k = 0; k < rows && finite; ++k) {
     const double t = k * dt;
     controller->Step(t, contacts, targets);
+    if (task.record_joint_targets())
+      for (const auto& leg : targets) {
+        result.add_joint_targets(leg[0]);
+        result.add_joint_targets(leg[1]);
+        result.add_joint_targets(-leg[1]);
+      }
     const StepOutcome out = world.Step(targets, dt);
     ++steps;
     finite = out.finite;

@@ -4,6 +4,7 @@
 
 #include "experiment/algorithm_state.h"
 #include "experiment/part_marks.h"
+#include "experiment/gait_job.h"
 #include "experiment/recovery_job.h"
 #include "experiment/signature_job.h"
 #include "genome/encoding.h"
@@ -84,6 +85,7 @@ std::vector<std::unique_ptr<Job>> EvolutionJob::FollowUps() {
 
   std::vector<std::unique_ptr<Job>> next;
   const auto& config = context_->config;
+  next.push_back(std::make_unique<GaitJob>(context_, encoding_, replicate_, individual.genome));
   if (config.signature().enabled())
     next.push_back(std::make_unique<SignatureJob>(context_, encoding_, replicate_, individual.genome, individual.outcome));
   if (config.recovery().enabled())

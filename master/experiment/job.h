@@ -18,6 +18,7 @@ namespace evosig {
 struct TaskSpec {
   v1::Genome genome;
   std::vector<std::uint32_t> removed_legs;
+  bool record_joint_targets = false;
 };
 
 class Job {
@@ -25,7 +26,7 @@ class Job {
   virtual ~Job() = default;
   // A stable name, e.g. "evolution/supg/r03"; also the key of the job's random streams.
   virtual std::string key() const = 0;
-  virtual std::string stage() const = 0;  // "evolution", "signature" or "recovery"
+  virtual std::string stage() const = 0;  // "evolution", "signature", "gait" or "recovery"
   virtual bool Finished() const = 0;
   // The batch to evaluate now; the same batch until Complete. Its number (e.g. the generation)
   // keys the tasks' ODE seeds.

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "experiment/evolution_job.h"
+#include "experiment/gait_job.h"
 #include "experiment/recovery_job.h"
 #include "experiment/signature_job.h"
 
@@ -23,6 +24,9 @@ std::unique_ptr<Job> RestoreJob(std::shared_ptr<const ExperimentContext> context
       if (static_cast<int>(state.recovery().scenario()) >= context->config.recovery().scenarios_size())
         throw std::invalid_argument("checkpoint names a damage scenario the config does not have");
       return std::make_unique<RecoveryJob>(std::move(context), state);
+    case v1::JobState::kGait:
+      return std::make_unique<GaitJob>(std::move(context), state.encoding(), state.replicate(), state.gait().champion(),
+                                       state.gait().done());
     default: throw std::invalid_argument("checkpoint holds a job of unknown kind");
   }
 }

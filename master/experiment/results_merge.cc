@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "experiment/evolution_job.h"
+#include "experiment/gait_job.h"
 #include "experiment/recovery_job.h"
 #include "experiment/signature_job.h"
 #include "genome/encoding.h"
@@ -33,13 +34,14 @@ void Merge(const ExperimentContext& c, const std::string& table, const char* hea
 }  // namespace
 
 void MergeResults(const ExperimentContext& c) {
-  std::vector<std::string> evolution, champions, signature, recovery, summary;
+  std::vector<std::string> evolution, champions, gait, signature, recovery, summary;
   for (int e : c.config.encodings()) {
     const auto name = EncodingName(static_cast<v1::Encoding>(e));
     for (std::uint32_t r = 0; r < c.config.replicates(); ++r) {
       const std::string label = fmt::format("{}_{}", name, ReplicateLabel(r));
       evolution.push_back(fmt::format("evolution_{}.csv", label));
       champions.push_back(fmt::format("champion_{}.csv", label));
+      gait.push_back(fmt::format("gait_{}.csv", label));
       signature.push_back(fmt::format("signature_{}.csv", label));
       for (int s = 0; s < c.config.recovery().scenarios_size(); ++s) {
         recovery.push_back(fmt::format("recovery_{}_s{}.csv", label, s + 1));
@@ -49,6 +51,7 @@ void MergeResults(const ExperimentContext& c) {
   }
   Merge(c, "evolution.csv", kEvolutionHeader, evolution);
   Merge(c, "champions.csv", kChampionsHeader, champions);
+  Merge(c, "gait_frequency.csv", kGaitFrequencyHeader, gait);
   Merge(c, "signature.csv", kSignatureHeader, signature);
   Merge(c, "recovery.csv", kRecoveryHeader, recovery);
   Merge(c, "recovery_summary.csv", kRecoverySummaryHeader, summary);
@@ -56,7 +59,7 @@ void MergeResults(const ExperimentContext& c) {
 
 std::uint64_t PlannedEvaluations(const v1::ExperimentConfig& config) {
   const std::uint64_t p = config.evolution().population_size();
-  std::uint64_t per_run = p * (config.evolution().generations() + 1ULL);
+  std::uint64_t per_run = p * (config.evolution().generations() + 1ULL) + 1;  // + the gait evaluation
   if (config.signature().enabled())
     per_run += static_cast<std::uint64_t>(config.signature().mutants()) * config.signature().intensities_size();
   if (config.recovery().enabled())

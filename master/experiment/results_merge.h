@@ -6,7 +6,7 @@
 
 namespace evosig {
 
-// Writes results/{evolution,champions,signature,recovery,recovery_summary}.csv (each atomically:
+// Writes results/{evolution,champions,gait_frequency,signature,recovery,recovery_summary}.csv (each atomically:
 // a temporary file renamed into place). Tables whose stage did not run are not written.
 void MergeResults(const ExperimentContext& context);
 

@@ -70,7 +70,7 @@ class ProgressLine {
       s.first += job->Finished();
     }
     std::string runs;
-    for (const char* stage : {"evolution", "signature", "recovery"})
+    for (const char* stage : {"evolution", "gait", "signature", "recovery"})
       if (stages.count(stage)) runs += fmt::format(" {} {}/{}", stage, stages[stage].first, stages[stage].second);
     spdlog::info("evals {}/{} ({:.1f}%) | {:.1f} evals/s | {} workers | runs done:{} | ETA {}", p.evaluations_done,
                  planned_, 100.0 * p.evaluations_done / std::max<std::uint64_t>(planned_, 1), rate,

@@ -65,6 +65,7 @@ void Scheduler::StartBatch(std::size_t index, std::vector<v1::PartialResult> par
     task.set_task_id(id);
     *task.mutable_genome() = std::move(batch[i].genome);
     for (auto leg : batch[i].removed_legs) task.add_removed_legs(leg);
+    task.set_record_joint_targets(batch[i].record_joint_targets);
     *task.mutable_settings() = config_.simulation();
     // The ODE seed depends on what is evaluated, never on when or where.
     task.set_seed(DeriveSeed(seed_, job_hash, job.batch_number(), i));

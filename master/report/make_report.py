@@ -100,6 +100,7 @@ class Run:
         self.beneficial = read_csv(os.path.join(results, "beneficial.csv"))
         self.kde_summary = read_csv(os.path.join(results, "kde", "summary.csv"))
         self.champions = read_csv(os.path.join(results, "champions.csv"))
+        self.gait_frequency = read_csv(os.path.join(results, "gait_frequency.csv"))
         self.pairwise = {}
         for name in ["s1_final_performance", "s2_beneficial_mutations",
                      "s2_beneficial_mutations_strict", "s3_recovery_scenario1",
@@ -513,6 +514,40 @@ def kruskal_section(run):
     return table(["Quantity", "H", "d.f.", "p"], rows)
 
 
+# The paper's gait frequencies (median ± IQR over 20 replicates, each averaged over 18 servos);
+# the CPG-based encodings oscillate at their fixed 1 Hz.
+PAPER_GAIT_FREQUENCY = {"direct": "1 (fixed)", "cpg": "1 (fixed)", "cpg-fb": "1 (fixed)",
+                        "ann": "2.44 ± 1.95", "supg": "3.81 ± 0.73"}
+
+
+def gait_frequency_section(run):
+    """Median ± IQR of the champions' gait frequency per encoding, beside the paper's."""
+    if not run.gait_frequency:
+        return missing("No gait_frequency.csv: the champions' gaits were not re-evaluated.")
+    by_encoding = {}
+    for row in run.gait_frequency:
+        by_encoding.setdefault(row["encoding"], []).append(num(row["gait_frequency_hz"]))
+    rows = []
+    for encoding in ordered(by_encoding):
+        values = sorted(v for v in by_encoding[encoding] if v == v)
+        if not values:
+            continue
+        q1, med, q3 = (quantile(values, q) for q in (0.25, 0.5, 0.75))
+        rows.append([label(encoding), str(len(values)), f"{fmt(med)} ± {fmt(q3 - q1)}",
+                     PAPER_GAIT_FREQUENCY.get(encoding, "—")])
+    return ("<h3>Gait frequency (Hz)</h3>\n<p>Dominant frequency of each of the 18 joint target signals of "
+            "the champion, averaged over the servos (SPEC §7); median ± IQR over replicates.</p>\n"
+            + table(["Encoding", "n", "This run", "Paper"], rows))
+
+
+def quantile(sorted_values, q):
+    """Linear interpolation between order statistics (numpy's default), on a sorted list."""
+    position = q * (len(sorted_values) - 1)
+    low = int(position)
+    high = min(low + 1, len(sorted_values) - 1)
+    return sorted_values[low] + (sorted_values[high] - sorted_values[low]) * (position - low)
+
+
 def tools_line():
     versions = [f"Python {platform.python_version()}"]
     versions.append(f"numpy {np.__version__}" if np is not None else "numpy not available")
@@ -625,6 +660,8 @@ def build(run, out_dir):
                             "Contact diagrams of the champions (first replicate of each "
                             "encoding): legs × control steps, black = foot on the ground.",
                             lambda: draw_champion_gaits(run)))
+
+    parts.append(gait_frequency_section(run))
 
     parts.append("<h2>7. All statistics</h2>\n<h3>Kruskal–Wallis tests across encodings</h3>\n")
     parts.append(kruskal_section(run))
