@@ -18,23 +18,19 @@ gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 30)
 add_subdirectory(evolution)
 add_subdirectory(analysis)
 
-# Real processes over real sockets: the master and worker binaries.
-add_executable(cluster_tests cluster/cluster_test.cc)
-target_link_libraries(cluster_tests PRIVATE evosig_transport GTest::gtest_main)
-target_compile_definitions(cluster_tests PRIVATE EVOSIG_MASTER_BIN="$<TARGET_FILE:evosig-master>"
-  EVOSIG_WORKER_BIN="$<TARGET_FILE:evosig-worker>")
-add_dependencies(cluster_tests evosig-master evosig-worker)
-# One CTest entry: the suite shares one reference run instead of repeating it per test.
-add_test(NAME cluster_tests COMMAND cluster_tests)
-set_tests_properties(cluster_tests PROPERTIES TIMEOUT 900)
-
-add_executable(checkpoint_tests checkpoint/checkpoint_file_test.cc checkpoint/resume_test.cc)
-target_link_libraries(checkpoint_tests PRIVATE evosig_checkpoint evosig_util GTest::gtest_main)
-target_compile_definitions(checkpoint_tests PRIVATE EVOSIG_MASTER_BIN="$<TARGET_FILE:evosig-master>"
-  EVOSIG_WORKER_BIN="$<TARGET_FILE:evosig-worker>")
-add_dependencies(checkpoint_tests evosig-master evosig-worker)
-add_test(NAME checkpoint_tests COMMAND checkpoint_tests)
-set_tests_properties(checkpoint_tests PROPERTIES TIMEOUT 1200)
+# Suites that start the real master and worker binaries over real sockets. One CTest entry each:
+# a suite shares one reference run instead of repeating it per test.
+function(evosig_process_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE evosig_transport evosig_checkpoint evosig_util GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE EVOSIG_MASTER_BIN="$<TARGET_FILE:evosig-master>"
+    EVOSIG_WORKER_BIN="$<TARGET_FILE:evosig-worker>")
+  add_dependencies(${name} evosig-master evosig-worker)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 1200)
+endfunction()
+evosig_process_test(cluster_tests cluster/cluster_test.cc)
+evosig_process_test(checkpoint_tests checkpoint/checkpoint_file_test.cc checkpoint/resume_test.cc)
 
 add_executable(experiment_tests experiment/config_test.cc experiment/gait_frequency_test.cc)
 target_link_libraries(experiment_tests PRIVATE evosig_experiment evosig_eval GTest::gtest_main)
