@@ -1,13 +1,13 @@
 # Stateless workers: scale freely (kubectl scale deployment/evosig-worker --replicas=N).
 #
-# A Deployment allows only restartPolicy Always. A worker exits 0 when the master shuts it down (run
-# finished, or master stopped for a checkpoint) or after --max-silence without the master; the
-# kubelet then restarts it (with its usual back-off), and it reconnects to tcp://evosig-master:5555.
-# That is what a master restart needs: the same workers come back by themselves. When the run is
-# finished, scale to 0 or delete the Deployment (the restarted workers otherwise idle until
-# --max-silence, exit 0 and show "Completed"/"CrashLoopBackOff"). A Job of workers would not do:
-# workers that exit 0 on a checkpoint stop would complete the Job. A worker refused by the master
-# (exit 3: other build or key) also restarts with back-off: look at its log.
+# While the master pod is replaced, workers reconnect to tcp://evosig-master:5555 with back-off (a
+# pause). A worker exits 0 when the run is finished, or after --max-silence without a master. A
+# Deployment allows only restartPolicy Always, which fits: an exited worker is restarted and
+# reconnects, so a master that was away longer than max-silence still gets its workers back. (A Job of
+# workers would not: once one pod exits 0, a work-queue Job creates no new pods.) When the run is
+# finished, scale to 0 or delete the Deployment; otherwise the workers keep restarting with back-off
+# ("Completed"/"CrashLoopBackOff"). A worker refused by the master (exit 3: other build or key) also
+# restarts with back-off: look at its log.
 # On SIGTERM (scale down, rollout) a worker just stops; the master re-dispatches its tasks.
 apiVersion: apps/v1
 kind: Deployment

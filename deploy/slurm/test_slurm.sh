@@ -17,7 +17,9 @@
 #      checkpoints on SIGTERM): the restarted job resumes and results/ must equal the reference;
 #   4. a master job without workers plus a one-task evosig-workers.sbatch array reading
 #      master.endpoint; USR1-requeue of the master: the worker follows the master's new endpoint,
-#      both jobs complete, results/ must equal the reference.
+#      both jobs complete, results/ must equal the reference;
+#   5. SECURITY=curve (on loopback): the script makes and authorizes a worker key, the master runs
+#      with --curve and the workers with its public key; results/ must equal the reference.
 # Prints PASS/FAIL lines, exits non-zero on any failure, and stops every daemon and job it started.
 # EVOSIG_SLURM_TEST_KEEP=1 keeps the temp dir (logs) for inspection.
 set -uo pipefail
@@ -146,7 +148,7 @@ wait_job_done() {  # wait_job_done JOBID TIMEOUT: until COMPLETED/FAILED/...; pr
 
 submit() {  # submit NAME: submits the smoke run into $tmp/NAME, prints the job id
   sbatch --parsable --ntasks=2 --output="$tmp/$1.slurm.out" \
-    --export=ALL,RUN_DIR="$tmp/$1",PRESET=smoke,WORKERS=2,EVOSIG_BIN_DIR="$build",REPORT=0 \
+    "--export=ALL,RUN_DIR=$tmp/$1,PRESET=smoke,WORKERS=2,EVOSIG_BIN_DIR=$build,REPORT=0" \
     "$here/evosig.sbatch"
 }
 
@@ -229,12 +231,12 @@ fi
 # ---- 4. master job without workers + a worker array that connects back through master.endpoint ------
 say "4: master job (WORKERS=0) + evosig-workers.sbatch array, USR1 requeue of the master in the middle"
 mjob=$(sbatch --parsable --ntasks=1 --output="$tmp/array.slurm.out" \
-  --export=ALL,RUN_DIR="$tmp/array",PRESET=smoke,WORKERS=0,EVOSIG_BIN_DIR="$build",REPORT=0 \
+  "--export=ALL,RUN_DIR=$tmp/array,PRESET=smoke,WORKERS=0,EVOSIG_BIN_DIR=$build,REPORT=0" \
   "$here/evosig.sbatch") || fatal "sbatch failed"
 jobs_submitted+=("$mjob")
 # One array task: with 2 CPUs, a second one could take the CPU the requeued master needs.
 wjob=$(sbatch --parsable --array=0-0 --output="$tmp/array-workers-%a.slurm.out" \
-  --export=ALL,RUN_DIR="$tmp/array",EVOSIG_BIN_DIR="$build",WAIT_SECONDS=120,MAX_SILENCE=60 \
+  "--export=ALL,RUN_DIR=$tmp/array,EVOSIG_BIN_DIR=$build,WAIT_SECONDS=120,MAX_SILENCE=60" \
   "$here/evosig-workers.sbatch") || fatal "sbatch failed"
 jobs_submitted+=("$wjob")
 if wait_evolution_rows array "$mjob"; then
@@ -253,6 +255,21 @@ if wait_evolution_rows array "$mjob"; then
 else
   fail "array: evolution never wrote rows (job $mjob $(job_field "$mjob" JobState))"
 fi
+
+# ---- 5. CURVE through evosig.sbatch (keygen, authorized/, worker keys), on loopback ---------------------
+say "5: SECURITY=curve (BIND on loopback)"
+job=$(sbatch --parsable --ntasks=2 --output="$tmp/curve.slurm.out" \
+  "--export=ALL,RUN_DIR=$tmp/curve,PRESET=smoke,WORKERS=2,EVOSIG_BIN_DIR=$build,REPORT=0,SECURITY=curve,BIND=tcp://127.0.0.1:0" \
+  "$here/evosig.sbatch") || fatal "sbatch failed"
+jobs_submitted+=("$job")
+st=$(wait_job_done "$job" 240)
+if [ "$st" = COMPLETED ] && [ -s "$tmp/curve/keys/master.pub" ] && [ -s "$tmp/curve/keys/authorized/slurm-worker.pub" ] \
+  && grep -q "security curve" "$tmp/curve.slurm.out" && grep -q -- "--curve" "$tmp/curve.slurm.out"; then
+  pass "curve: job $job COMPLETED with CURVE keys in $tmp/curve/keys"
+else
+  fail "curve: job $job ended $st; output: $(tail -n 20 "$tmp/curve.slurm.out")"
+fi
+compare curve
 
 say "done in $(( $(date +%s) - t_start ))s with $failures failure(s)"
 [ "$failures" -eq 0 ] && echo "PASS: test_slurm" || echo "FAIL: test_slurm ($failures failures)"
