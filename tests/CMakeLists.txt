@@ -35,3 +35,10 @@ evosig_process_test(checkpoint_tests checkpoint/checkpoint_file_test.cc checkpoi
 add_executable(experiment_tests experiment/config_test.cc experiment/gait_frequency_test.cc)
 target_link_libraries(experiment_tests PRIVATE evosig_experiment evosig_eval GTest::gtest_main)
 gtest_discover_tests(experiment_tests)
+
+# Deployment: the Kubernetes manifests and Dockerfile checked statically (no cluster or Docker engine
+# here), and a real single-node Slurm (started by the test as root) running the smoke experiment.
+add_test(NAME deploy_k8s_manifests
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/deploy/k8s/check_manifests.py --build ${CMAKE_BINARY_DIR})
+add_test(NAME deploy_slurm COMMAND bash ${CMAKE_SOURCE_DIR}/deploy/slurm/test_slurm.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(deploy_slurm PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS "slurm;root")
