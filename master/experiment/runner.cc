@@ -63,15 +63,30 @@ class ProgressLine {
     while (samples_.size() > 2 && now - samples_.front().first > std::chrono::seconds(10)) samples_.pop_front();
     const double span = std::chrono::duration<double>(now - samples_.front().first).count();
     const double rate = span > 0 ? (p.evaluations_done - samples_.front().second) / span : 0;
-    std::map<std::string, std::pair<int, int>> stages;  // stage -> (finished, known)
+    struct StageCount {
+      int finished = 0, known = 0;
+      std::uint64_t lowest = UINT64_MAX, highest = 0;  // generations being made by unfinished runs
+    };
+    std::map<std::string, StageCount> stages;
     for (const auto& job : scheduler_.jobs()) {
       auto& s = stages[job->stage()];
-      s.second++;
-      s.first += job->Finished();
+      s.known++;
+      if (job->Finished()) {
+        s.finished++;
+        continue;
+      }
+      s.lowest = std::min(s.lowest, job->batch_number());
+      s.highest = std::max(s.highest, job->batch_number());
     }
     std::string runs;
-    for (const char* stage : {"evolution", "gait", "signature", "recovery"})
-      if (stages.count(stage)) runs += fmt::format(" {} {}/{}", stage, stages[stage].first, stages[stage].second);
+    for (const char* stage : {"evolution", "gait", "signature", "recovery"}) {
+      if (!stages.count(stage)) continue;
+      const StageCount& s = stages[stage];
+      runs += fmt::format(" {} {}/{}", stage, s.finished, s.known);
+      const bool generational = std::string(stage) == "evolution" || std::string(stage) == "recovery";
+      if (generational && s.finished < s.known)
+        runs += s.lowest == s.highest ? fmt::format(" (gen {})", s.lowest) : fmt::format(" (gen {}-{})", s.lowest, s.highest);
+    }
     spdlog::info("evals {}/{} ({:.1f}%) | {:.1f} evals/s | {} workers | runs done:{} | ETA {}", p.evaluations_done,
                  planned_, 100.0 * p.evaluations_done / std::max<std::uint64_t>(planned_, 1), rate,
                  broker_.worker_count(), runs, rate > 0 ? Duration((planned_ - p.evaluations_done) / rate) : "?");
