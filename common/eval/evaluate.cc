@@ -9,6 +9,7 @@
 #include "genome/validate.h"
 #include "sim/ode_runtime.h"
 #include "sim/settings.h"
+#include "sim/stillness.h"
 #include "util/contact_bits.h"
 
 namespace evosig {
@@ -17,10 +18,6 @@ namespace {
 
 std::vector<int> RemovedLegs(const v1::EvaluationTask& task) {
   return {task.removed_legs().begin(), task.removed_legs().end()};
-}
-
-double Norm3(const std::array<double, 3>& a, const std::array<double, 3>& b) {
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
 void Kill(v1::EvaluationResult& result, v1::DeathReason reason, const std::string& detail) {
@@ -90,8 +87,7 @@ void Simulate(const v1::EvaluationTask& task, const RobotState& start, v1::Evalu
   if (finite) {
     // Post-run settling with the last targets held (SPEC §1.4 step 4).
     const auto origin = world.TorsoPosition();
-    auto previous = origin;
-    std::uint32_t stable = 0;
+    StillnessCounter stillness(origin, s.settle_stable_tolerance(), s.settle_stable_steps());
     for (std::uint32_t i = 0; i < s.settle_max_steps(); ++i) {
       const StepOutcome out = world.Step(targets, dt);
       ++steps;
@@ -101,9 +97,7 @@ void Simulate(const v1::EvaluationTask& task, const RobotState& start, v1::Evalu
         if (std::abs(position[axis] - origin[axis]) > s.settle_max_drift())
           Kill(result, v1::DEATH_REASON_SETTLE_DRIFT, "torso drifted more than " + std::to_string(s.settle_max_drift()) + " m while settling");
       if (result.death_reason() == v1::DEATH_REASON_SETTLE_DRIFT) break;
-      stable = Norm3(position, previous) < s.settle_stable_tolerance() ? stable + 1 : 0;
-      previous = position;
-      if (stable > s.settle_stable_steps()) break;
+      if (stillness.Observe(position)) break;
     }
   }
 
@@ -166,10 +160,6 @@ v1::EvaluationResult Evaluate(const v1::EvaluationTask& task, StartStateCache& s
     result.set_x(0);
     result.set_y(0);
     result.set_contacts(std::string(PackedBytes(result.contact_rows() * kLegs), '\0'));
-  }
-  if (result.death_reason() == v1::DEATH_REASON_NON_FINITE) {
-    result.set_x(0);
-    result.set_y(0);
   }
   result.set_forward_displacement(result.y());
   result.set_angle_degrees(std::atan2(-result.x(), result.y()) * 180.0 / std::numbers::pi);

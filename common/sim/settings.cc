@@ -1,5 +1,7 @@
 #include "sim/settings.h"
 
+#include "util/fnv1a.h"
+
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -125,11 +127,8 @@ void ValidateSimulationSettings(const v1::SimulationSettings& s) {
 }
 
 std::uint64_t SimulationSettingsHash(const v1::SimulationSettings& s) {
-  std::uint64_t h = 1469598103934665603ULL;
-  auto mix = [&h](const void* data, std::size_t n) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ULL;
-  };
+  std::uint64_t h = kFnv1aOffset;
+  auto mix = [&h](const void* data, std::size_t n) { h = Fnv1a(data, n, h); };
   const auto* descriptor = s.GetDescriptor();
   const auto* reflection = s.GetReflection();
   for (int i = 0; i < descriptor->field_count(); ++i) {

@@ -6,32 +6,24 @@
 
 #include "sim/ode_runtime.h"
 #include "sim/settings.h"
+#include "sim/stillness.h"
 
 namespace evosig {
-
-namespace {
-double Distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
-}
-}  // namespace
 
 RobotState SettleStartState(const v1::SimulationSettings& settings, const std::vector<int>& removed_legs) {
   EnsureOdeInitialized();
   dRandSetSeed(0);
   HexapodWorld world(settings, removed_legs);
   const JointTargets build_pose{};
-  auto previous = world.TorsoPosition();
+  StillnessCounter stillness(world.TorsoPosition(), settings.drop_stable_tolerance(), settings.drop_stable_steps());
   StepOutcome outcome;
-  std::uint32_t stable = 0, step = 0;
+  std::uint32_t step = 0;
   for (; step < settings.drop_max_steps(); ++step) {
     outcome = world.Step(build_pose, settings.drop_step());
     if (!outcome.finite) throw OdeError("the start pose diverged while dropping the robot");
-    const auto position = world.TorsoPosition();
-    stable = Distance(position, previous) < settings.drop_stable_tolerance() ? stable + 1 : 0;
-    previous = position;
-    if (stable > settings.drop_stable_steps()) break;
+    if (stillness.Observe(world.TorsoPosition())) break;
   }
-  if (stable <= settings.drop_stable_steps())
+  if (!stillness.stable())
     // The original asserted here, but only in debug builds; its runs went on from this pose.
     spdlog::warn("start pose not stable after {} drop steps; using it anyway", step);
   return world.Capture(outcome.feet);

@@ -10,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include "util/atomic_file.h"
+#include "util/fnv1a.h"
 #include "util/proto_io.h"
 
 namespace evosig {
@@ -17,12 +18,6 @@ namespace {
 
 constexpr char kMagic[8] = {'E', 'V', 'O', 'S', 'I', 'G', 'C', 'K'};
 constexpr std::size_t kHeaderBytes = 8 + 4 + 8 + 8;
-
-std::uint64_t Fnv1a(const char* data, std::size_t n) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<unsigned char>(data[i])) * 1099511628211ULL;
-  return h;
-}
 
 template <typename T>
 void Put(std::string& out, T value) {

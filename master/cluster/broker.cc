@@ -279,6 +279,10 @@ void Broker::Maintain(std::vector<CompletedTask>& done) {
     for (const auto& [identity, worker] : workers_) SendTo(identity, beat);
     last_beat_ = now;
   }
+  // The scans below visit every worker and every outstanding task: not after every message (at
+  // tens of thousands of results a second), but a few times per heartbeat interval.
+  if (now - last_scan_ < std::min(interval / 4, std::chrono::milliseconds(100))) return;
+  last_scan_ = now;
   std::vector<std::string> silent;
   for (const auto& [identity, worker] : workers_)
     if (now - worker.last_heard > interval * settings_.liveness) silent.push_back(identity);

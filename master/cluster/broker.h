@@ -107,6 +107,7 @@ class Broker {
   std::unordered_map<std::uint64_t, Task> tasks_;
   std::deque<std::uint64_t> queue_;  // tasks waiting for a worker
   Clock::time_point last_beat_;
+  Clock::time_point last_scan_;  // of liveness and deadlines
   BrokerStats stats_;
 };
 

@@ -4,6 +4,7 @@
 
 #include "experiment/config.h"
 #include "random/rng.h"
+#include "util/fnv1a.h"
 
 namespace evosig {
 
@@ -18,9 +19,7 @@ ExperimentContext::ExperimentContext(v1::ExperimentConfig c, std::filesystem::pa
 
 std::uint64_t ExperimentContext::SeedFor(const std::string& key) const {
   // FNV-1a of the key, then mixed with the experiment seed: stable across builds and platforms.
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char ch : key) h = (h ^ ch) * 1099511628211ULL;
-  return DeriveSeed(config.seed(), h);
+  return DeriveSeed(config.seed(), Fnv1a(key));
 }
 
 std::string ReplicateLabel(std::uint32_t replicate) { return fmt::format("r{:02d}", replicate); }

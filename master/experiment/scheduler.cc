@@ -7,16 +7,9 @@
 #include "random/rng.h"
 #include "sim/settings.h"
 #include "util/contact_bits.h"
+#include "util/fnv1a.h"
 
 namespace evosig {
-
-namespace {
-std::uint64_t KeyHash(const std::string& key) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char ch : key) h = (h ^ ch) * 1099511628211ULL;
-  return h;
-}
-}  // namespace
 
 v1::EvaluationResult FailedEvaluation(const v1::EvaluationTask& task, const std::string& why) {
   v1::EvaluationResult r;
@@ -57,7 +50,7 @@ void Scheduler::StartBatch(std::size_t index, std::vector<v1::PartialResult> par
   }
   ++progress_.jobs_running;
   if (running.missing == 0) return FinishBatch(index);
-  const std::uint64_t job_hash = KeyHash(job.key());
+  const std::uint64_t job_hash = Fnv1a(job.key());
   for (std::size_t i = 0; i < batch.size(); ++i) {
     if (running.results[i]) continue;
     v1::EvaluationTask task;

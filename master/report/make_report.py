@@ -100,7 +100,6 @@ class Run:
         self.beneficial = read_csv(os.path.join(results, "beneficial.csv"))
         self.kde_summary = read_csv(os.path.join(results, "kde", "summary.csv"))
         self.champions = read_csv(os.path.join(results, "champions.csv"))
-        self.gait_frequency = read_csv(os.path.join(results, "gait_frequency.csv"))
         self.pairwise = {}
         for name in ["s1_final_performance", "s2_beneficial_mutations",
                      "s2_beneficial_mutations_strict", "s3_recovery_scenario1",
@@ -521,31 +520,18 @@ PAPER_GAIT_FREQUENCY = {"direct": "1 (fixed)", "cpg": "1 (fixed)", "cpg-fb": "1 
 
 
 def gait_frequency_section(run):
-    """Median ± IQR of the champions' gait frequency per encoding, beside the paper's."""
-    if not run.gait_frequency:
-        return missing("No gait_frequency.csv: the champions' gaits were not re-evaluated.")
-    by_encoding = {}
-    for row in run.gait_frequency:
-        by_encoding.setdefault(row["encoding"], []).append(num(row["gait_frequency_hz"]))
+    """Median ± IQR of the champions' gait frequency per encoding (stats/medians.csv), beside the paper's."""
+    encodings = ordered({e for (q, e) in run.median if q == "gait_frequency_hz"})
+    if not encodings:
+        return missing("No gait frequencies: results/gait_frequency.csv is absent.")
     rows = []
-    for encoding in ordered(by_encoding):
-        values = sorted(v for v in by_encoding[encoding] if v == v)
-        if not values:
-            continue
-        q1, med, q3 = (quantile(values, q) for q in (0.25, 0.5, 0.75))
-        rows.append([label(encoding), str(len(values)), f"{fmt(med)} ± {fmt(q3 - q1)}",
-                     PAPER_GAIT_FREQUENCY.get(encoding, "—")])
+    for e in encodings:
+        median, iqr = median_iqr(run, "gait_frequency_hz", e)[:2]
+        rows.append([label(e), run.median[("gait_frequency_hz", e)]["n"], f"{fmt(median)} ± {fmt(iqr)}",
+                     PAPER_GAIT_FREQUENCY.get(e, "—")])
     return ("<h3>Gait frequency (Hz)</h3>\n<p>Dominant frequency of each of the 18 joint target signals of "
             "the champion, averaged over the servos (SPEC §7); median ± IQR over replicates.</p>\n"
-            + table(["Encoding", "n", "This run", "Paper"], rows))
-
-
-def quantile(sorted_values, q):
-    """Linear interpolation between order statistics (numpy's default), on a sorted list."""
-    position = q * (len(sorted_values) - 1)
-    low = int(position)
-    high = min(low + 1, len(sorted_values) - 1)
-    return sorted_values[low] + (sorted_values[high] - sorted_values[low]) * (position - low)
+            + table(["Encoding", "n", "This run", "Paper"], rows) + kruskal_line(run, "gait_frequency_hz"))
 
 
 def tools_line():

@@ -89,4 +89,14 @@ RecoverySummaryTable ReadRecoverySummary(const std::filesystem::path& csv) {
   return table;
 }
 
+GaitFrequencyTable ReadGaitFrequency(const std::filesystem::path& csv) {
+  CsvReader reader(csv, {"encoding", "replicate", "gait_frequency_hz"});
+  const std::size_t encoding = reader.Column("encoding"), replicate = reader.Column("replicate"),
+                    frequency = reader.Column("gait_frequency_hz");
+  GaitFrequencyTable table;
+  while (reader.Next())
+    table.by_run[{EncodingKey(reader.Text(encoding)), reader.Integer(replicate)}] = reader.Number(frequency);
+  return table;
+}
+
 }  // namespace evosig::analysis

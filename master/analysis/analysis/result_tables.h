@@ -66,4 +66,10 @@ struct RecoverySummaryTable {
 };
 RecoverySummaryTable ReadRecoverySummary(const std::filesystem::path& csv);
 
+// ---- results/gait_frequency.csv
+struct GaitFrequencyTable {
+  std::map<std::pair<EncodingKey, long long>, double> by_run;  // (enc, replicate) -> Hz
+};
+GaitFrequencyTable ReadGaitFrequency(const std::filesystem::path& csv);
+
 }  // namespace evosig::analysis

@@ -241,6 +241,14 @@ void AddRecoverySummary(const RecoverySummaryTable& t, Outputs& out, std::vector
   }
 }
 
+// ---- gait_frequency.csv: the champions' gait frequency (SPEC §7), one value per replicate.
+void AddGaitFrequency(const GaitFrequencyTable& t, std::vector<Quantity>& quantities) {
+  Quantity q;
+  q.name = "gait_frequency_hz";
+  for (const auto& [key, hz] : t.by_run) q.by_encoding[key.first].push_back(hz);
+  quantities.push_back(std::move(q));
+}
+
 // Removes CSVs an earlier call wrote that are not part of `out` (their input is gone now).
 void RemoveStaleOutputs(const fs::path& results, const Outputs& out) {
   std::vector<fs::path> candidates = {results / "beneficial.csv"};
@@ -286,6 +294,8 @@ void WriteStatistics(const fs::path& run_dir, const StatisticsOptions& options) 
   RecoverySummaryTable summary;
   if (ReadIfPresent(results / "recovery_summary.csv", ReadRecoverySummary, summary))
     AddRecoverySummary(summary, out, quantities);
+  GaitFrequencyTable gait;
+  if (ReadIfPresent(results / "gait_frequency.csv", ReadGaitFrequency, gait)) AddGaitFrequency(gait, quantities);
 
   if (!quantities.empty()) {
     out["stats/medians.csv"] = MediansTable(quantities);
