@@ -1,6 +1,8 @@
 // evosig-eval-bench: the cost of one evaluation per encoding on one core, and how much of it is ODE.
 // Prints, per encoding: evaluations per second, milliseconds per evaluation, physics steps per
 // evaluation, microseconds per physics step, and the share of time inside ODE (collision + step).
+// With --genome-files, instead evaluates the given genomes (protobuf JSON) --repeat times each and
+// prints {"evaluations": N, "ms_per_evaluation": X} (used by bench/original/compare.py --time).
 #include <chrono>
 #include <cstdio>
 
@@ -10,6 +12,39 @@
 #include "genome/encoding.h"
 #include "genome/random_genome.h"
 #include "sim/settings.h"
+#include "util/proto_io.h"
+
+namespace {
+
+// Times only Evaluate() (genome files are read and the start pose settled before the clock starts).
+int TimeGenomeFiles(const std::vector<std::string>& files, int repeat, const std::string& settings_file) {
+  using namespace evosig;
+  v1::SimulationSettings overrides;
+  if (!settings_file.empty()) overrides = ReadTextFile<v1::SimulationSettings>(settings_file);
+  const v1::SimulationSettings settings = CompleteSimulationSettings(overrides);
+  std::vector<v1::EvaluationTask> tasks;
+  for (const auto& f : files) {
+    v1::EvaluationTask task;
+    *task.mutable_genome() = ReadJsonFile<v1::Genome>(f);
+    *task.mutable_settings() = settings;
+    task.set_seed(1);
+    tasks.push_back(std::move(task));
+  }
+  StartStateCache cache;
+  cache.Get(settings, {});
+  double seconds = 0;
+  long evaluations = 0;
+  for (const auto& task : tasks) {
+    const auto start = std::chrono::steady_clock::now();
+    for (int r = 0; r < repeat; ++r) Evaluate(task, cache);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    evaluations += repeat;
+  }
+  std::printf("{\"evaluations\": %ld, \"ms_per_evaluation\": %.4f}\n", evaluations, 1e3 * seconds / evaluations);
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace evosig;
@@ -20,7 +55,14 @@ int main(int argc, char** argv) {
   app.add_option("--genomes", genomes, "Random genomes per encoding")->capture_default_str();
   app.add_option("--seed", seed, "Seed of the random genomes")->capture_default_str();
   app.add_flag("--quickstep", quick, "Use dWorldQuickStep instead of dWorldStep");
+  std::vector<std::string> genome_files;
+  int repeat = 1;
+  std::string settings_file;
+  app.add_option("--genome-files", genome_files, "Time these genomes (protobuf JSON) instead")->check(CLI::ExistingFile);
+  app.add_option("--repeat", repeat, "Evaluations of each genome file")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--settings", settings_file, "SimulationSettings text file for --genome-files")->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
+  if (!genome_files.empty()) return TimeGenomeFiles(genome_files, repeat, settings_file);
 
   v1::SimulationSettings settings = DefaultSimulationSettings();
   if (quick) settings.set_stepper(v1::STEPPER_QUICK_STEP);

@@ -57,7 +57,7 @@ CpgParameters CpgParametersFromCppn(const Cppn& cppn, const v1::SimulationSettin
   return p;
 }
 
-CpgController::CpgController(const CpgParameters& parameters, bool phase_reset, double dt)
+CpgController::CpgController(const CpgParameters& parameters, PhaseReset phase_reset, double dt)
     : network_(parameters), phase_reset_(phase_reset), dt_(dt) {}
 
 void CpgController::Reset() {
@@ -67,13 +67,16 @@ void CpgController::Reset() {
 
 void CpgController::Step(double /*t*/, const FootContacts& contacts, JointTargets& targets) {
   const FootContacts touchdown = touchdowns_.Update(contacts);
-  if (phase_reset_)
+  auto reset_touched_down = [&] {
     for (int leg = 0; leg < kLegs; ++leg)
       if (touchdown[leg])
         // The anterior extreme position with duty ratio 0.5: 2π(1 − 0.5) = π for the right legs,
         // 0 for the left legs (whose s1 axis is mirrored).
         network_.SetPhase(kLegOscillators[leg][0], leg < 3 ? kPi : 0.0);
+  };
+  if (phase_reset_ == PhaseReset::kBeforeIntegration) reset_touched_down();
   network_.Advance(dt_);
+  if (phase_reset_ == PhaseReset::kAfterIntegration) reset_touched_down();
   for (int leg = 0; leg < kLegs; ++leg) {
     targets[leg][0] = network_.Output(kLegOscillators[leg][0]);
     targets[leg][1] = network_.Output(kLegOscillators[leg][1]);

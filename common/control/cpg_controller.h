@@ -17,16 +17,21 @@ CpgParameters CpgParametersFromGenes(const v1::Genome& genome, const v1::Simulat
 // every input (the bias too) multiplied by 3 as in the original code.
 CpgParameters CpgParametersFromCppn(const Cppn& cppn, const v1::SimulationSettings& settings);
 
+// CPG-f/b's phase reset at a touchdown: the s1 oscillator's phase jumps to the anterior extreme
+// position, either after the step's Euler integration (the authors' code: the touchdown step's
+// target is exactly A·cos(AEP)) or before it.
+enum class PhaseReset { kNone, kAfterIntegration, kBeforeIntegration };
+
 class CpgController : public Controller {
  public:
-  CpgController(const CpgParameters& parameters, bool phase_reset, double dt);
+  CpgController(const CpgParameters& parameters, PhaseReset phase_reset, double dt);
   void Reset() override;
   void Step(double t, const FootContacts& contacts, JointTargets& targets) override;
   const CpgNetwork& network() const { return network_; }
 
  private:
   CpgNetwork network_;
-  bool phase_reset_;
+  PhaseReset phase_reset_;
   double dt_;
   TouchdownDetector touchdowns_;
 };

@@ -45,8 +45,22 @@ TraceSample Sample(double t, const JointTargets& targets, const HexapodWorld& wo
   return s;
 }
 
-// The run and the settling, on a world restored to the start state. Fills position, death and
-// contacts of `result`; may throw OdeError.
+void KillOnContactFlags(v1::EvaluationResult& result, const StepOutcome& flags, double t) {
+  if (flags.torso_touched_ground)
+    Kill(result, v1::DEATH_REASON_TORSO_CONTACT, "torso touched the ground at t = " + std::to_string(t));
+  if (flags.legs_touched)
+    Kill(result, v1::DEATH_REASON_LEG_COLLISION, "two legs touched at t = " + std::to_string(t));
+}
+
+bool DriftedTooFar(const std::array<double, 3>& from, const std::array<double, 3>& to, double limit) {
+  for (int axis = 0; axis < 3; ++axis)
+    if (std::abs(to[axis] - from[axis]) > limit) return true;
+  return false;
+}
+
+// The run, the settling and the flip check, on a world restored to the start state (SPEC §1.4 as
+// the authors' Simu::_make_robot_init does it; each difference is a setting, docs/fidelity.md).
+// Fills position, death and contacts of `result`; may throw OdeError.
 void Simulate(const v1::EvaluationTask& task, const RobotState& start, v1::EvaluationResult& result,
               TraceSink* trace, PhysicsTimers* timers) {
   const auto& s = task.settings();
@@ -58,12 +72,21 @@ void Simulate(const v1::EvaluationTask& task, const RobotState& start, v1::Evalu
 
   const int rows = ControlSteps(s);
   const double dt = s.control_step();
+  // BEFORE_STEP: row k, the death tests and the controller at step k all read the flags of physics
+  // step k - 1; at k = 0 those of a fresh world, where nothing touches yet (the authors' robot is
+  // cloned into a new environment for every evaluation).
+  const bool rows_before_step = s.contact_rows() == v1::CONTACT_ROWS_BEFORE_STEP;
   std::string packed(PackedBytes(static_cast<std::size_t>(rows) * kLegs), '\0');
-  FootContacts contacts = start.contacts;
+  auto record_row = [&packed](int k, const FootContacts& feet) {
+    for (int leg = 0; leg < kLegs; ++leg)
+      if (feet[leg]) SetBit(packed, static_cast<std::size_t>(k) * kLegs + leg);
+  };
+  FootContacts contacts = rows_before_step ? FootContacts{} : start.contacts;
+  StepOutcome previous;  // flags of the last physics step; none before the first
   JointTargets targets{};
-  std::uint32_t steps = 0;
-  bool finite = true;
-  for (int k = 0; k < rows && finite; ++k) {
+  std::uint32_t steps = 0, recorded = 0;
+  bool finite = true, stopped = false;
+  for (int k = 0; k < rows; ++k) {
     const double t = k * dt;
     controller->Step(t, contacts, targets);
     if (task.record_joint_targets())
@@ -72,46 +95,87 @@ void Simulate(const v1::EvaluationTask& task, const RobotState& start, v1::Evalu
         result.add_joint_targets(leg[1]);
         result.add_joint_targets(-leg[1]);
       }
+    if (rows_before_step) {
+      KillOnContactFlags(result, previous, t - dt);
+      if (result.dead() && s.stop_at_death()) {
+        stopped = true;
+        break;
+      }
+      record_row(k, contacts);
+      ++recorded;
+    }
     const StepOutcome out = world.Step(targets, dt);
     ++steps;
-    finite = out.finite;
-    if (!finite) break;
+    if (!(finite = out.finite)) break;
     contacts = out.feet;
-    for (int leg = 0; leg < kLegs; ++leg)
-      if (contacts[leg]) SetBit(packed, static_cast<std::size_t>(k) * kLegs + leg);
-    if (out.torso_touched_ground) Kill(result, v1::DEATH_REASON_TORSO_CONTACT, "torso touched the ground at t = " + std::to_string(t));
-    if (out.legs_touched) Kill(result, v1::DEATH_REASON_LEG_COLLISION, "two legs touched at t = " + std::to_string(t));
+    previous = out;
+    if (!rows_before_step) {
+      record_row(k, contacts);
+      ++recorded;
+      KillOnContactFlags(result, out, t);
+    }
     if (trace) trace->OnControlStep(Sample(t, targets, world, contacts));
+    if (!rows_before_step && result.dead() && s.stop_at_death()) {
+      stopped = true;
+      break;
+    }
   }
 
-  if (finite) {
+  if (finite && !stopped) {
     // Post-run settling with the last targets held (SPEC §1.4 step 4).
     const auto origin = world.TorsoPosition();
+    const bool drift_every_step = s.settle_drift_check() == v1::SETTLE_DRIFT_EVERY_STEP;
     StillnessCounter stillness(origin, s.settle_stable_tolerance(), s.settle_stable_steps());
+    bool torso_on_ground = previous.torso_touched_ground;
     for (std::uint32_t i = 0; i < s.settle_max_steps(); ++i) {
       const StepOutcome out = world.Step(targets, dt);
       ++steps;
       if (!(finite = out.finite)) break;
+      torso_on_ground = out.torso_touched_ground;
       const auto position = world.TorsoPosition();
-      for (int axis = 0; axis < 3; ++axis)
-        if (std::abs(position[axis] - origin[axis]) > s.settle_max_drift())
-          Kill(result, v1::DEATH_REASON_SETTLE_DRIFT, "torso drifted more than " + std::to_string(s.settle_max_drift()) + " m while settling");
-      if (result.death_reason() == v1::DEATH_REASON_SETTLE_DRIFT) break;
+      if (drift_every_step && DriftedTooFar(origin, position, s.settle_max_drift())) {
+        Kill(result, v1::DEATH_REASON_SETTLE_DRIFT,
+             "torso drifted more than " + std::to_string(s.settle_max_drift()) + " m while settling");
+        break;
+      }
       if (stillness.Observe(position)) break;
     }
+    const auto settled = world.TorsoPosition();
+    if (finite && !drift_every_step && DriftedTooFar(origin, settled, s.settle_max_drift()))
+      Kill(result, v1::DEATH_REASON_SETTLE_DRIFT,
+           "torso moved more than " + std::to_string(s.settle_max_drift()) + " m along an axis while settling");
+    // Flip check (SPEC §1.4 step 5): all targets 0 for up to flip_check_steps steps, stopping once
+    // the torso touches; a robot resting on its back touches.
+    if (finite && !result.dead() && s.flip_check_steps() > 0) {
+      const JointTargets neutral{};
+      for (std::uint32_t i = 0; i < s.flip_check_steps() && !torso_on_ground; ++i) {
+        const StepOutcome out = world.Step(neutral, dt);
+        ++steps;
+        if (!(finite = out.finite)) break;
+        torso_on_ground = out.torso_touched_ground;
+      }
+      if (finite && torso_on_ground)
+        Kill(result, v1::DEATH_REASON_FLIPPED, "the torso touched the ground in the flip check after settling");
+    }
+    result.set_x(settled[0]);
+    result.set_y(settled[1]);
+  } else if (finite) {
+    // Stopped at a death: where the torso was then.
+    const auto p = world.TorsoPosition();
+    result.set_x(p[0]);
+    result.set_y(p[1]);
   }
 
   result.set_physics_steps(steps);
+  result.set_contact_rows_recorded(recorded);
   result.set_contacts(std::move(packed));
   if (!finite) {
     // The dead flag ranks it; no position of a diverged simulation means anything, so report 0.
     result.set_dead(false);
     Kill(result, v1::DEATH_REASON_NON_FINITE, "the simulation produced a non-finite or runaway value");
-    return;
+    result.set_x(0);
+    result.set_y(0);
   }
-  const auto p = world.TorsoPosition();
-  result.set_x(p[0]);
-  result.set_y(p[1]);
 }
 
 }  // namespace

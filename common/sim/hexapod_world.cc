@@ -170,11 +170,13 @@ void HexapodWorld::Restore(const RobotState& state) {
     dBodySetLinearVel(b, bs.linear_velocity[0], bs.linear_velocity[1], bs.linear_velocity[2]);
     dBodySetAngularVel(b, bs.angular_velocity[0], bs.angular_velocity[1], bs.angular_velocity[2]);
   }
+  previous_angles_valid_ = false;
 }
 
 void HexapodWorld::DriveServos(const JointTargets& targets) {
   const double gain = settings_.servo_gain();
   const double max_velocity = settings_.servo_max_velocity();
+  const bool stale = settings_.servo_angle() == v1::SERVO_ANGLE_PREVIOUS_STEP && previous_angles_valid_;
   for (int index = 0; index < kLegs; ++index) {
     const Leg& leg = legs_[index];
     if (!leg.present) continue;
@@ -182,12 +184,16 @@ void HexapodWorld::DriveServos(const JointTargets& targets) {
     const std::array<double, kJointsPerLeg> target = {targets[index][0], targets[index][1],
                                                       -targets[index][1]};
     for (int j = 0; j < kJointsPerLeg; ++j) {
-      double velocity = gain * (target[j] - dJointGetHingeAngle(leg.joints[j]));
+      const double now = dJointGetHingeAngle(leg.joints[j]);
+      const double angle = stale ? previous_angles_[index][j] : now;
+      previous_angles_[index][j] = now;
+      double velocity = gain * (target[j] - angle);
       velocity = std::clamp(velocity, -max_velocity, max_velocity);
       if (!std::isfinite(velocity) || std::abs(velocity) < kServoDeadZone) velocity = 0.0;
       dJointSetHingeParam(leg.joints[j], dParamVel, velocity);
     }
   }
+  previous_angles_valid_ = true;
 }
 
 void HexapodWorld::CollideWithGround(StepOutcome& outcome) {

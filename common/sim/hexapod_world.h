@@ -51,10 +51,13 @@ class HexapodWorld {
 
   bool has_leg(int leg) const { return legs_[leg].present; }
   RobotState Capture(const FootContacts& contacts) const;
-  void Restore(const RobotState& state);
+  void Restore(const RobotState& state);  // also forgets the previous-step angles
 
   // One physics step of length dt: servo velocities toward the targets (s3 = −s2), collisions,
-  // then the configured stepper. Targets of removed legs are ignored.
+  // then the configured stepper. Targets of removed legs are ignored. With SERVO_ANGLE_PREVIOUS_STEP
+  // the servo law reads each joint's angle as it was at the start of the previous step (robdyn's
+  // AMotor angle, which ODE refreshes only inside dWorldStep); on the first step of a new or
+  // restored world there is no previous step and the current angle stands in for it.
   StepOutcome Step(const JointTargets& targets, double dt);
 
   // Optional: when set, the time spent in collision detection and in the stepper is added to it.
@@ -90,6 +93,8 @@ class HexapodWorld {
   std::array<Leg, kLegs> legs_{};
   std::vector<dBodyID> bodies_;  // the order of RobotState::bodies
   std::vector<dContact> contact_buffer_;
+  std::array<std::array<double, kJointsPerLeg>, kLegs> previous_angles_{};
+  bool previous_angles_valid_ = false;
   PhysicsTimers* timers_ = nullptr;
 };
 

@@ -61,8 +61,15 @@ v1::SimulationSettings DefaultSimulationSettings() {
   s.set_cpg_frequency(1.0);
   s.set_cpg_coupling_weight(20.0);
   s.set_cpg_beta(10.0);
-  s.set_cpg_timing(v1::CPG_TIMING_SIMULATED);
+  s.set_cpg_timing(v1::CPG_TIMING_ORIGINAL_CODE);
   s.set_cpg_original_dt(0.02);
+  // Fidelity to the authors' code (docs/fidelity.md)
+  s.set_servo_angle(v1::SERVO_ANGLE_PREVIOUS_STEP);
+  s.set_contact_rows(v1::CONTACT_ROWS_BEFORE_STEP);
+  s.set_stop_at_death(true);
+  s.set_flip_check_steps(25);
+  s.set_cpg_reset_order(v1::CPG_RESET_AFTER_INTEGRATION);
+  s.set_settle_drift_check(v1::SETTLE_DRIFT_AT_END);
   return s;
 }
 
@@ -116,6 +123,16 @@ void ValidateSimulationSettings(const v1::SimulationSettings& s) {
           "must be STEPPER_WORLD_STEP or STEPPER_QUICK_STEP");
   Require(s.cpg_timing() == v1::CPG_TIMING_SIMULATED || s.cpg_timing() == v1::CPG_TIMING_ORIGINAL_CODE,
           "cpg_timing", "must be CPG_TIMING_SIMULATED or CPG_TIMING_ORIGINAL_CODE");
+  Require(s.servo_angle() == v1::SERVO_ANGLE_PREVIOUS_STEP || s.servo_angle() == v1::SERVO_ANGLE_CURRENT,
+          "servo_angle", "must be SERVO_ANGLE_PREVIOUS_STEP or SERVO_ANGLE_CURRENT");
+  Require(s.contact_rows() == v1::CONTACT_ROWS_BEFORE_STEP || s.contact_rows() == v1::CONTACT_ROWS_AFTER_STEP,
+          "contact_rows", "must be CONTACT_ROWS_BEFORE_STEP or CONTACT_ROWS_AFTER_STEP");
+  Require(s.cpg_reset_order() == v1::CPG_RESET_AFTER_INTEGRATION ||
+              s.cpg_reset_order() == v1::CPG_RESET_BEFORE_INTEGRATION,
+          "cpg_reset_order", "must be CPG_RESET_AFTER_INTEGRATION or CPG_RESET_BEFORE_INTEGRATION");
+  Require(s.settle_drift_check() == v1::SETTLE_DRIFT_AT_END || s.settle_drift_check() == v1::SETTLE_DRIFT_EVERY_STEP,
+          "settle_drift_check", "must be SETTLE_DRIFT_AT_END or SETTLE_DRIFT_EVERY_STEP");
+  Require(s.flip_check_steps() <= 1000000, "flip_check_steps", "must be at most 1e6");
   Require(s.max_contacts_per_pair() >= 1 && s.max_contacts_per_pair() <= 64, "max_contacts_per_pair",
           "must be in [1, 64]");
   Require(s.quickstep_iterations() >= 1 && s.quickstep_iterations() <= 10000, "quickstep_iterations",
@@ -144,6 +161,11 @@ std::uint64_t SimulationSettingsHash(const v1::SimulationSettings& s) {
       }
       case google::protobuf::FieldDescriptor::CPPTYPE_UINT32: {
         std::uint32_t v = reflection->GetUInt32(s, field);
+        mix(&v, sizeof v);
+        break;
+      }
+      case google::protobuf::FieldDescriptor::CPPTYPE_BOOL: {
+        const std::uint8_t v = reflection->GetBool(s, field) ? 1 : 0;
         mix(&v, sizeof v);
         break;
       }

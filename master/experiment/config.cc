@@ -26,6 +26,7 @@ v1::ExperimentConfig PaperPreset() {
   d->set_mutation_eta(10);
   d->set_crossover_probability(0.1);
   d->set_crossover_eta(10);
+  d->set_sbx_equal_genes(v1::SBX_EQUAL_GENES_ZERO);
   auto* n = c.mutable_cppn_variation();
   n->set_weight_probability(0.1);
   n->set_weight_eta(10);
@@ -36,6 +37,8 @@ v1::ExperimentConfig PaperPreset() {
   n->set_delete_neuron_probability(0.01);
   n->set_max_neurons(kMaxCppnNeurons);
   n->set_max_connections(kMaxCppnConnections);
+  n->set_add_connection_duplicates(true);
+  c.mutable_mutation_intensity()->set_reading(v1::INTENSITY_SCALES_STEP);
   auto* o = c.mutable_objectives();
   o->set_goal_x(0);
   o->set_goal_y(25);
@@ -166,6 +169,11 @@ void ValidateConfig(const v1::ExperimentConfig& c) {
   Probability(d.crossover_probability(), "direct_variation.crossover_probability");
   Positive(d.mutation_eta(), "direct_variation.mutation_eta");
   Positive(d.crossover_eta(), "direct_variation.crossover_eta");
+  if (d.sbx_equal_genes() != v1::SBX_EQUAL_GENES_ZERO && d.sbx_equal_genes() != v1::SBX_EQUAL_GENES_INHERIT)
+    Bad("direct_variation.sbx_equal_genes", "must be SBX_EQUAL_GENES_ZERO or SBX_EQUAL_GENES_INHERIT");
+  const auto reading = c.mutation_intensity().reading();
+  if (reading != v1::INTENSITY_SCALES_STEP && reading != v1::INTENSITY_DIVIDES_ETA)
+    Bad("mutation_intensity.reading", "must be INTENSITY_SCALES_STEP or INTENSITY_DIVIDES_ETA");
   const auto& n = c.cppn_variation();
   Probability(n.weight_probability(), "cppn_variation.weight_probability");
   Positive(n.weight_eta(), "cppn_variation.weight_eta");
@@ -178,6 +186,7 @@ void ValidateConfig(const v1::ExperimentConfig& c) {
     Bad("cppn_variation.max_neurons", "must be in [8, " + std::to_string(kMaxCppnNeurons) + "]");
   if (n.max_connections() < 16 || n.max_connections() > static_cast<std::uint32_t>(kMaxCppnConnections))
     Bad("cppn_variation.max_connections", "must be in [16, " + std::to_string(kMaxCppnConnections) + "]");
+  if (!n.has_add_connection_duplicates()) Bad("cppn_variation.add_connection_duplicates", "is missing");
   const auto& o = c.objectives();
   if (!std::isfinite(o.goal_x()) || !std::isfinite(o.goal_y())) Bad("objectives.goal_x/goal_y", "must be finite");
   if (!(o.distance_resolution() >= 0) || !(o.angle_resolution() >= 0)) Bad("objectives.*_resolution", "must be >= 0");
@@ -230,6 +239,14 @@ evolution::GenomeVariationSettings VariationSettings(const v1::ExperimentConfig&
   v.direct.mutation_eta = c.direct_variation().mutation_eta();
   v.direct.crossover_probability = c.direct_variation().crossover_probability();
   v.direct.crossover_eta = c.direct_variation().crossover_eta();
+  v.direct.equal_genes = c.direct_variation().sbx_equal_genes() == v1::SBX_EQUAL_GENES_INHERIT
+                             ? evolution::SbxEqualGenes::kInherit
+                             : evolution::SbxEqualGenes::kZero;
+  const auto reading = c.mutation_intensity().reading() == v1::INTENSITY_DIVIDES_ETA
+                           ? evolution::IntensityReading::kDividesEta
+                           : evolution::IntensityReading::kScalesStep;
+  v.direct.intensity_reading = reading;
+  v.cppn.intensity_reading = reading;
   const auto& n = c.cppn_variation();
   v.cppn.weight_probability = n.weight_probability();
   v.cppn.weight_eta = n.weight_eta();
@@ -240,6 +257,7 @@ evolution::GenomeVariationSettings VariationSettings(const v1::ExperimentConfig&
   v.cppn.delete_neuron_probability = n.delete_neuron_probability();
   v.cppn.max_neurons = static_cast<int>(n.max_neurons());
   v.cppn.max_connections = static_cast<int>(n.max_connections());
+  v.cppn.add_connection_duplicates = n.add_connection_duplicates();
   return v;
 }
 

@@ -1,5 +1,7 @@
 #include "experiment/gait_job.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "analysis/gait_frequency.h"
@@ -12,16 +14,26 @@ namespace {
 constexpr int kServos = 18;
 }
 
-double MeanServoFrequency(const v1::EvaluationResult& result, double control_step) {
+ServoFrequencies ComputeServoFrequencies(const v1::EvaluationResult& result, const v1::SimulationSettings& settings) {
+  ServoFrequencies f;
   const int rows = result.joint_targets_size() / kServos;
-  if (rows == 0) return 0;
-  double sum = 0;
-  std::vector<double> signal(rows);
+  if (rows == 0) return f;
+  const double dt = settings.control_step();
+  const double seconds = std::min(rows * dt, settings.duration());
+  std::vector<double> signal(rows), as_recorded(rows + 1);
+  double count_sum = 0, dft_sum = 0;
   for (int servo = 0; servo < kServos; ++servo) {
     for (int t = 0; t < rows; ++t) signal[t] = result.joint_targets(t * kServos + servo);
-    sum += analysis::DominantFrequency(signal, control_step);
+    as_recorded[0] = signal[0];
+    std::copy(signal.begin(), signal.end(), as_recorded.begin() + 1);
+    const double count = analysis::DescendingOnsets(as_recorded) / seconds;
+    count_sum += count;
+    if (servo % 3 != 2) f.count_max = std::max(f.count_max, count);
+    dft_sum += analysis::DominantFrequency(signal, dt);
   }
-  return sum / kServos;
+  f.count_mean = count_sum / kServos;
+  f.dft_mean = dft_sum / kServos;
+  return f;
 }
 
 GaitJob::GaitJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding, std::uint32_t replicate,
@@ -34,8 +46,8 @@ void GaitJob::Complete(std::vector<v1::EvaluationResult> results) {
   PartFile row(context_->parts_dir / fmt::format("gait_{}_{}.csv", EncodingName(encoding_), ReplicateLabel(replicate_)));
   row.TruncateTo(0);
   // A dead or failed re-evaluation has no signal worth a frequency: 0 (the same champion passed before).
-  row.AppendLine(fmt::format("{},{},{}", EncodingName(encoding_), replicate_,
-                             MeanServoFrequency(results.at(0), context_->config.simulation().control_step())));
+  const ServoFrequencies f = ComputeServoFrequencies(results.at(0), context_->config.simulation());
+  row.AppendLine(fmt::format("{},{},{},{},{}", EncodingName(encoding_), replicate_, f.count_mean, f.count_max, f.dft_mean));
   row.Sync();
   done_ = true;
 }

@@ -1,6 +1,8 @@
 // The champion's gait frequency (SPEC §7): the champion is evaluated once more on the intact robot
-// with its joint target signals recorded, and the dominant frequency of each of the 18 servo
-// signals is averaged, as the paper does ("averaged across 18 servos").
+// with its joint target signals recorded. Per servo, the frequency is counted as the authors'
+// Simu::servo_frequency() counts it (descending onsets per second) and, beside it, taken as the
+// dominant DFT frequency; each is averaged over the 18 servos as the paper does ("averaged across
+// 18 servos"), and the count's maximum over the servos (what servo_frequency() returns) is kept too.
 #pragma once
 
 #include <memory>
@@ -10,7 +12,8 @@
 
 namespace evosig {
 
-inline constexpr const char* kGaitFrequencyHeader = "encoding,replicate,gait_frequency_hz";
+inline constexpr const char* kGaitFrequencyHeader =
+    "encoding,replicate,gait_frequency_hz,gait_frequency_max_hz,gait_frequency_dft_hz";
 
 class GaitJob : public Job {
  public:
@@ -34,7 +37,15 @@ class GaitJob : public Job {
   bool done_;
 };
 
-// Mean over the 18 servos of the dominant frequency of each target signal (Hz); 0 without samples.
-double MeanServoFrequency(const v1::EvaluationResult& result, double control_step);
+struct ServoFrequencies {
+  double count_mean = 0;  // Hz, mean over the 18 servos of the descending onsets per second
+  double count_max = 0;   // Hz, the largest count over the s1 and s2 servos (the original records s3 as 0)
+  double dft_mean = 0;    // Hz, mean over the 18 servos of the dominant DFT frequency
+};
+
+// From the joint targets a re-evaluation recorded (all 0 without samples). The count runs over the
+// signal as the original records it: the t = 0 sample twice (its controller is called twice at
+// t = 0), and divides by min(simulated time, duration).
+ServoFrequencies ComputeServoFrequencies(const v1::EvaluationResult& result, const v1::SimulationSettings& settings);
 
 }  // namespace evosig

@@ -49,5 +49,29 @@ TEST(DominantFrequency, ConstantOrTooShortSignal) {
   EXPECT_THROW(DominantFrequency(Sine(1, 1, 0), 0.0), std::invalid_argument);
 }
 
+// The authors' count (Simu::servo_frequency): onsets of a descending segment.
+TEST(DescendingOnsets, CountsTheLocalMaximaOfASine) {
+  // 3.81 Hz over 5.01 s: maxima at (k + 1/4)/f - phase; phase 0.3 rad puts none at the ends.
+  const auto s = Sine(3.81, 0.4, 0.0);
+  int maxima = 0;
+  for (std::size_t t = 1; t + 1 < s.size(); ++t) maxima += s[t] > s[t - 1] && s[t] > s[t + 1];
+  EXPECT_EQ(DescendingOnsets(s), maxima);
+  EXPECT_EQ(maxima, 19);
+}
+
+TEST(DescendingOnsets, APlateauThenADescentCountsAndTheFirstDirectionDoesNot) {
+  // Falls from the start: the first direction has no predecessor, so no onset.
+  EXPECT_EQ(DescendingOnsets(std::vector<double>{3, 2, 1, 0}), 0);
+  // The original records the t = 0 sample twice: the repeat makes a plateau, and the descent counts.
+  EXPECT_EQ(DescendingOnsets(std::vector<double>{3, 3, 2, 1, 0}), 1);
+  // Rise, plateau, fall: one onset (the end of the plateau), not two.
+  EXPECT_EQ(DescendingOnsets(std::vector<double>{0, 1, 1, 1, 0, -1}), 1);
+  // Zero-order hold of a square wave: every falling edge after a plateau counts.
+  EXPECT_EQ(DescendingOnsets(std::vector<double>{0, 0, 1, 1, 0, 0, 1, 1, 0, 0}), 2);
+  EXPECT_EQ(DescendingOnsets(std::vector<double>{}), 0);
+  EXPECT_EQ(DescendingOnsets(std::vector<double>{1}), 0);
+  EXPECT_EQ(DescendingOnsets(std::vector<double>(50, 0.2)), 0);
+}
+
 }  // namespace
 }  // namespace evosig::analysis

@@ -96,10 +96,10 @@ TEST(Controllers, CppnCpgScalesOutputsToTheRanges) {
   EXPECT_NEAR(p.tree_bias[5], 0.5 * std::numbers::pi, 1e-15);
 }
 
-TEST(Controllers, CpgFeedbackResetsTheHipPhaseOnTouchdown) {
+TEST(Controllers, CpgFeedbackResetsTheHipPhaseOnTouchdownBeforeIntegrating) {
   const v1::Genome g = ConstantCppn(v1::ENCODING_CPG_FB, 0.5, 0.3);
   const CpgParameters p = CpgParametersFromCppn(Cppn(g.cppn()), Settings());
-  CpgController feedback(p, true, 0.015), open_loop(p, false, 0.015);
+  CpgController feedback(p, PhaseReset::kBeforeIntegration, 0.015), open_loop(p, PhaseReset::kNone, 0.015);
   CpgNetwork expected(p);
   JointTargets a{}, b{};
   FootContacts up{}, down{};
@@ -116,11 +116,36 @@ TEST(Controllers, CpgFeedbackResetsTheHipPhaseOnTouchdown) {
   expected.Advance(0.015);
   for (int i = 0; i < kOscillators; ++i) EXPECT_DOUBLE_EQ(feedback.network().phase(i), expected.phase(i));
   // Feet already down in the first observation are not touchdowns.
-  CpgController fresh(p, true, 0.015);
+  CpgController fresh(p, PhaseReset::kBeforeIntegration, 0.015);
   CpgNetwork untouched(p);
   fresh.Step(0, down, a);
   untouched.Advance(0.015);
   EXPECT_DOUBLE_EQ(fresh.network().phase(2), untouched.phase(2));
+}
+
+TEST(Controllers, CpgFeedbackAsTheAuthorsIntegratesThenSetsTheAnteriorExtremePosition) {
+  const v1::Genome g = ConstantCppn(v1::ENCODING_CPG_FB, 0.5, 0.3);
+  const CpgParameters p = CpgParametersFromCppn(Cppn(g.cppn()), Settings());
+  CpgController feedback(p, PhaseReset::kAfterIntegration, 0.02);
+  CpgNetwork expected(p);
+  JointTargets targets{};
+  FootContacts up{}, down{};
+  down[1] = down[3] = true;  // touchdown of legs 1 (right) and 3 (left)
+  for (int k = 0; k < 7; ++k) {
+    feedback.Step(k * 0.015, up, targets);
+    expected.Advance(0.02);
+  }
+  feedback.Step(7 * 0.015, down, targets);
+  expected.Advance(0.02);
+  // The touchdown step's hip targets are exactly A·cos(AEP): −α for a right leg (AEP π), +α for a left one (0).
+  const int right = kLegOscillators[1][0], left = kLegOscillators[3][0];
+  EXPECT_EQ(feedback.network().phase(right), std::numbers::pi);
+  EXPECT_EQ(feedback.network().phase(left), 0.0);
+  EXPECT_DOUBLE_EQ(targets[1][0], expected.amplitude(right) * std::cos(std::numbers::pi));
+  EXPECT_DOUBLE_EQ(targets[3][0], expected.amplitude(left));
+  // The other oscillators integrated as usual, and the s2 oscillators are never reset.
+  EXPECT_DOUBLE_EQ(feedback.network().phase(kLegOscillators[1][1]), expected.phase(kLegOscillators[1][1]));
+  EXPECT_DOUBLE_EQ(targets[0][0], expected.Output(kLegOscillators[0][0]));
 }
 
 TEST(Controllers, SupgWaitsForItsOffsetThenFollowsTheTimer) {

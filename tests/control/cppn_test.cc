@@ -25,6 +25,24 @@ void Connect(v1::Cppn& c, std::uint32_t s, std::uint32_t t, double w) {
   e->set_weight(w);
 }
 
+// nn2's add-connection may add an edge parallel to an existing one (the default, docs/fidelity.md):
+// the potential sums over edges, so a doubled edge acts as one edge of twice the weight.
+TEST(Cppn, ParallelEdgesAddUp) {
+  Rng rng(9);
+  v1::Genome genome = RandomGenome(v1::ENCODING_SUPG, rng);
+  v1::Genome doubled = genome;
+  *genome.mutable_cppn()->add_connections() = genome.cppn().connections(0);
+  ValidateGenome(genome);
+  doubled.mutable_cppn()->mutable_connections(0)->set_weight(2 * genome.cppn().connections(0).weight());
+  const Cppn a(genome.cppn()), b(doubled.cppn());
+  const double in[4] = {0.4, -0.5, 0.3, 1.0};
+  double out_a[2], out_b[2];
+  a.Query(in, out_a);
+  b.Query(in, out_b);
+  EXPECT_DOUBLE_EQ(out_a[0], out_b[0]);
+  EXPECT_DOUBLE_EQ(out_a[1], out_b[1]);
+}
+
 // inputs 0, 1 (bias); hidden 3 = gaussian(0.5 x − 1 bias); output 2 = sine(1.5 hidden + 0.25 x)
 TEST(Cppn, QueryPropagatesInTopologicalOrder) {
   v1::Cppn c;

@@ -49,7 +49,6 @@ TEST(CppnMutation, HundredThousandMutationsStayValid) {
     for (int step = 0; step < 1000; ++step, ++mutations) {
       MutateCppn(genome, settings, k, rng);
       ASSERT_NO_THROW(ValidateGenome(genome)) << "lineage " << lineage << " step " << step;
-      ASSERT_FALSE(HasDuplicateEdge(genome.cppn()));
     }
     max_hidden = std::max(max_hidden, HiddenCount(genome.cppn()));
   }
@@ -120,7 +119,13 @@ TEST(CppnMutation, DeleteNeuronRemovesItsEdges) {
   EXPECT_EQ(genome.SerializeAsString(), before.SerializeAsString());
 }
 
-TEST(CppnMutation, AddConnectionIsFeedForwardAndNew) {
+CppnMutationSettings OnlyAddConnection(bool duplicates) {
+  CppnMutationSettings s = Only(&CppnMutationSettings::add_connection_probability);
+  s.add_connection_duplicates = duplicates;
+  return s;
+}
+
+TEST(CppnMutation, AddConnectionIsFeedForwardAndWithoutDuplicatesNew) {
   Rng rng(3);
   int added = 0;
   for (int trial = 0; trial < 300; ++trial) {
@@ -128,7 +133,7 @@ TEST(CppnMutation, AddConnectionIsFeedForwardAndNew) {
     for (int i = 0; i < 4; ++i)
       MutateCppn(genome, Only(&CppnMutationSettings::add_neuron_probability), 1.0, rng);
     const int before = genome.cppn().connections_size();
-    MutateCppn(genome, Only(&CppnMutationSettings::add_connection_probability), 1.0, rng);
+    MutateCppn(genome, OnlyAddConnection(false), 1.0, rng);
     ASSERT_LE(genome.cppn().connections_size(), before + 1);
     added += genome.cppn().connections_size() - before;
     ValidateGenome(genome);  // acyclic, no edge into an input
@@ -137,14 +142,34 @@ TEST(CppnMutation, AddConnectionIsFeedForwardAndNew) {
   EXPECT_GT(added, 100);
 }
 
-TEST(CppnMutation, AddConnectionOnFullyConnectedInitialGenomeIsANoOp) {
+TEST(CppnMutation, AddConnectionWithoutDuplicatesIsANoOpOnTheInitialGenome) {
   // Initial genomes wire every input to every output: the only sources are inputs and every
-  // allowed target is already connected, so nothing can be added.
+  // allowed target is already connected, so nothing new can be added.
   Rng rng(4);
   v1::Genome genome = RandomGenome(v1::ENCODING_SUPG, rng);
   const std::string before = genome.SerializeAsString();
-  MutateCppn(genome, Only(&CppnMutationSettings::add_connection_probability), 1.0, rng);
+  MutateCppn(genome, OnlyAddConnection(false), 1.0, rng);
   EXPECT_EQ(genome.SerializeAsString(), before);
+}
+
+TEST(CppnMutation, AddConnectionAsNn2AddsAParallelEdgeOnTheInitialGenome) {
+  // nn2's DnnFF::_add_conn excludes only the source's ancestors and the inputs, so on an initial
+  // genome it always adds a second edge from an input to an output, with a fresh weight.
+  Rng rng(4);
+  std::set<std::pair<std::uint32_t, std::uint32_t>> drawn;
+  for (int trial = 0; trial < 200; ++trial) {
+    v1::Genome genome = RandomGenome(v1::ENCODING_SUPG, rng);
+    const int before = genome.cppn().connections_size();
+    MutateCppn(genome, OnlyAddConnection(true), 1.0, rng);
+    ASSERT_EQ(genome.cppn().connections_size(), before + 1);
+    ASSERT_TRUE(HasDuplicateEdge(genome.cppn()));
+    const auto& added = genome.cppn().connections(before);
+    drawn.emplace(added.source(), added.target());
+    ASSERT_GE(added.weight(), kCppnWeightMin);
+    ASSERT_LE(added.weight(), kCppnWeightMax);
+    ValidateGenome(genome);
+  }
+  EXPECT_EQ(drawn.size(), 4u * 2u);  // every (input, output) pair of the 4-input, 2-output SUPG CPPN
 }
 
 TEST(CppnMutation, DeleteConnectionRemovesOne) {

@@ -38,7 +38,7 @@ TEST(Sbx, EqualGenesAreInheritedWithoutDrawing) {
   Rng rng(1);
   const Rng::State before = rng.state();
   double a = 0.3, b = 0.3;
-  SbxCrossGene(a, b, 0.0, 1.0, 10.0, rng);
+  SbxCrossGene(a, b, 0.0, 1.0, 10.0, SbxEqualGenes::kInherit, rng);
   EXPECT_EQ(a, 0.3);
   EXPECT_EQ(b, 0.3);
   EXPECT_EQ(rng.state(), before);
@@ -51,7 +51,7 @@ TEST(Sbx, ChildrenStayInBoundsAndKeepTheMeanOnAverage) {
   for (int i = 0; i < kTrials; ++i) {
     double a = rng.Uniform01(), b = rng.Uniform01();
     const double before = a + b;
-    SbxCrossGene(a, b, 0.0, 1.0, 10.0, rng);
+    SbxCrossGene(a, b, 0.0, 1.0, 10.0, SbxEqualGenes::kInherit, rng);
     ASSERT_GE(std::min(a, b), 0.0);
     ASSERT_LE(std::max(a, b), 1.0);
     mean_shift += (a + b) - before;
@@ -65,7 +65,7 @@ TEST(Sbx, CoinDecidesWhichChildGetsWhich) {
   int low_first = 0;
   for (int i = 0; i < 10000; ++i) {
     double a = 0.2, b = 0.7;
-    SbxCrossGene(a, b, 0.0, 1.0, 10.0, rng);
+    SbxCrossGene(a, b, 0.0, 1.0, 10.0, SbxEqualGenes::kInherit, rng);
     low_first += a < b;
   }
   EXPECT_NEAR(low_first / 10000.0, 0.5, 0.03);

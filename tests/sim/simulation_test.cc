@@ -53,7 +53,9 @@ TEST(Simulation, ZeroAmplitudeGenomeStaysPut) {
   EXPECT_FALSE(r.dead());
   EXPECT_LT(std::abs(r.x()), 1e-3);
   EXPECT_LT(std::abs(r.y()), 1e-3);
-  for (int t = 0; t < 334; ++t)
+  // Row 0 holds the flags before the first step, a fresh world's: none (the authors' alignment).
+  for (int leg = 0; leg < 6; ++leg) ASSERT_FALSE(Contact(r, 0, leg));
+  for (int t = 1; t < 334; ++t)
     for (int leg = 0; leg < 6; ++leg) ASSERT_TRUE(Contact(r, t, leg));
 }
 
@@ -97,7 +99,9 @@ TEST(Simulation, TraceHasOneSamplePerControlStepMatchingTheContacts) {
   ASSERT_EQ(trace.samples.size(), 334u);
   for (int t = 0; t < 334; ++t) {
     EXPECT_NEAR(trace.samples[t].time, t * 0.015, 1e-12);
-    for (int leg = 0; leg < 6; ++leg) ASSERT_EQ(trace.samples[t].contacts[leg], Contact(r, t, leg));
+    // A sample holds the contacts after its step; the gait matrix records them one row later.
+    if (t + 1 < 334)
+      for (int leg = 0; leg < 6; ++leg) ASSERT_EQ(trace.samples[t].contacts[leg], Contact(r, t + 1, leg));
     EXPECT_TRUE(std::isnan(trace.samples[t].angles[12]));  // leg 4, s1: removed
     EXPECT_EQ(trace.samples[t].targets[2], -trace.samples[t].targets[1]);  // s3 = −s2
   }

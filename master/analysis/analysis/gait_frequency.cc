@@ -8,6 +8,18 @@
 
 namespace evosig::analysis {
 
+int DescendingOnsets(std::span<const double> signal) {
+  int onsets = 0;
+  int previous_direction = 0;
+  for (std::size_t i = 1; i < signal.size(); ++i) {
+    const int direction = signal[i] < signal[i - 1] ? -1 : (signal[i] > signal[i - 1] ? 1 : 0);
+    // The first direction has no predecessor to follow, as in the original loop.
+    if (i >= 2 && direction == -1 && previous_direction != -1) ++onsets;
+    previous_direction = direction;
+  }
+  return onsets;
+}
+
 double DominantFrequency(std::span<const double> signal, double sample_period, bool interpolate) {
   if (!(sample_period > 0.0)) throw std::invalid_argument("DominantFrequency: sample period <= 0");
   const std::size_t n = signal.size();

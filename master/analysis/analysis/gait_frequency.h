@@ -1,10 +1,16 @@
-// Dominant frequency of a uniformly sampled signal (SPEC §7 "gait frequency": the joint target
-// signals of a controller; the paper reports e.g. 3.81 ± 0.73 Hz for SUPG).
+// Gait frequency of a joint target signal (SPEC §7; the paper reports e.g. 3.81 ± 0.73 Hz for
+// SUPG), in the two ways evosig computes it: as the authors' servo_frequency() counts it, and as
+// the dominant DFT frequency.
 #pragma once
 
 #include <span>
 
 namespace evosig::analysis {
+
+// The authors' count (Simu::servo_frequency, docs/fidelity.md): the direction of each sample step
+// is +1 (rises), -1 (falls) or 0 (equal); a descending onset is a -1 that follows a 0 or a +1,
+// i.e. a local maximum or the end of a plateau. Returns the number of onsets.
+int DescendingOnsets(std::span<const double> signal);
 
 // The frequency (Hz) of the largest DFT magnitude |X_k| for 1 ≤ k ≤ n/2, after removing the mean
 // (so DC never wins). With `interpolate`, the peak bin is refined by fitting a parabola through the

@@ -90,12 +90,14 @@ RecoverySummaryTable ReadRecoverySummary(const std::filesystem::path& csv) {
 }
 
 GaitFrequencyTable ReadGaitFrequency(const std::filesystem::path& csv) {
-  CsvReader reader(csv, {"encoding", "replicate", "gait_frequency_hz"});
+  CsvReader reader(csv, {"encoding", "replicate", "gait_frequency_hz", "gait_frequency_max_hz", "gait_frequency_dft_hz"});
   const std::size_t encoding = reader.Column("encoding"), replicate = reader.Column("replicate"),
-                    frequency = reader.Column("gait_frequency_hz");
+                    count_mean = reader.Column("gait_frequency_hz"), count_max = reader.Column("gait_frequency_max_hz"),
+                    dft_mean = reader.Column("gait_frequency_dft_hz");
   GaitFrequencyTable table;
   while (reader.Next())
-    table.by_run[{EncodingKey(reader.Text(encoding)), reader.Integer(replicate)}] = reader.Number(frequency);
+    table.by_run[{EncodingKey(reader.Text(encoding)), reader.Integer(replicate)}] =
+        GaitFrequencies{reader.Number(count_mean), reader.Number(count_max), reader.Number(dft_mean)};
   return table;
 }
 

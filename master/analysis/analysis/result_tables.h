@@ -67,8 +67,13 @@ struct RecoverySummaryTable {
 RecoverySummaryTable ReadRecoverySummary(const std::filesystem::path& csv);
 
 // ---- results/gait_frequency.csv
+struct GaitFrequencies {
+  double count_mean = 0;  // gait_frequency_hz: the authors' count, averaged over the 18 servos
+  double count_max = 0;   // gait_frequency_max_hz: the count's maximum over the servos
+  double dft_mean = 0;    // gait_frequency_dft_hz: dominant DFT frequency, averaged over the servos
+};
 struct GaitFrequencyTable {
-  std::map<std::pair<EncodingKey, long long>, double> by_run;  // (enc, replicate) -> Hz
+  std::map<std::pair<EncodingKey, long long>, GaitFrequencies> by_run;  // (enc, replicate) -> Hz
 };
 GaitFrequencyTable ReadGaitFrequency(const std::filesystem::path& csv);
 

@@ -243,10 +243,18 @@ void AddRecoverySummary(const RecoverySummaryTable& t, Outputs& out, std::vector
 
 // ---- gait_frequency.csv: the champions' gait frequency (SPEC §7), one value per replicate.
 void AddGaitFrequency(const GaitFrequencyTable& t, std::vector<Quantity>& quantities) {
-  Quantity q;
-  q.name = "gait_frequency_hz";
-  for (const auto& [key, hz] : t.by_run) q.by_encoding[key.first].push_back(hz);
-  quantities.push_back(std::move(q));
+  Quantity count_mean, count_max, dft_mean;
+  count_mean.name = "gait_frequency_hz";
+  count_max.name = "gait_frequency_max_hz";
+  dft_mean.name = "gait_frequency_dft_hz";
+  for (const auto& [key, f] : t.by_run) {
+    count_mean.by_encoding[key.first].push_back(f.count_mean);
+    count_max.by_encoding[key.first].push_back(f.count_max);
+    dft_mean.by_encoding[key.first].push_back(f.dft_mean);
+  }
+  quantities.push_back(std::move(count_mean));
+  quantities.push_back(std::move(count_max));
+  quantities.push_back(std::move(dft_mean));
 }
 
 // Removes CSVs an earlier call wrote that are not part of `out` (their input is gone now).

@@ -20,7 +20,7 @@ void MutateWeights(v1::Cppn& cppn, const CppnMutationSettings& s, double intensi
     if (!rng.Bernoulli(p)) continue;
     const double gene = (c.weight() - kCppnWeightMin) / kWeightRange;
     const double mutated = PolynomialMutate(gene, 0.0, 1.0, s.weight_eta, PolynomialForm::kSimple,
-                                            intensity, rng);
+                                            intensity, rng, s.intensity_reading);
     c.set_weight(std::clamp(mutated * kWeightRange + kCppnWeightMin, kCppnWeightMin, kCppnWeightMax));
   }
 }
@@ -64,8 +64,8 @@ void AddConnection(v1::Cppn& cppn, const CppnMutationSettings& s, Rng& rng) {
   const int source = sources[rng.Below(sources.size())];
 
   const Graph g = BuildGraph(cppn);
-  // Excluded targets: the source, everything that reaches it (an edge to them closes a cycle)
-  // and its current targets (a duplicate edge).
+  // Excluded targets: the source and everything that reaches it (an edge to them closes a cycle);
+  // without duplicates, also its current targets.
   std::vector<bool> excluded(static_cast<std::size_t>(cppn.neurons_size()), false);
   std::vector<int> stack = {source};
   excluded[static_cast<std::size_t>(source)] = true;
@@ -78,7 +78,8 @@ void AddConnection(v1::Cppn& cppn, const CppnMutationSettings& s, Rng& rng) {
         stack.push_back(u);
       }
   }
-  for (int t : g.successors[static_cast<std::size_t>(source)]) excluded[static_cast<std::size_t>(t)] = true;
+  if (!s.add_connection_duplicates)
+    for (int t : g.successors[static_cast<std::size_t>(source)]) excluded[static_cast<std::size_t>(t)] = true;
   std::vector<int> targets;
   for (int i = 0; i < cppn.neurons_size(); ++i)
     if (!excluded[static_cast<std::size_t>(i)] && cppn.neurons(i).role() != v1::NEURON_ROLE_INPUT)

@@ -6,18 +6,21 @@
 //      activation functions (it may redraw the same one); inputs have no activation to change;
 //   3. add connection (once, with p_add_connection): a source drawn uniformly among the inputs and
 //      hidden neurons, a target drawn uniformly among the hidden and output neurons that are not
-//      the source, cannot reach the source (no cycle) and are not already its targets (no
-//      duplicate edge); nothing happens when that set is empty or the connection limit is reached;
-//      the weight is uniform in [-2, 2];
+//      the source and cannot reach the source (no cycle). As nn2's DnnFF::_add_conn does, a target
+//      the source already feeds may be drawn: the new edge runs in parallel with the old one
+//      (add_connection_duplicates; when false such targets are excluded, so on a CPPN without
+//      hidden neurons the operator does nothing). Nothing happens when the set is empty or the
+//      connection limit is reached; the weight is uniform in [-2, 2];
 //   4. delete connection (once, p_delete_connection): a uniformly drawn connection;
 //   5. add neuron (once, p_add_neuron): a uniformly drawn connection s -> t is replaced by
 //      s -> n -> t, both halves with the old weight; n is a new hidden neuron with a uniformly
 //      drawn activation and id next_neuron_id; skipped at the neuron or connection limit;
 //   6. delete neuron (once, p_delete_neuron): a uniformly drawn hidden neuron and all its edges.
 // With intensity k every probability is multiplied by k (capped at 1) and every polynomial delta
-// by k (then clipped). The result always passes ValidateGenome when the input did.
+// by k (then clipped), or eta_m is divided by k (intensity_reading). The result always passes ValidateGenome when the input did.
 #pragma once
 
+#include "evolution/polynomial_mutation.h"
 #include "genome/validate.h"
 #include "proto/genome.pb.h"
 #include "random/rng.h"
@@ -35,6 +38,8 @@ struct CppnMutationSettings {
   // Structural additions stop at these sizes, so a genome never exceeds what a worker accepts.
   int max_neurons = kMaxCppnNeurons;
   int max_connections = kMaxCppnConnections;
+  bool add_connection_duplicates = true;
+  IntensityReading intensity_reading = IntensityReading::kScalesStep;
 };
 
 // `genome` must be a valid CPPN genome (its encoding selects the activation functions).

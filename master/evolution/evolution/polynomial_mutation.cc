@@ -24,12 +24,15 @@ double BoundaryAwarePolynomialDelta(double x, double lo, double hi, double u, do
 }
 
 double PolynomialMutate(double x, double lo, double hi, double eta, PolynomialForm form,
-                        double intensity, Rng& rng) {
+                        double intensity, Rng& rng, IntensityReading reading) {
+  const bool divides_eta = reading == IntensityReading::kDividesEta;
+  const double effective_eta = divides_eta ? eta / intensity : eta;
+  const double step_scale = divides_eta ? 1.0 : intensity;
   const double u = rng.Uniform01();
   const double delta = form == PolynomialForm::kSimple
-                           ? PolynomialDelta(u, eta)
-                           : BoundaryAwarePolynomialDelta(x, lo, hi, u, eta);
-  return std::clamp(x + intensity * delta * (hi - lo), lo, hi);
+                           ? PolynomialDelta(u, effective_eta)
+                           : BoundaryAwarePolynomialDelta(x, lo, hi, u, effective_eta);
+  return std::clamp(x + step_scale * delta * (hi - lo), lo, hi);
 }
 
 }  // namespace evosig::evolution

@@ -7,7 +7,10 @@
 //     d1 = (x - lo)/(hi - lo), d2 = (hi - x)/(hi - lo), p = 1/(eta+1)
 //     u < 0.5:  delta = (2u + (1 - 2u)(1 - d1)^(eta+1))^p - 1
 //     else:     delta = 1 - (2(1-u) + 2(u - 0.5)(1 - d2)^(eta+1))^p
-// k is the mutation intensity of SPEC §4 (1 in ordinary evolution).
+// k is the mutation intensity (1 in ordinary evolution). It has two readings (docs/fidelity.md):
+// kScalesStep multiplies delta by k (the paper's "k times the step-size", the default);
+// kDividesEta uses eta / k instead and leaves delta unscaled (the authors' files describe the
+// perturbation as "of the order O(1/eta_m)").
 #pragma once
 
 #include "random/rng.h"
@@ -15,6 +18,7 @@
 namespace evosig::evolution {
 
 enum class PolynomialForm { kSimple, kBoundaryAware };
+enum class IntensityReading { kScalesStep, kDividesEta };
 
 // delta for a uniform draw u in [0, 1), before scaling by k and (hi - lo).
 double PolynomialDelta(double u, double eta);
@@ -22,6 +26,7 @@ double BoundaryAwarePolynomialDelta(double x, double lo, double hi, double u, do
 
 // Draws u from rng and returns the mutated x (one draw, whichever the form).
 double PolynomialMutate(double x, double lo, double hi, double eta, PolynomialForm form,
-                        double intensity, Rng& rng);
+                        double intensity, Rng& rng,
+                        IntensityReading reading = IntensityReading::kScalesStep);
 
 }  // namespace evosig::evolution

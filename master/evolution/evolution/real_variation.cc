@@ -17,7 +17,7 @@ void CrossRealGenes(std::span<double> a, std::span<double> b, const RealVariatio
     // With probability 1 no draw is needed; skipping it keeps sferes2's one-draw-per-gene budget.
     if (settings.crossover_gene_probability < 1.0 && !rng.Bernoulli(settings.crossover_gene_probability))
       continue;
-    SbxCrossGene(a[i], b[i], settings.lower, settings.upper, settings.crossover_eta, rng);
+    SbxCrossGene(a[i], b[i], settings.lower, settings.upper, settings.crossover_eta, settings.equal_genes, rng);
   }
 }
 
@@ -27,7 +27,7 @@ void MutateRealGenes(std::span<double> genes, const RealVariationSettings& setti
   for (double& gene : genes)
     if (rng.Bernoulli(p))
       gene = PolynomialMutate(gene, settings.lower, settings.upper, settings.mutation_eta,
-                              settings.mutation_form, intensity, rng);
+                              settings.mutation_form, intensity, rng, settings.intensity_reading);
 }
 
 }  // namespace evosig::evolution

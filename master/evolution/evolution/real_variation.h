@@ -5,6 +5,7 @@
 #include <span>
 
 #include "evolution/polynomial_mutation.h"
+#include "evolution/sbx.h"
 #include "random/rng.h"
 
 namespace evosig::evolution {
@@ -22,6 +23,9 @@ struct RealVariationSettings {
   // Given a crossed pair, each gene is crossed with this probability. sferes2's EvoFloat crosses
   // every gene (1.0, the SPEC default); Deb's NSGA-II code and DEAP use 0.5.
   double crossover_gene_probability = 1.0;
+  // The generic operators are the textbook ones; the hexapod presets choose the 2014 sferes2 SBX.
+  SbxEqualGenes equal_genes = SbxEqualGenes::kInherit;
+  IntensityReading intensity_reading = IntensityReading::kScalesStep;
 };
 
 // Probability p scaled by intensity k and capped at 1 (SPEC §4).

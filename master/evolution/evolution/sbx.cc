@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace evosig::evolution {
 namespace {
@@ -23,10 +24,17 @@ std::pair<double, double> SbxChildren(double y1, double y2, double lo, double hi
   return {c1, c2};
 }
 
-void SbxCrossGene(double& a, double& b, double lo, double hi, double eta, Rng& rng) {
+void SbxCrossGene(double& a, double& b, double lo, double hi, double eta, SbxEqualGenes equal_genes, Rng& rng) {
   const double y1 = std::min(a, b);
   const double y2 = std::max(a, b);
-  if (y2 - y1 <= kSbxEqualTolerance) return;
+  if (equal_genes == SbxEqualGenes::kZero) {
+    if (y2 - y1 <= std::numeric_limits<float>::epsilon()) {
+      a = b = 0.0;
+      return;
+    }
+  } else if (y2 - y1 <= kSbxEqualTolerance) {
+    return;
+  }
   auto [c1, c2] = SbxChildren(y1, y2, lo, hi, eta, rng.Uniform01());
   c1 = std::clamp(c1, lo, hi);
   c2 = std::clamp(c2, lo, hi);
