@@ -20,7 +20,7 @@ add_library(evosig_settings STATIC sim/settings.cc)
 target_include_directories(evosig_settings PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evosig_settings PUBLIC evosig_proto)
 
-add_library(evosig_sim STATIC sim/ode_runtime.cc sim/hexapod_world.cc sim/start_state.cc)
+add_library(evosig_sim STATIC sim/ode_runtime.cc sim/hexapod_world.cc sim/start_state.cc sim/flip_check.cc)
 target_include_directories(evosig_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evosig_sim PUBLIC evosig_settings PkgConfig::ODE PRIVATE spdlog::spdlog)
 

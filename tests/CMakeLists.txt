@@ -9,7 +9,7 @@ add_executable(control_tests
 target_link_libraries(control_tests PRIVATE evosig_control evosig_settings evosig_util GTest::gtest_main)
 gtest_discover_tests(control_tests)
 
-add_executable(sim_tests sim/simulation_test.cc sim/determinism_test.cc sim/bad_input_test.cc)
+add_executable(sim_tests sim/simulation_test.cc sim/determinism_test.cc sim/bad_input_test.cc sim/fidelity_test.cc)
 target_link_libraries(sim_tests PRIVATE evosig_eval evosig_util GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE EVOSIG_WORKER_BIN="$<TARGET_FILE:evosig-worker>")
 add_dependencies(sim_tests evosig-worker)

@@ -7,6 +7,7 @@
 
 #include "control/controller.h"
 #include "genome/validate.h"
+#include "sim/flip_check.h"
 #include "sim/ode_runtime.h"
 #include "sim/settings.h"
 #include "sim/stillness.h"
@@ -144,17 +145,11 @@ void Simulate(const v1::EvaluationTask& task, const RobotState& start, v1::Evalu
     if (finite && !drift_every_step && DriftedTooFar(origin, settled, s.settle_max_drift()))
       Kill(result, v1::DEATH_REASON_SETTLE_DRIFT,
            "torso moved more than " + std::to_string(s.settle_max_drift()) + " m along an axis while settling");
-    // Flip check (SPEC §1.4 step 5): all targets 0 for up to flip_check_steps steps, stopping once
-    // the torso touches; a robot resting on its back touches.
     if (finite && !result.dead() && s.flip_check_steps() > 0) {
-      const JointTargets neutral{};
-      for (std::uint32_t i = 0; i < s.flip_check_steps() && !torso_on_ground; ++i) {
-        const StepOutcome out = world.Step(neutral, dt);
-        ++steps;
-        if (!(finite = out.finite)) break;
-        torso_on_ground = out.torso_touched_ground;
-      }
-      if (finite && torso_on_ground)
+      const FlipCheckOutcome flip = RunFlipCheck(world, torso_on_ground, s.flip_check_steps(), dt);
+      steps += flip.steps;
+      finite = flip.finite;
+      if (flip.finite && flip.flipped)
         Kill(result, v1::DEATH_REASON_FLIPPED, "the torso touched the ground in the flip check after settling");
     }
     result.set_x(settled[0]);

@@ -40,6 +40,23 @@ TEST(PolynomialMutate, SimpleFormScalesDeltaByIntensityAndRangeThenClips) {
     }
 }
 
+TEST(PolynomialMutate, DividesEtaReadingUsesEtaOverKAndAnUnscaledDelta) {
+  Rng rng(4);
+  for (double k : {0.25, 1.0, 4.0})
+    for (int i = 0; i < 1000; ++i) {
+      const double x = rng.Uniform01();
+      Rng copy = rng;
+      const double got = PolynomialMutate(x, 0.0, 1.0, 10.0, PolynomialForm::kSimple, k, rng,
+                                          IntensityReading::kDividesEta);
+      const double want = std::clamp(x + PolynomialDelta(copy.Uniform01(), 10.0 / k), 0.0, 1.0);
+      ASSERT_EQ(got, want);
+    }
+  // At k = 1 both readings are the same operator.
+  Rng a(5), b(5);
+  EXPECT_EQ(PolynomialMutate(0.4, 0.0, 1.0, 10.0, PolynomialForm::kSimple, 1.0, a, IntensityReading::kDividesEta),
+            PolynomialMutate(0.4, 0.0, 1.0, 10.0, PolynomialForm::kSimple, 1.0, b, IntensityReading::kScalesStep));
+}
+
 TEST(BoundaryAwarePolynomialDelta, MatchesDebsFormula) {
   const double x = 0.8, eta = 20.0, p = 1.0 / 21.0;
   EXPECT_DOUBLE_EQ(BoundaryAwarePolynomialDelta(x, 0.0, 1.0, 0.3, eta),

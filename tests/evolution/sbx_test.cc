@@ -44,6 +44,22 @@ TEST(Sbx, EqualGenesAreInheritedWithoutDrawing) {
   EXPECT_EQ(rng.state(), before);
 }
 
+TEST(Sbx, EqualGenesAreZeroedAsThe2014Sferes2DidWithoutDrawing) {
+  Rng rng(1);
+  const Rng::State before = rng.state();
+  for (double delta : {0.0, 1e-8, 1.1e-7}) {  // within FLT_EPSILON (1.19e-7) of each other
+    double a = 0.3, b = 0.3 + delta;
+    SbxCrossGene(a, b, 0.0, 1.0, 10.0, SbxEqualGenes::kZero, rng);
+    EXPECT_EQ(a, 0.0);
+    EXPECT_EQ(b, 0.0);
+  }
+  EXPECT_EQ(rng.state(), before);
+  // Farther apart: crossed as usual.
+  double a = 0.3, b = 0.3 + 1e-6;
+  SbxCrossGene(a, b, 0.0, 1.0, 10.0, SbxEqualGenes::kZero, rng);
+  EXPECT_GT(std::min(a, b), 0.29);
+}
+
 TEST(Sbx, ChildrenStayInBoundsAndKeepTheMeanOnAverage) {
   Rng rng(2);
   double mean_shift = 0.0;

@@ -27,6 +27,20 @@ TEST(Config, EveryPresetIsValidAndThePaperPresetHasTheSpecNumbers) {
   EXPECT_EQ(paper.recovery().generations(), 10000u);
   EXPECT_EQ(paper.recovery().scenarios_size(), 3);
   EXPECT_DOUBLE_EQ(paper.simulation().friction_mu(), 0.8);
+  // The authors' behaviour is every preset's default (docs/fidelity.md).
+  for (const auto& name : PresetNames()) {
+    const auto c = Preset(name);
+    EXPECT_EQ(c.simulation().servo_angle(), v1::SERVO_ANGLE_PREVIOUS_STEP) << name;
+    EXPECT_EQ(c.simulation().contact_rows(), v1::CONTACT_ROWS_BEFORE_STEP) << name;
+    EXPECT_TRUE(c.simulation().stop_at_death()) << name;
+    EXPECT_EQ(c.simulation().flip_check_steps(), 25u) << name;
+    EXPECT_EQ(c.simulation().cpg_timing(), v1::CPG_TIMING_ORIGINAL_CODE) << name;
+    EXPECT_EQ(c.simulation().cpg_reset_order(), v1::CPG_RESET_AFTER_INTEGRATION) << name;
+    EXPECT_EQ(c.simulation().settle_drift_check(), v1::SETTLE_DRIFT_AT_END) << name;
+    EXPECT_TRUE(c.cppn_variation().add_connection_duplicates()) << name;
+    EXPECT_EQ(c.direct_variation().sbx_equal_genes(), v1::SBX_EQUAL_GENES_ZERO) << name;
+    EXPECT_EQ(c.mutation_intensity().reading(), v1::INTENSITY_SCALES_STEP) << name;
+  }
   // SPEC §9: 5 x 20 x (8000 + 3 x 10000) x 100 ≈ 3.8e8 evaluations.
   EXPECT_NEAR(static_cast<double>(PlannedEvaluations(paper)), 3.8e8, 0.02e8);
 }
@@ -66,6 +80,31 @@ TEST(Config, ErrorsNameTheFieldAndWhatIsWrong) {
   EXPECT_NE(parse.find("my.textproto"), std::string::npos) << parse;
   EXPECT_NE(parse.find("line 2"), std::string::npos) << parse;
   EXPECT_NE(ErrorOf([] { LoadConfigFile("/nonexistent/x.textproto"); }).find("cannot read the config"), std::string::npos);
+  // The fidelity options: an explicit UNSPECIFIED names its field.
+  EXPECT_NE(ErrorOf([] { ConfigFromText("simulation { servo_angle: SERVO_ANGLE_UNSPECIFIED }", "f"); }).find("servo_angle"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([] { ConfigFromText("mutation_intensity { reading: INTENSITY_READING_UNSPECIFIED }", "f"); })
+                .find("mutation_intensity.reading"),
+            std::string::npos);
+}
+
+TEST(Config, EveryFidelityOptionHasItsAlternative) {
+  const auto c = ConfigFromText(R"(simulation { servo_angle: SERVO_ANGLE_CURRENT contact_rows: CONTACT_ROWS_AFTER_STEP
+  stop_at_death: false flip_check_steps: 0 cpg_timing: CPG_TIMING_SIMULATED
+  cpg_reset_order: CPG_RESET_BEFORE_INTEGRATION settle_drift_check: SETTLE_DRIFT_EVERY_STEP }
+cppn_variation { add_connection_duplicates: false }
+direct_variation { sbx_equal_genes: SBX_EQUAL_GENES_INHERIT }
+mutation_intensity { reading: INTENSITY_DIVIDES_ETA })",
+                                "f");
+  EXPECT_FALSE(c.simulation().stop_at_death());
+  EXPECT_EQ(c.simulation().flip_check_steps(), 0u);
+  const auto v = VariationSettings(c);
+  EXPECT_FALSE(v.cppn.add_connection_duplicates);
+  EXPECT_EQ(v.direct.equal_genes, evolution::SbxEqualGenes::kInherit);
+  EXPECT_EQ(v.direct.intensity_reading, evolution::IntensityReading::kDividesEta);
+  EXPECT_EQ(v.cppn.intensity_reading, evolution::IntensityReading::kDividesEta);
+  EXPECT_TRUE(VariationSettings(Preset("paper")).cppn.add_connection_duplicates);
+  EXPECT_EQ(VariationSettings(Preset("paper")).direct.equal_genes, evolution::SbxEqualGenes::kZero);
 }
 
 }  // namespace
