@@ -40,8 +40,8 @@ EVOLVE_CONFIG = """preset: "demo"
 name: "fidelity-walkers"
 seed: 2015
 encodings: ENCODING_SUPG
-replicates: 6
-evolution { population_size: 32 generations: 30 }
+replicates: 10
+evolution { population_size: 32 generations: 50 }
 signature { enabled: false }
 recovery { enabled: false }
 """
@@ -135,7 +135,7 @@ def make_genomes(args):
                     doc = json.load(fh)
                 genome = doc.get("genome", doc)
                 if genome.get("encoding") == "ENCODING_SUPG":
-                    with open(os.path.join(raw, "champion_" + f), "w") as out:
+                    with open(os.path.join(raw, "champion_" + f.replace(".genome.json", ".json")), "w") as out:
                         json.dump(genome, out, indent=1)
     names = []
     for f in sorted(os.listdir(raw)):

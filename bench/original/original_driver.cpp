@@ -324,13 +324,27 @@ void Probe(const DropInfo& drop) {
   PrintAngles("global::robot after init_simu (AMotor angle = Euler angle at the start of the last drop step)",
               *global::robot);
   {
+    // A clone's servo measures (its AMotor angle, relative to the clone pose) + _offset, and _offset is
+    // float(global AMotor angle) = the angle one drop step before the end: the difference below is a
+    // constant bias of the measured angle for a whole evaluation.
+    double bias[3] = {0, 0, 0};
+    for (size_t k = 0; k < global::robot->servos().size(); ++k) {
+      dJointID am, hi;
+      ServoJoints(global::robot->bodies()[k + 1]->get_body(), am, hi);
+      const double b = (double)(float)dJointGetAMotorAngle(am, 0) - dJointGetHingeAngle(hi);
+      if (std::fabs(b) > std::fabs(bias[k % 3])) bias[k % 3] = b;
+    }
+    std::printf("clone measurement bias float(stale global AMotor angle) - global hinge angle, largest per joint:\n"
+                "  s1 % .3e  s2 % .3e  s3 % .3e rad\n", bias[0], bias[1], bias[2]);
+  }
+  {
     ode::Environment_hexa env(global::env->angle);
     boost::shared_ptr<robot::Hexapod> rob = global::robot->clone(env);
     env.set_gravity(0, 0, -9.81);
     PrintAngles("clone in a fresh Environment_hexa, before its first step (what Simu starts from)", *rob);
     // Servo 0 of leg 0 given a target, to show the one-step lag and the sign of the AMotor angle.
     std::printf("clone, servo 1 (leg 0, s2) target 0.3 rad: per 0.015 s step k, hinge angle at the start of\n"
-                "step k, AMotor angle read by _asserv in step k, AMotor angle after step k\n");
+                "step k, AMotor angle at the start of step k (what the unmodified _asserv reads), AMotor angle after step k\n");
     dJointID am, hi;
     ServoJoints(rob->bodies()[2]->get_body(), am, hi);
     for (int k = 0; k < 6; ++k) {

@@ -65,7 +65,10 @@ void CpgController::Reset() {
   touchdowns_.Reset();
 }
 
-void CpgController::Step(double /*t*/, const FootContacts& contacts, JointTargets& targets) {
+void CpgController::Step(double t, const FootContacts& contacts, JointTargets& targets) {
+  // As the authors' controller, every call at t = 0 starts from the initial state, so a warm-up
+  // call at t = 0 leaves no trace.
+  if (t == 0.0) network_.Reset();
   const FootContacts touchdown = touchdowns_.Update(contacts);
   auto reset_touched_down = [&] {
     for (int leg = 0; leg < kLegs; ++leg)

@@ -87,8 +87,7 @@ void Simulate(const v1::EvaluationTask& task, const RobotState& start, v1::Evalu
   JointTargets targets{};
   std::uint32_t steps = 0, recorded = 0;
   bool finite = true, stopped = false;
-  for (int k = 0; k < rows; ++k) {
-    const double t = k * dt;
+  auto call_controller = [&](double t) {
     controller->Step(t, contacts, targets);
     if (task.record_joint_targets())
       for (const auto& leg : targets) {
@@ -96,6 +95,11 @@ void Simulate(const v1::EvaluationTask& task, const RobotState& start, v1::Evalu
         result.add_joint_targets(leg[1]);
         result.add_joint_targets(-leg[1]);
       }
+  };
+  if (s.controller_warmup_call()) call_controller(0.0);
+  for (int k = 0; k < rows; ++k) {
+    const double t = k * dt;
+    call_controller(t);
     if (rows_before_step) {
       KillOnContactFlags(result, previous, t - dt);
       if (result.dead() && s.stop_at_death()) {

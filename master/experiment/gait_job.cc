@@ -16,20 +16,21 @@ constexpr int kServos = 18;
 
 ServoFrequencies ComputeServoFrequencies(const v1::EvaluationResult& result, const v1::SimulationSettings& settings) {
   ServoFrequencies f;
-  const int rows = result.joint_targets_size() / kServos;
-  if (rows == 0) return f;
+  const int calls = result.joint_targets_size() / kServos;
+  const int warmup = settings.controller_warmup_call() ? 1 : 0;
+  const int rows = calls - warmup;  // control steps
+  if (rows <= 0) return f;
   const double dt = settings.control_step();
   const double seconds = std::min(rows * dt, settings.duration());
-  std::vector<double> signal(rows), as_recorded(rows + 1);
+  std::vector<double> calls_signal(calls);
   double count_sum = 0, dft_sum = 0;
   for (int servo = 0; servo < kServos; ++servo) {
-    for (int t = 0; t < rows; ++t) signal[t] = result.joint_targets(t * kServos + servo);
-    as_recorded[0] = signal[0];
-    std::copy(signal.begin(), signal.end(), as_recorded.begin() + 1);
-    const double count = analysis::DescendingOnsets(as_recorded) / seconds;
+    for (int c = 0; c < calls; ++c) calls_signal[c] = result.joint_targets(c * kServos + servo);
+    // The count runs over every call, as the authors' signal; the DFT over the control steps.
+    const double count = analysis::DescendingOnsets(calls_signal) / seconds;
     count_sum += count;
     if (servo % 3 != 2) f.count_max = std::max(f.count_max, count);
-    dft_sum += analysis::DominantFrequency(signal, dt);
+    dft_sum += analysis::DominantFrequency(std::span<const double>(calls_signal).subspan(warmup), dt);
   }
   f.count_mean = count_sum / kServos;
   f.dft_mean = dft_sum / kServos;

@@ -44,8 +44,8 @@ struct ServoFrequencies {
 };
 
 // From the joint targets a re-evaluation recorded (all 0 without samples). The count runs over the
-// signal as the original records it: the t = 0 sample twice (its controller is called twice at
-// t = 0), and divides by min(simulated time, duration).
+// signal of every controller call as the original records it (with the warm-up call, the t = 0
+// targets twice), and divides by min(simulated time, duration).
 ServoFrequencies ComputeServoFrequencies(const v1::EvaluationResult& result, const v1::SimulationSettings& settings);
 
 }  // namespace evosig

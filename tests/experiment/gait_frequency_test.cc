@@ -1,5 +1,6 @@
 #include "experiment/gait_job.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -22,10 +23,12 @@ v1::EvaluationResult EvaluateTripod(v1::CpgTiming timing) {
   return Evaluate(task, cache);
 }
 
-TEST(GaitFrequency, RecordedTargetsHaveEighteenServosPerControlStep) {
+TEST(GaitFrequency, RecordedTargetsHaveEighteenServosPerControllerCall) {
   const auto r = EvaluateTripod(v1::CPG_TIMING_SIMULATED);
-  ASSERT_EQ(r.joint_targets_size(), 334 * 18);
-  for (int t = 0; t < 334; ++t) EXPECT_EQ(r.joint_targets(t * 18 + 2), -r.joint_targets(t * 18 + 1));  // s3 = −s2
+  ASSERT_EQ(r.joint_targets_size(), (1 + 334) * 18);  // the warm-up call at t = 0, then every step
+  for (int t = 0; t < 335; ++t) EXPECT_EQ(r.joint_targets(t * 18 + 2), -r.joint_targets(t * 18 + 1));  // s3 = −s2
+  // A CPG starts afresh at every call at t = 0: the warm-up leaves the same targets as the first step.
+  for (int servo = 0; servo < 18; ++servo) EXPECT_EQ(r.joint_targets(servo), r.joint_targets(18 + servo));
 }
 
 TEST(GaitFrequency, TheCpgGaitOscillatesAtOneHertzAndAtFourThirdsWithTheOriginalTiming) {
@@ -48,9 +51,9 @@ TEST(GaitFrequency, CountOfAHandMadeSignal) {
   const auto settings = DefaultSimulationSettings();  // 5 s, 15 ms
   v1::EvaluationResult r;
   const int rows = 334;
-  for (int t = 0; t < rows; ++t)
+  for (int call = 0; call <= rows; ++call)  // call 0: the warm-up at t = 0
     for (int servo = 0; servo < 18; ++servo) {
-      const double time = t * 0.015;
+      const double time = std::max(call - 1, 0) * 0.015;
       double value = 0;
       if (servo == 0) value = std::cos(2 * std::numbers::pi * 2.0 * time);  // starts at a maximum: 10 onsets with the repeat
       if (servo == 2) value = std::cos(2 * std::numbers::pi * 3.0 * time);  // an s3 signal, faster

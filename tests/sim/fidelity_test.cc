@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "control/controller.h"
 #include "sim/flip_check.h"
 #include "sim/hexapod_world.h"
 #include "sim/ode_runtime.h"
@@ -178,6 +179,44 @@ TEST(Fidelity, TheFlipCheckRunsAfterSettlingOfALivingRobot) {
   EXPECT_EQ(with_check.physics_steps(), without.physics_steps() + 25u);
   EXPECT_EQ(with_check.x(), without.x());  // the position is the settled one, taken before the check
   EXPECT_EQ(with_check.y(), without.y());
+}
+
+// The ANN's targets of two successive calls at t = 0 (its inputs carry its previous outputs).
+std::pair<JointTargets, JointTargets> TwoCallsAtZero(const v1::Genome& genome, const v1::SimulationSettings& s) {
+  auto controller = Develop(genome, s);
+  controller->Reset();
+  std::pair<JointTargets, JointTargets> calls{};
+  controller->Step(0.0, FootContacts{}, calls.first);
+  controller->Step(0.0, FootContacts{}, calls.second);
+  return calls;
+}
+
+TEST(Fidelity, TheWarmUpCallAdvancesTheAnnByOneCallBeforeTheRun) {
+  // A random ANN whose second call differs from its first (a saturated one repeats itself).
+  Rng rng(12);
+  const auto settings = DefaultSimulationSettings();
+  v1::Genome genome;
+  std::pair<JointTargets, JointTargets> calls;
+  do {
+    genome = RandomGenome(v1::ENCODING_ANN, rng);
+    calls = TwoCallsAtZero(genome, settings);
+  } while (calls.first == calls.second);
+  auto task = TaskFor(genome);
+  task.set_record_joint_targets(true);
+  StartStateCache cache;
+  const auto warm = Evaluate(task, cache);
+  task.mutable_settings()->set_controller_warmup_call(false);
+  const auto cold = Evaluate(task, cache);
+  ASSERT_EQ(warm.joint_targets_size(), 335 * 18);
+  ASSERT_EQ(cold.joint_targets_size(), 334 * 18);
+  // Both start with the same call at t = 0; with the warm-up the second call at t = 0, made from the
+  // ANN's own previous outputs, drives the first physics step.
+  for (int leg = 0; leg < 6; ++leg)
+    for (int j = 0; j < 2; ++j) {
+      EXPECT_EQ(warm.joint_targets(3 * leg + j), calls.first[leg][j]);
+      EXPECT_EQ(cold.joint_targets(3 * leg + j), calls.first[leg][j]);
+      EXPECT_EQ(warm.joint_targets(18 + 3 * leg + j), calls.second[leg][j]);
+    }
 }
 
 }  // namespace
