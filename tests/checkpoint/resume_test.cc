@@ -1,5 +1,6 @@
 // Bit-exact resume through the real binaries: SIGKILL at random moments, SIGTERM with another
 // worker count, SIGKILL in the middle of a checkpoint write, corrupt and foreign checkpoints.
+#include <algorithm>
 #include <cstdlib>
 #include <random>
 
@@ -35,16 +36,34 @@ class ResumeTest : public ::testing::Test {
 };
 Tree* ResumeTest::reference_ = nullptr;
 
+// The sequence number of the newest checkpoint file in DIR/checkpoint (-1 when there is none).
+long long NewestCheckpoint(const std::filesystem::path& dir) {
+  long long newest = -1;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "checkpoint", error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() < 9 || name.rfind("ckpt-", 0) != 0 || name.substr(name.size() - 3) != ".pb") continue;
+    newest = std::max(newest, std::stoll(name.substr(5, name.size() - 8)));
+  }
+  return newest;
+}
+
 TEST_F(ResumeTest, RepeatedSigkillAtRandomMomentsGivesIdenticalResults) {
+  // Kills wait for events, not for times: each start (or resume) writes a checkpoint at once, so a
+  // kill comes only after a second new one (some work is then safe), plus a random moment of up to
+  // a second so it lands anywhere in the work between checkpoints. However slow the machine, every
+  // attempt makes progress.
   const auto dir = FreshRunDir("sigkill");
   std::filesystem::create_directories(dir);
   std::mt19937 moments(2026);
   int kills = 0;
   int code = -1;
-  for (int attempt = 0; attempt < 12 && code != 0; ++attempt) {
+  for (int attempt = 0; attempt < 100 && code != 0; ++attempt) {
+    const long long before = NewestCheckpoint(dir);
     Process master(attempt == 0 ? MasterRun(dir, 2) : Resume(dir, 2), (dir / "master.out").string());
-    const auto moment = std::chrono::milliseconds(1200 + moments() % 2500);
-    code = master.Wait(moment);
+    while ((code = master.Wait(std::chrono::milliseconds(20))) == -1 && NewestCheckpoint(dir) < before + 2) {
+    }
+    if (code == -1) code = master.Wait(std::chrono::milliseconds(moments() % 1000));
     if (code == -1) {
       master.Signal(SIGKILL);
       master.Wait(std::chrono::seconds(10));
