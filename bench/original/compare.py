@@ -315,6 +315,7 @@ def main():
                    help="only these pairings (default: all)")
     p.add_argument("--time", type=int, default=0, metavar="EVALS", help="also time: evaluations per genome per round")
     p.add_argument("--rounds", type=int, default=3)
+    p.add_argument("--only-time", action="store_true", help="skip the comparison, only time")
     p.add_argument("--json", help="write the per-genome rows and summaries here")
     args = p.parse_args()
     args.work = os.path.abspath(args.work)
@@ -323,7 +324,7 @@ def main():
     print("%d genomes in %s" % (len(names), gdir))
     report = {}
     for pname, binary, settings in PAIRINGS:
-        if args.pairing and pname not in args.pairing:
+        if (args.pairing and pname not in args.pairing) or args.only_time:
             continue
         out = os.path.join(args.work, "runs", pname)
         try:
