@@ -56,6 +56,12 @@ PAIRINGS = [
     # name, original binary, evosig settings (text format)
     ("default", "original-driver", ""),
     ("current-angle", "original-driver-current-angle", "servo_angle: SERVO_ANGLE_CURRENT\n"),
+    # evosig as it was before it followed the authors' code (every fidelity option off), against the
+    # unmodified original: what the fidelity work changed.
+    ("before-fidelity", "original-driver",
+     "servo_angle: SERVO_ANGLE_CURRENT\ncontact_rows: CONTACT_ROWS_AFTER_STEP\nstop_at_death: false\n"
+     "flip_check_steps: 0\nsettle_drift_check: SETTLE_DRIFT_EVERY_STEP\ncontroller_warmup_call: false\n"
+     "start_at_rest: false\n"),
 ]
 WALKER_Y = 0.3
 

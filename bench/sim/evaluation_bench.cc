@@ -102,7 +102,8 @@ int main(int argc, char** argv) {
     total_ms += 1e3 * seconds;
     total += genomes;
   }
-  std::printf("all      %10.1f %10.2f   (original robdyn code on this machine: ~109 ms per evaluation)\n",
+  // The authors' evaluation is timed against this one side by side by bench/original/compare.py --time.
+  std::printf("all      %10.1f %10.2f\n",
               1e3 * total / total_ms, total_ms / total);
   return 0;
 }

@@ -67,7 +67,7 @@ void Simulate(const v1::EvaluationTask& task, const RobotState& start, v1::Evalu
   const auto& s = task.settings();
   HexapodWorld world(s, RemovedLegs(task));
   world.set_timers(timers);
-  world.Restore(start);
+  world.Restore(start, s.start_at_rest());
   auto controller = Develop(task.genome(), s);
   controller->Reset();
 

@@ -156,10 +156,15 @@ RobotState HexapodWorld::Capture(const FootContacts& contacts) const {
     bs.angular_velocity = {w[0], w[1], w[2]};
     state.bodies.push_back(bs);
   }
+  if (previous_angles_valid_)
+    for (int leg = 0; leg < kLegs; ++leg)
+      if (legs_[leg].present)
+        for (int j = 0; j < kJointsPerLeg; ++j)
+          state.servo_angle_bias[leg][j] = previous_angles_[leg][j] - dJointGetHingeAngle(legs_[leg].joints[j]);
   return state;
 }
 
-void HexapodWorld::Restore(const RobotState& state) {
+void HexapodWorld::Restore(const RobotState& state, bool at_rest) {
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     const BodyState& bs = state.bodies[i];
     dBodyID b = bodies_[i];
@@ -167,10 +172,17 @@ void HexapodWorld::Restore(const RobotState& state) {
     // dBodySetQuaternion normalises; the captured quaternion already is, so this is exact in practice.
     dQuaternion q = {bs.quaternion[0], bs.quaternion[1], bs.quaternion[2], bs.quaternion[3]};
     dBodySetQuaternion(b, q);
-    dBodySetLinearVel(b, bs.linear_velocity[0], bs.linear_velocity[1], bs.linear_velocity[2]);
-    dBodySetAngularVel(b, bs.angular_velocity[0], bs.angular_velocity[1], bs.angular_velocity[2]);
+    if (at_rest) {
+      dBodySetLinearVel(b, 0, 0, 0);
+      dBodySetAngularVel(b, 0, 0, 0);
+    } else {
+      dBodySetLinearVel(b, bs.linear_velocity[0], bs.linear_velocity[1], bs.linear_velocity[2]);
+      dBodySetAngularVel(b, bs.angular_velocity[0], bs.angular_velocity[1], bs.angular_velocity[2]);
+    }
   }
   previous_angles_valid_ = false;
+  angle_bias_ = settings_.servo_angle() == v1::SERVO_ANGLE_PREVIOUS_STEP ? state.servo_angle_bias
+                                                                          : decltype(angle_bias_){};
 }
 
 void HexapodWorld::DriveServos(const JointTargets& targets) {
@@ -185,7 +197,7 @@ void HexapodWorld::DriveServos(const JointTargets& targets) {
                                                       -targets[index][1]};
     for (int j = 0; j < kJointsPerLeg; ++j) {
       const double now = dJointGetHingeAngle(leg.joints[j]);
-      const double angle = stale ? previous_angles_[index][j] : now;
+      const double angle = (stale ? previous_angles_[index][j] : now) + angle_bias_[index][j];
       previous_angles_[index][j] = now;
       double velocity = gain * (target[j] - angle);
       velocity = std::clamp(velocity, -max_velocity, max_velocity);

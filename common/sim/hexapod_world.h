@@ -26,6 +26,10 @@ struct BodyState {
 struct RobotState {
   std::vector<BodyState> bodies;  // torso, then (coxa, femur, tibia) of each present leg
   FootContacts contacts{};        // feet touching the ground in the last step
+  // Previous-step angle minus current angle of every joint when captured. A robdyn clone's servo
+  // offset is the settled robot's AMotor angle, which is the angle at the start of its last step,
+  // so with SERVO_ANGLE_PREVIOUS_STEP every reading of a world restored from this state carries it.
+  std::array<std::array<double, 3>, kLegs> servo_angle_bias{};
 };
 
 struct StepOutcome {
@@ -51,7 +55,9 @@ class HexapodWorld {
 
   bool has_leg(int leg) const { return legs_[leg].present; }
   RobotState Capture(const FootContacts& contacts) const;
-  void Restore(const RobotState& state);  // also forgets the previous-step angles
+  // Also forgets the previous-step angles, and takes the state's servo_angle_bias (previous-step
+  // servo angle only); `at_rest` restores positions and orientations with zero velocities.
+  void Restore(const RobotState& state, bool at_rest = false);
 
   // One physics step of length dt: servo velocities toward the targets (s3 = −s2), collisions,
   // then the configured stepper. Targets of removed legs are ignored. With SERVO_ANGLE_PREVIOUS_STEP
@@ -95,6 +101,7 @@ class HexapodWorld {
   std::vector<dContact> contact_buffer_;
   std::array<std::array<double, kJointsPerLeg>, kLegs> previous_angles_{};
   bool previous_angles_valid_ = false;
+  std::array<std::array<double, kJointsPerLeg>, kLegs> angle_bias_{};
   PhysicsTimers* timers_ = nullptr;
 };
 

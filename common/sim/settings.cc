@@ -71,6 +71,7 @@ v1::SimulationSettings DefaultSimulationSettings() {
   s.set_cpg_reset_order(v1::CPG_RESET_AFTER_INTEGRATION);
   s.set_settle_drift_check(v1::SETTLE_DRIFT_AT_END);
   s.set_controller_warmup_call(true);
+  s.set_start_at_rest(true);
   return s;
 }
 

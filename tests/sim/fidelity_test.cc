@@ -24,6 +24,44 @@ bool Contact(const v1::EvaluationResult& r, int t, int leg) {
   return GetBit(r.contacts(), static_cast<std::size_t>(t) * 6 + leg);
 }
 
+TEST(Fidelity, TheSettledStateCarriesTheStaleServoOffsetOfItsLastDropStep) {
+  const auto s = DefaultSimulationSettings();
+  StartStateCache cache;
+  const RobotState& settled = cache.Get(s, {1});
+  // The drop stops while the servos still close at ~0.02 rad/s: the angle at the start of the last
+  // 1 ms step differs from the final one by ~2e-5 rad on s2 and s3, almost nothing on s1.
+  double largest = 0;
+  for (int leg = 0; leg < 6; ++leg)
+    for (int j = 0; j < 3; ++j) {
+      largest = std::max(largest, std::abs(settled.servo_angle_bias[leg][j]));
+      EXPECT_LT(std::abs(settled.servo_angle_bias[leg][j]), 1e-3);
+    }
+  EXPECT_GT(largest, 1e-7);
+  for (int j = 0; j < 3; ++j) EXPECT_EQ(settled.servo_angle_bias[1][j], 0.0);  // removed leg
+}
+
+TEST(Fidelity, RunsStartAtRestOrWithTheSettledVelocities) {
+  StartStateCache cache;
+  auto task = TaskFor(TripodGenome());
+  const auto at_rest = Evaluate(task, cache);
+  task.mutable_settings()->set_start_at_rest(false);
+  const auto moving = Evaluate(task, cache);
+  ASSERT_FALSE(at_rest.dead());
+  ASSERT_FALSE(moving.dead());
+  // The settled velocities are tiny, so the walk is the same to well under a millimetre but not bit for bit.
+  EXPECT_NE(at_rest.y(), moving.y());
+  EXPECT_NEAR(at_rest.y(), moving.y(), 1e-3);
+  const RobotState& settled = cache.Get(task.settings(), {});
+  HexapodWorld world(task.settings(), {});
+  world.Restore(settled, true);
+  const RobotState restored = world.Capture({});
+  for (const auto& b : restored.bodies)
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(b.linear_velocity[i], 0.0);
+      EXPECT_EQ(b.angular_velocity[i], 0.0);
+    }
+}
+
 // A single joint's step response, in zero gravity with the robot in the air (no contacts): the
 // hinge motor makes the joint's velocity over step k equal to the commanded one, so the angles
 // show which angle the servo law read.
