@@ -19,6 +19,12 @@ find_package(cppzmq REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+find_package(fmt REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math distributions
+
+# One include root: every include names its folder from the repository root
+# ("common/sim/settings.h", "master/cluster/broker.h"); generated protobuf headers are "proto/*.pb.h".
+include_directories(${PROJECT_SOURCE_DIR})
 
 # The build id travels in every hello so a master refuses workers built from other code.
 execute_process(COMMAND git rev-parse --short=12 HEAD

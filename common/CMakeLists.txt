@@ -4,35 +4,27 @@
 #   control + sim <- eval                (one evaluation)
 #   util: protobuf file I/O
 add_library(evosig_random STATIC random/rng.cc)
-target_include_directories(evosig_random PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_library(evosig_genome STATIC genome/encoding.cc genome/validate.cc genome/random_genome.cc)
-target_include_directories(evosig_genome PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evosig_genome PUBLIC evosig_proto evosig_random)
 
 add_library(evosig_control STATIC control/cppn.cc control/cpg_network.cc control/cpg_controller.cc
   control/supg_controller.cc control/ann_controller.cc control/develop.cc)
-target_include_directories(evosig_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evosig_control PUBLIC evosig_genome Eigen3::Eigen)
 
 # The settings need only protobuf: controllers and the master use them without ODE.
 add_library(evosig_settings STATIC sim/settings.cc)
-target_include_directories(evosig_settings PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evosig_settings PUBLIC evosig_proto)
 
 add_library(evosig_sim STATIC sim/ode_runtime.cc sim/hexapod_world.cc sim/start_state.cc sim/flip_check.cc)
-target_include_directories(evosig_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evosig_sim PUBLIC evosig_settings PkgConfig::ODE PRIVATE spdlog::spdlog)
 
 add_library(evosig_eval STATIC eval/evaluate.cc)
-target_include_directories(evosig_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evosig_eval PUBLIC evosig_sim evosig_control)
 
 add_library(evosig_util STATIC util/proto_io.cc util/atomic_file.cc)
-target_include_directories(evosig_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evosig_util PUBLIC protobuf::libprotobuf)
 
 add_library(evosig_transport STATIC transport/protocol.cc transport/curve_keys.cc)
-target_include_directories(evosig_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evosig_transport PUBLIC evosig_proto cppzmq)
 target_compile_definitions(evosig_transport PRIVATE EVOSIG_BUILD_ID="${EVOSIG_GIT_HASH}")

@@ -1,8 +1,20 @@
-add_subdirectory(evolution)
+# The master, in rooms that each hold one concern:
+#   moea/        a generic multi-objective core: NSGA-II, operators, hypervolume, benchmark problems
+#   hexapod/     the hexapod problem: objectives, genome variation, CPPN mutation, champion
+#   analysis/    metrics, rank tests, kernel densities, the statistics writer and the report runner
+#   cluster/     the broker and worker authentication (the only room that knows sockets)
+#   checkpoint/  the checkpoint file format
+#   config/      presets, validation, safe changes on resume, the context every job reads
+#   jobs/        one job per stage (evolution, signature, gait frequency, recovery) and their part files
+#   run/         the orchestration: scheduler, checkpointer, local workers, result tables, the runner
+add_subdirectory(moea)
+add_subdirectory(hexapod)
 add_subdirectory(analysis)
 add_subdirectory(cluster)
 add_subdirectory(checkpoint)
-add_subdirectory(experiment)
+add_subdirectory(config)
+add_subdirectory(jobs)
+add_subdirectory(run)
 
 add_executable(evosig-master main.cc)
-target_link_libraries(evosig-master PRIVATE evosig_experiment CLI11::CLI11)
+target_link_libraries(evosig-master PRIVATE evosig_run CLI11::CLI11)

@@ -7,10 +7,10 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
-#include "analysis/report_runner.h"
-#include "experiment/config.h"
-#include "experiment/local_workers.h"
-#include "experiment/runner.h"
+#include "master/analysis/report_runner.h"
+#include "master/config/config.h"
+#include "master/run/local_workers.h"
+#include "master/run/runner.h"
 
 namespace {
 

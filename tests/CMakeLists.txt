@@ -1,40 +1,49 @@
 include(GoogleTest)
 # Test data (hand-designed genomes) is read from the source tree.
 add_compile_definitions(EVOSIG_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 
-add_executable(control_tests
-  control/activation_test.cc control/cppn_test.cc control/cpg_test.cc control/controllers_test.cc
-  genome/validate_test.cc)
-target_link_libraries(control_tests PRIVATE evosig_control evosig_settings evosig_util GTest::gtest_main)
-gtest_discover_tests(control_tests)
+# One unit-test binary per folder, named after it (tests/sim -> sim_tests), linking the library
+# under test; each runs in milliseconds to seconds.
+function(evosig_unit_tests folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
+  add_executable(${folder}_tests ${sources} ${EXTRA_SOURCES})
+  target_link_libraries(${folder}_tests PRIVATE ${ARGN} GTest::gtest_main)
+  gtest_discover_tests(${folder}_tests DISCOVERY_TIMEOUT 60)
+endfunction()
 
-add_executable(sim_tests sim/simulation_test.cc sim/determinism_test.cc sim/bad_input_test.cc sim/fidelity_test.cc)
-target_link_libraries(sim_tests PRIVATE evosig_eval evosig_util GTest::gtest_main)
+evosig_unit_tests(random evosig_random)
+evosig_unit_tests(genome evosig_genome)
+evosig_unit_tests(control evosig_control evosig_settings evosig_util)
+evosig_unit_tests(sim evosig_eval evosig_util)
 target_compile_definitions(sim_tests PRIVATE EVOSIG_WORKER_BIN="$<TARGET_FILE:evosig-worker>")
 add_dependencies(sim_tests evosig-worker)
-gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 30)
+# nsga2_test also runs the algorithm on the hexapod problem (with a fake evaluator).
+evosig_unit_tests(moea evosig_moea evosig_hexapod)
+evosig_unit_tests(hexapod evosig_hexapod evosig_control)
+set(EXTRA_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/support/synthetic_run.cc)
+evosig_unit_tests(analysis evosig_analysis)
+unset(EXTRA_SOURCES)
+# The report test runs make_report.py with a real Python.
+target_compile_definitions(analysis_tests PRIVATE
+  EVOSIG_TEST_PYTHON="/usr/bin/python3"
+  EVOSIG_TEST_REPORT_SCRIPT="${PROJECT_SOURCE_DIR}/master/report/make_report.py")
+evosig_unit_tests(config evosig_config evosig_run)
+evosig_unit_tests(jobs evosig_jobs evosig_eval)
 
-add_subdirectory(evolution)
-add_subdirectory(analysis)
+evosig_unit_tests(checkpoint evosig_checkpoint)
 
-# Suites that start the real master and worker binaries over real sockets. One CTest entry each:
-# a suite shares one reference run instead of repeating it per test.
-function(evosig_process_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE evosig_transport evosig_checkpoint evosig_util GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE EVOSIG_MASTER_BIN="$<TARGET_FILE:evosig-master>"
-    EVOSIG_WORKER_BIN="$<TARGET_FILE:evosig-worker>")
-  add_dependencies(${name} evosig-master evosig-worker)
-  add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 1200)
-endfunction()
-evosig_process_test(cluster_tests cluster/cluster_test.cc)
-evosig_process_test(checkpoint_tests checkpoint/checkpoint_file_test.cc checkpoint/resume_test.cc)
-
-add_executable(experiment_tests experiment/config_test.cc experiment/gait_frequency_test.cc)
-target_link_libraries(experiment_tests PRIVATE evosig_experiment evosig_eval GTest::gtest_main)
-gtest_discover_tests(experiment_tests)
+# End-to-end suites in tests/system: one binary that starts the real master and worker binaries over
+# real sockets (SIGKILL, SIGSTOP, malformed peers, resume). Each suite is one CTest entry, since a
+# suite shares one reference run instead of repeating it per test.
+add_executable(system_tests system/cluster_test.cc system/resume_test.cc)
+target_link_libraries(system_tests PRIVATE evosig_transport evosig_checkpoint evosig_util GTest::gtest_main)
+target_compile_definitions(system_tests PRIVATE EVOSIG_MASTER_BIN="$<TARGET_FILE:evosig-master>"
+  EVOSIG_WORKER_BIN="$<TARGET_FILE:evosig-worker>")
+add_dependencies(system_tests evosig-master evosig-worker)
+foreach(suite Cluster ResumeTest)
+  add_test(NAME system_${suite} COMMAND system_tests --gtest_filter=${suite}.*)
+  set_tests_properties(system_${suite} PROPERTIES TIMEOUT 1200)
+endforeach()
 
 # Deployment: the Kubernetes manifests and Dockerfile checked statically (no cluster or Docker engine
 # here), and a real single-node Slurm (started by the test as root) running the smoke experiment.

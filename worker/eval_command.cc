@@ -1,4 +1,4 @@
-#include "eval_command.h"
+#include "worker/eval_command.h"
 
 #include <fstream>
 #include <iostream>
@@ -9,13 +9,13 @@
 #include <google/protobuf/util/json_util.h>
 #include <spdlog/spdlog.h>
 
-#include "eval/evaluate.h"
-#include "genome/encoding.h"
-#include "genome/random_genome.h"
-#include "genome/validate.h"
-#include "util/proto_io.h"
-#include "sim/settings.h"
-#include "trace_csv.h"
+#include "common/eval/evaluate.h"
+#include "common/genome/encoding.h"
+#include "common/genome/random_genome.h"
+#include "common/genome/validate.h"
+#include "common/util/proto_io.h"
+#include "common/sim/settings.h"
+#include "worker/trace_csv.h"
 
 namespace evosig {
 namespace {

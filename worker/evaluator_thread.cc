@@ -1,14 +1,14 @@
-#include "evaluator_thread.h"
+#include "worker/evaluator_thread.h"
 
 #include <chrono>
 #include <exception>
 
 #include <spdlog/spdlog.h>
 
-#include "eval/evaluate.h"
+#include "common/eval/evaluate.h"
 #include "proto/wire.pb.h"
-#include "sim/settings.h"
-#include "util/contact_bits.h"
+#include "common/sim/settings.h"
+#include "common/util/contact_bits.h"
 
 namespace evosig {
 namespace {

@@ -4,9 +4,9 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
-#include "eval_command.h"
-#include "transport/curve_keys.h"
-#include "worker_loop.h"
+#include "worker/eval_command.h"
+#include "common/transport/curve_keys.h"
+#include "worker/worker_loop.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"evosig worker: hexapod evaluations for the evosig master.\n"

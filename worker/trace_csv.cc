@@ -1,4 +1,4 @@
-#include "trace_csv.h"
+#include "worker/trace_csv.h"
 
 #include <stdexcept>
 

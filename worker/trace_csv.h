@@ -4,7 +4,7 @@
 #include <fstream>
 #include <string>
 
-#include "eval/evaluate.h"
+#include "common/eval/evaluate.h"
 
 namespace evosig {
 

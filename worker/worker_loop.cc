@@ -1,4 +1,4 @@
-#include "worker_loop.h"
+#include "worker/worker_loop.h"
 
 #include <unistd.h>
 
@@ -12,10 +12,10 @@
 
 #include <spdlog/spdlog.h>
 
-#include "evaluator_thread.h"
-#include "sim/settings.h"
-#include "transport/curve_keys.h"
-#include "transport/protocol.h"
+#include "worker/evaluator_thread.h"
+#include "common/sim/settings.h"
+#include "common/transport/curve_keys.h"
+#include "common/transport/protocol.h"
 
 namespace evosig {
 namespace {

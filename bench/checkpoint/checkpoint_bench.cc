@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "checkpoint/checkpoint_file.h"
-#include "genome/encoding.h"
-#include "genome/random_genome.h"
+#include "master/checkpoint/checkpoint_file.h"
+#include "common/genome/encoding.h"
+#include "common/genome/random_genome.h"
 
 int main() {
   using namespace evosig;

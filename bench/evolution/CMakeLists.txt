@@ -1,3 +1,7 @@
 find_package(benchmark REQUIRED)
 add_executable(evolution_generation_bench generation_bench.cc)
-target_link_libraries(evolution_generation_bench PRIVATE evosig_evolution benchmark::benchmark)
+target_link_libraries(evolution_generation_bench PRIVATE evosig_moea evosig_hexapod benchmark::benchmark)
+
+# NSGA-II against DEAP's on ZDT1/2/3 and DTLZ2 (median hypervolume over seeds).
+add_executable(evosig-nsga2-bench nsga2_bench_main.cc)
+target_link_libraries(evosig-nsga2-bench PRIVATE evosig_moea CLI11::CLI11)

@@ -8,11 +8,11 @@
 
 #include <CLI/CLI.hpp>
 
-#include "eval/evaluate.h"
-#include "genome/encoding.h"
-#include "genome/random_genome.h"
-#include "sim/settings.h"
-#include "util/proto_io.h"
+#include "common/eval/evaluate.h"
+#include "common/genome/encoding.h"
+#include "common/genome/random_genome.h"
+#include "common/sim/settings.h"
+#include "common/util/proto_io.h"
 
 namespace {
 

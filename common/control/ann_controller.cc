@@ -1,4 +1,4 @@
-#include "control/ann_controller.h"
+#include "common/control/ann_controller.h"
 
 #include <cmath>
 #include <numbers>

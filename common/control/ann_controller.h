@@ -4,8 +4,8 @@
 
 #include <Eigen/Core>
 
-#include "control/controller.h"
-#include "control/cppn.h"
+#include "common/control/controller.h"
+#include "common/control/cppn.h"
 
 namespace evosig {
 

@@ -4,7 +4,7 @@
 
 #include <memory>
 
-#include "control/layout.h"
+#include "common/control/layout.h"
 #include "proto/evaluation.pb.h"
 #include "proto/genome.pb.h"
 

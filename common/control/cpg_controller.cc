@@ -1,4 +1,4 @@
-#include "control/cpg_controller.h"
+#include "common/control/cpg_controller.h"
 
 #include <algorithm>
 #include <numbers>

@@ -2,9 +2,9 @@
 // with the phase reset of CPG-f/b.
 #pragma once
 
-#include "control/controller.h"
-#include "control/cpg_network.h"
-#include "control/cppn.h"
+#include "common/control/controller.h"
+#include "common/control/cpg_network.h"
+#include "common/control/cppn.h"
 
 namespace evosig {
 

@@ -1,4 +1,4 @@
-#include "control/cpg_network.h"
+#include "common/control/cpg_network.h"
 
 #include <cmath>
 #include <numbers>

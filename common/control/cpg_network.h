@@ -6,7 +6,7 @@
 #include <array>
 #include <cmath>
 
-#include "control/layout.h"
+#include "common/control/layout.h"
 
 namespace evosig {
 

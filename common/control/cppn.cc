@@ -1,8 +1,8 @@
-#include "control/cppn.h"
+#include "common/control/cppn.h"
 
 #include <unordered_map>
 
-#include "control/activation.h"
+#include "common/control/activation.h"
 
 namespace evosig {
 

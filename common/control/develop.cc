@@ -1,10 +1,10 @@
 // Genome -> controller for each of the five encodings.
 #include <stdexcept>
 
-#include "control/ann_controller.h"
-#include "control/controller.h"
-#include "control/cpg_controller.h"
-#include "control/supg_controller.h"
+#include "common/control/ann_controller.h"
+#include "common/control/controller.h"
+#include "common/control/cpg_controller.h"
+#include "common/control/supg_controller.h"
 
 namespace evosig {
 

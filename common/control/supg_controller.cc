@@ -1,4 +1,4 @@
-#include "control/supg_controller.h"
+#include "common/control/supg_controller.h"
 
 #include <algorithm>
 

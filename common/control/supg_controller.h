@@ -2,8 +2,8 @@
 // a per-leg timer that restarts on touchdown, after a per-leg start offset.
 #pragma once
 
-#include "control/controller.h"
-#include "control/cppn.h"
+#include "common/control/controller.h"
+#include "common/control/cppn.h"
 
 namespace evosig {
 

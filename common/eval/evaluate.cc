@@ -1,17 +1,17 @@
-#include "eval/evaluate.h"
+#include "common/eval/evaluate.h"
 
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <set>
 
-#include "control/controller.h"
-#include "genome/validate.h"
-#include "sim/flip_check.h"
-#include "sim/ode_runtime.h"
-#include "sim/settings.h"
-#include "sim/stillness.h"
-#include "util/contact_bits.h"
+#include "common/control/controller.h"
+#include "common/genome/validate.h"
+#include "common/sim/flip_check.h"
+#include "common/sim/ode_runtime.h"
+#include "common/sim/settings.h"
+#include "common/sim/stillness.h"
+#include "common/util/contact_bits.h"
 
 namespace evosig {
 

@@ -6,9 +6,9 @@
 #include <array>
 #include <stdexcept>
 
-#include "control/layout.h"
+#include "common/control/layout.h"
 #include "proto/evaluation.pb.h"
-#include "sim/start_state.h"
+#include "common/sim/start_state.h"
 
 namespace evosig {
 

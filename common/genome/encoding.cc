@@ -1,4 +1,4 @@
-#include "genome/encoding.h"
+#include "common/genome/encoding.h"
 
 #include <array>
 #include <stdexcept>

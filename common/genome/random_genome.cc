@@ -1,6 +1,6 @@
-#include "genome/random_genome.h"
+#include "common/genome/random_genome.h"
 
-#include "genome/encoding.h"
+#include "common/genome/encoding.h"
 
 namespace evosig {
 

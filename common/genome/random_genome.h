@@ -2,7 +2,7 @@
 #pragma once
 
 #include "proto/genome.pb.h"
-#include "random/rng.h"
+#include "common/random/rng.h"
 
 namespace evosig {
 

@@ -1,10 +1,10 @@
-#include "genome/validate.h"
+#include "common/genome/validate.h"
 
 #include <cmath>
 #include <unordered_map>
 #include <vector>
 
-#include "genome/encoding.h"
+#include "common/genome/encoding.h"
 
 namespace evosig {
 namespace {

@@ -1,4 +1,4 @@
-#include "random/rng.h"
+#include "common/random/rng.h"
 
 #include <cmath>
 #include <numbers>

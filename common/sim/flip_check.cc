@@ -1,4 +1,4 @@
-#include "sim/flip_check.h"
+#include "common/sim/flip_check.h"
 
 namespace evosig {
 

@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "sim/hexapod_world.h"
+#include "common/sim/hexapod_world.h"
 
 namespace evosig {
 

@@ -1,4 +1,4 @@
-#include "sim/hexapod_world.h"
+#include "common/sim/hexapod_world.h"
 
 #include <algorithm>
 #include <chrono>

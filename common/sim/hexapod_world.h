@@ -8,7 +8,7 @@
 
 #include <ode/ode.h>
 
-#include "control/layout.h"
+#include "common/control/layout.h"
 #include "proto/evaluation.pb.h"
 
 namespace evosig {

@@ -1,6 +1,6 @@
-#include "sim/settings.h"
+#include "common/sim/settings.h"
 
-#include "util/fnv1a.h"
+#include "common/util/fnv1a.h"
 
 #include <cmath>
 #include <cstring>

@@ -1,12 +1,12 @@
-#include "sim/start_state.h"
+#include "common/sim/start_state.h"
 
 #include <cmath>
 
 #include <spdlog/spdlog.h>
 
-#include "sim/ode_runtime.h"
-#include "sim/settings.h"
-#include "sim/stillness.h"
+#include "common/sim/ode_runtime.h"
+#include "common/sim/settings.h"
+#include "common/sim/stillness.h"
 
 namespace evosig {
 

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "sim/hexapod_world.h"
+#include "common/sim/hexapod_world.h"
 
 namespace evosig {
 

@@ -1,4 +1,4 @@
-#include "transport/curve_keys.h"
+#include "common/transport/curve_keys.h"
 
 #include <sys/stat.h>
 

@@ -1,4 +1,4 @@
-#include "transport/protocol.h"
+#include "common/transport/protocol.h"
 
 namespace evosig {
 

@@ -1,4 +1,4 @@
-#include "util/proto_io.h"
+#include "common/util/proto_io.h"
 
 #include <fstream>
 #include <sstream>

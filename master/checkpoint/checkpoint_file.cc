@@ -1,4 +1,4 @@
-#include "checkpoint/checkpoint_file.h"
+#include "master/checkpoint/checkpoint_file.h"
 
 #include <algorithm>
 #include <cstring>
@@ -9,9 +9,9 @@
 #include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 #include <spdlog/spdlog.h>
 
-#include "util/atomic_file.h"
-#include "util/fnv1a.h"
-#include "util/proto_io.h"
+#include "common/util/atomic_file.h"
+#include "common/util/fnv1a.h"
+#include "common/util/proto_io.h"
 
 namespace evosig {
 namespace {

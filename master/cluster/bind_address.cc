@@ -1,4 +1,4 @@
-#include "cluster/bind_address.h"
+#include "master/cluster/bind_address.h"
 
 #include <arpa/inet.h>
 #include <ifaddrs.h>

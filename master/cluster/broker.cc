@@ -1,13 +1,13 @@
-#include "cluster/broker.h"
+#include "master/cluster/broker.h"
 
 #include <algorithm>
 
 #include <spdlog/spdlog.h>
 
-#include "cluster/bind_address.h"
-#include "sim/settings.h"
-#include "transport/protocol.h"
-#include "util/contact_bits.h"
+#include "master/cluster/bind_address.h"
+#include "common/sim/settings.h"
+#include "common/transport/protocol.h"
+#include "common/util/contact_bits.h"
 
 namespace evosig {
 

@@ -1,11 +1,11 @@
-#include "cluster/zap_authenticator.h"
+#include "master/cluster/zap_authenticator.h"
 
 #include <vector>
 
 #include <spdlog/spdlog.h>
 #include <zmq.h>
 
-#include "transport/curve_keys.h"
+#include "common/transport/curve_keys.h"
 
 namespace evosig {
 

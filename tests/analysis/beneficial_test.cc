@@ -1,4 +1,4 @@
-#include "analysis/beneficial.h"
+#include "master/analysis/beneficial.h"
 
 #include <cmath>
 

@@ -1,11 +1,11 @@
-#include "analysis/csv_reader.h"
+#include "master/analysis/csv_reader.h"
 
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 
-#include "synthetic_run.h"
+#include "tests/support/synthetic_run.h"
 
 namespace evosig::analysis {
 namespace {

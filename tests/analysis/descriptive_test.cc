@@ -1,4 +1,4 @@
-#include "analysis/descriptive.h"
+#include "master/analysis/descriptive.h"
 
 #include <cmath>
 #include <vector>

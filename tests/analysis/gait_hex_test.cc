@@ -1,8 +1,8 @@
-#include "analysis/gait_hex.h"
+#include "master/analysis/gait_hex.h"
 
 #include <gtest/gtest.h>
 
-#include "analysis/signature_metrics.h"
+#include "master/analysis/signature_metrics.h"
 
 namespace evosig::analysis {
 namespace {

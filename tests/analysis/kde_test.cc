@@ -1,4 +1,4 @@
-#include "analysis/kde.h"
+#include "master/analysis/kde.h"
 
 #include <cmath>
 #include <numbers>

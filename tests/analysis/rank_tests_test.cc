@@ -1,6 +1,6 @@
 // Mann–Whitney U and Kruskal–Wallis against SciPy 1.10.1 (Debian 12's python3-scipy); every
 // constant below was printed by the call in the comment next to it.
-#include "analysis/rank_tests.h"
+#include "master/analysis/rank_tests.h"
 
 #include <cmath>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "analysis/recovery_metrics.h"
+#include "master/analysis/recovery_metrics.h"
 
 #include <cmath>
 #include <vector>

@@ -1,5 +1,5 @@
 // make_report.py run for real (a separate Python process) on synthetic run directories.
-#include "analysis/report_runner.h"
+#include "master/analysis/report_runner.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "analysis/statistics_writer.h"
-#include "synthetic_run.h"
+#include "master/analysis/statistics_writer.h"
+#include "tests/support/synthetic_run.h"
 
 namespace evosig::analysis {
 namespace {

@@ -1,6 +1,6 @@
 // f1 and f2 of SPEC §7 on hand-computed cases. With N entries, Roulston's terms are
 // (S - 1)/(2N) for an entropy and (S_a + S_b - S_joint - 1)/(2N) for a joint entropy.
-#include "analysis/signature_metrics.h"
+#include "master/analysis/signature_metrics.h"
 
 #include <cmath>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "analysis/statistics_writer.h"
+#include "master/analysis/statistics_writer.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "analysis/csv_reader.h"
-#include "synthetic_run.h"
+#include "master/analysis/csv_reader.h"
+#include "tests/support/synthetic_run.h"
 
 namespace evosig::analysis {
 namespace {

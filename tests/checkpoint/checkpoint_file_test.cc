@@ -1,10 +1,10 @@
-#include "checkpoint/checkpoint_file.h"
+#include "master/checkpoint/checkpoint_file.h"
 
 #include <fstream>
 
 #include <gtest/gtest.h>
 
-#include "support/process.h"
+#include "tests/support/process.h"
 
 namespace evosig {
 namespace {

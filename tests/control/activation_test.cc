@@ -1,4 +1,4 @@
-#include "control/activation.h"
+#include "common/control/activation.h"
 
 #include <cmath>
 

@@ -3,13 +3,13 @@
 
 #include <gtest/gtest.h>
 
-#include "control/ann_controller.h"
-#include "control/controller.h"
-#include "control/cpg_controller.h"
-#include "control/supg_controller.h"
-#include "genome/encoding.h"
-#include "genome/random_genome.h"
-#include "sim/settings.h"
+#include "common/control/ann_controller.h"
+#include "common/control/controller.h"
+#include "common/control/cpg_controller.h"
+#include "common/control/supg_controller.h"
+#include "common/genome/encoding.h"
+#include "common/genome/random_genome.h"
+#include "common/sim/settings.h"
 
 namespace evosig {
 namespace {

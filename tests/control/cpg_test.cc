@@ -1,11 +1,11 @@
-#include "control/cpg_network.h"
+#include "common/control/cpg_network.h"
 
 #include <cmath>
 #include <numbers>
 
 #include <gtest/gtest.h>
 
-#include "random/rng.h"
+#include "common/random/rng.h"
 
 namespace evosig {
 namespace {

@@ -1,11 +1,11 @@
-#include "control/cppn.h"
+#include "common/control/cppn.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "genome/random_genome.h"
-#include "genome/validate.h"
+#include "common/genome/random_genome.h"
+#include "common/genome/validate.h"
 
 namespace evosig {
 namespace {

@@ -1,12 +1,12 @@
-#include "genome/validate.h"
+#include "common/genome/validate.h"
 
 #include <cmath>
 #include <functional>
 
 #include <gtest/gtest.h>
 
-#include "genome/encoding.h"
-#include "genome/random_genome.h"
+#include "common/genome/encoding.h"
+#include "common/genome/random_genome.h"
 
 namespace evosig {
 namespace {

@@ -5,10 +5,10 @@
 #include <gtest/gtest.h>
 #include <ode/ode.h>
 
-#include "genome/validate.h"
-#include "sim/ode_runtime.h"
-#include "sim/sim_fixtures.h"
-#include "support/run_command.h"
+#include "common/genome/validate.h"
+#include "common/sim/ode_runtime.h"
+#include "tests/support/sim_fixtures.h"
+#include "tests/support/run_command.h"
 
 namespace evosig {
 namespace {

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "sim/sim_fixtures.h"
-#include "support/run_command.h"
+#include "tests/support/sim_fixtures.h"
+#include "tests/support/run_command.h"
 
 namespace evosig {
 namespace {

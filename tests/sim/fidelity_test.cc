@@ -5,13 +5,13 @@
 
 #include <gtest/gtest.h>
 
-#include "control/controller.h"
-#include "sim/flip_check.h"
-#include "sim/hexapod_world.h"
-#include "sim/ode_runtime.h"
-#include "sim/start_state.h"
-#include "sim_fixtures.h"
-#include "util/contact_bits.h"
+#include "common/control/controller.h"
+#include "common/sim/flip_check.h"
+#include "common/sim/hexapod_world.h"
+#include "common/sim/ode_runtime.h"
+#include "common/sim/start_state.h"
+#include "tests/support/sim_fixtures.h"
+#include "common/util/contact_bits.h"
 
 namespace evosig {
 namespace {

@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/sim_fixtures.h"
-#include "util/contact_bits.h"
+#include "tests/support/sim_fixtures.h"
+#include "common/util/contact_bits.h"
 
 namespace evosig {
 namespace {

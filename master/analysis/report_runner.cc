@@ -1,0 +1,82 @@
+#include "master/analysis/report_runner.h"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <vector>
+
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <spdlog/spdlog.h>
+
+#include "master/analysis/statistics_writer.h"
+
+extern char** environ;
+
+namespace evosig::analysis {
+namespace {
+
+// Runs argv[0] (searched on PATH) and waits. Returns the exit status, -1 if it could not be started
+// (errno in *spawn_error), or 128 + signal if it was killed.
+int RunProcess(const std::vector<std::string>& args, int* spawn_error) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int error = posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ);
+  if (error != 0) {
+    *spawn_error = error;
+    return -1;
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return -1;
+}
+
+}  // namespace
+
+std::filesystem::path ReportScriptPath() {
+  if (const char* overridden = std::getenv("EVOSIG_REPORT_SCRIPT"); overridden && *overridden)
+    return overridden;
+  return EVOSIG_REPORT_SCRIPT_DEFAULT;
+}
+
+int RunReport(const std::filesystem::path& run_dir, const std::string& python) {
+  try {
+    WriteStatistics(run_dir);
+  } catch (const std::exception& e) {
+    spdlog::error("report: statistics failed: {}", e.what());
+    return 1;
+  }
+  const std::filesystem::path script = ReportScriptPath();
+  if (!std::filesystem::exists(script)) {
+    spdlog::error("report: script {} not found (set EVOSIG_REPORT_SCRIPT)", script.string());
+    return 1;
+  }
+  int spawn_error = 0;
+  const int status = RunProcess({python, script.string(), run_dir.string()}, &spawn_error);
+  if (status == -1) {
+    spdlog::error("report: cannot run the Python interpreter '{}': {}", python,
+                  spawn_error ? std::strerror(spawn_error) : "wait failed");
+    return 1;
+  }
+  if (status == kReportWithoutFigures) {
+    spdlog::warn("report: {} cannot import matplotlib: {} has every table but no figures "
+                 "(install python3-matplotlib or pass another --python)",
+                 python, (run_dir / "report" / "index.html").string());
+    return 0;
+  }
+  if (status != 0) {
+    spdlog::error("report: {} {} exited with status {}", python, script.string(), status);
+    return 1;
+  }
+  spdlog::info("report: wrote {}", (run_dir / "report" / "index.html").string());
+  return 0;
+}
+
+}  // namespace evosig::analysis

@@ -1,0 +1,52 @@
+#include "master/hexapod/genome_variation.h"
+
+#include <span>
+#include <stdexcept>
+
+#include "common/genome/encoding.h"
+#include "common/genome/random_genome.h"
+
+namespace evosig::evolution {
+namespace {
+
+std::span<double> Genes(v1::Genome& genome) {
+  return {genome.mutable_direct_genes()->mutable_data(),
+          static_cast<std::size_t>(genome.direct_genes_size())};
+}
+
+}  // namespace
+
+std::pair<v1::Genome, v1::Genome> CrossGenomes(const v1::Genome& a, const v1::Genome& b,
+                                               const GenomeVariationSettings& settings, Rng& rng) {
+  if (a.encoding() != b.encoding()) throw std::invalid_argument("crossover of two encodings");
+  std::pair<v1::Genome, v1::Genome> children{a, b};
+  if (!TraitsOf(a.encoding()).uses_cppn)
+    CrossRealGenes(Genes(children.first), Genes(children.second), settings.direct, rng);
+  return children;
+}
+
+void MutateGenome(v1::Genome& genome, const GenomeVariationSettings& settings, double intensity,
+                  Rng& rng) {
+  if (TraitsOf(genome.encoding()).uses_cppn)
+    MutateCppn(genome, settings.cppn, intensity, rng);
+  else
+    MutateRealGenes(Genes(genome), settings.direct, intensity, rng);
+}
+
+GenomeVariation::GenomeVariation(v1::Encoding encoding, GenomeVariationSettings settings, double intensity)
+    : encoding_(encoding), settings_(settings), intensity_(intensity) {
+  TraitsOf(encoding);  // throws for an unknown encoding
+}
+
+v1::Genome GenomeVariation::Random(Rng& rng) const { return RandomGenome(encoding_, rng); }
+
+std::pair<v1::Genome, v1::Genome> GenomeVariation::Cross(const v1::Genome& a, const v1::Genome& b,
+                                                         Rng& rng) const {
+  return CrossGenomes(a, b, settings_, rng);
+}
+
+void GenomeVariation::Mutate(v1::Genome& genome, Rng& rng) const {
+  MutateGenome(genome, settings_, intensity_, rng);
+}
+
+}  // namespace evosig::evolution

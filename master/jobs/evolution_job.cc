@@ -1,0 +1,98 @@
+#include "master/jobs/evolution_job.h"
+
+#include <fmt/format.h>
+
+#include "master/jobs/algorithm_state.h"
+#include "master/jobs/part_marks.h"
+#include "master/jobs/gait_job.h"
+#include "master/jobs/recovery_job.h"
+#include "master/jobs/signature_job.h"
+#include "common/genome/encoding.h"
+#include "common/util/proto_io.h"
+
+namespace evosig {
+
+namespace {
+std::vector<const v1::EvaluationResult*> Outcomes(const HexapodNsga2& ea) {
+  std::vector<const v1::EvaluationResult*> out;
+  for (const auto& individual : ea.population()) out.push_back(&individual.outcome);
+  return out;
+}
+}  // namespace
+
+namespace {
+std::string Key(v1::Encoding encoding, std::uint32_t replicate) {
+  return fmt::format("evolution/{}/{}", EncodingName(encoding), ReplicateLabel(replicate));
+}
+std::filesystem::path RowsPath(const ExperimentContext& context, v1::Encoding encoding, std::uint32_t replicate) {
+  return context.parts_dir / fmt::format("evolution_{}_{}.csv", EncodingName(encoding), ReplicateLabel(replicate));
+}
+}  // namespace
+
+EvolutionJob::EvolutionJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding,
+                           std::uint32_t replicate, const v1::JobState* saved)
+    : Nsga2Job(context, encoding, replicate,
+               saved ? RestoreAlgorithm(*context, encoding, saved->evolution().algorithm())
+                     : MakeAlgorithm(*context, encoding, context->SeedFor(Key(encoding, replicate))),
+               {}, context->config.evolution().generations(), RowsPath(*context, encoding, replicate),
+               saved ? Nsga2JobProgress{saved->evolution().told_initial(), saved->evolution().evaluations()}
+                     : Nsga2JobProgress{},
+               saved ? MarkedBytes(*saved, RowsPath(*context, encoding, replicate)) : 0) {}
+
+std::string EvolutionJob::key() const { return Key(encoding_, replicate_); }
+
+void EvolutionJob::Save(v1::JobState& state) {
+  state.set_encoding(encoding_);
+  state.set_replicate(replicate_);
+  SaveAlgorithm(*state.mutable_evolution());
+  Mark(state, rows_);
+}
+
+void EvolutionJob::RecordGeneration() {
+  const auto outcomes = Outcomes(ea_);
+  const auto champion = evolution::SelectChampion(outcomes, context_->champion);
+  const auto& best = ea_.population()[champion.index].outcome;
+  double best_obj0 = -1e300, obj2_sum = 0;
+  int living = 0;
+  for (const auto& individual : ea_.population()) {
+    best_obj0 = std::max(best_obj0, individual.objectives[0]);
+    if (evolution::IsAlive(individual.outcome)) {
+      obj2_sum += individual.objectives[2];
+      ++living;
+    }
+  }
+  // mean_obj2 averages the living (the dead carry the dead value, not a diversity).
+  rows_.AppendLine(fmt::format("{},{},{},{},{},{},{},{}", EncodingName(encoding_), replicate_, ea_.generation(),
+                               best.forward_displacement(), best.angle_degrees(), best_obj0,
+                               living ? obj2_sum / living : 0.0, progress_.evaluations));
+}
+
+std::vector<std::unique_ptr<Job>> EvolutionJob::FollowUps() {
+  const auto outcomes = Outcomes(ea_);
+  const auto champion = evolution::SelectChampion(outcomes, context_->champion);
+  const auto& individual = ea_.population()[champion.index];
+  const std::string label = fmt::format("{}_{}", EncodingName(encoding_), ReplicateLabel(replicate_));
+  std::filesystem::create_directories(context_->results_dir / "champions");
+  WriteJsonFile((context_->results_dir / "champions" / (label + ".genome.json")).string(), individual.genome);
+  WriteJsonFile((context_->results_dir / "champions" / (label + ".result.json")).string(), individual.outcome);
+  PartFile row(context_->parts_dir / fmt::format("champion_{}.csv", label));
+  row.TruncateTo(0);
+  row.AppendLine(fmt::format("{},{},{},{},{}", EncodingName(encoding_), replicate_,
+                             individual.outcome.forward_displacement(), individual.outcome.angle_degrees(),
+                             ToHex(individual.outcome.contacts())));
+  row.Sync();
+  rows_.Sync();
+
+  std::vector<std::unique_ptr<Job>> next;
+  const auto& config = context_->config;
+  next.push_back(std::make_unique<GaitJob>(context_, encoding_, replicate_, individual.genome));
+  if (config.signature().enabled())
+    next.push_back(std::make_unique<SignatureJob>(context_, encoding_, replicate_, individual.genome, individual.outcome));
+  if (config.recovery().enabled())
+    for (int s = 0; s < config.recovery().scenarios_size(); ++s)
+      next.push_back(std::make_unique<RecoveryJob>(context_, encoding_, replicate_, s, individual.genome,
+                                                   individual.outcome.forward_displacement()));
+  return next;
+}
+
+}  // namespace evosig

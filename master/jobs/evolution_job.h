@@ -1,0 +1,30 @@
+// Stage 1 (SPEC §6.1): NSGA-II on the intact robot for one encoding and replicate. Each
+// generation appends a row to the evolution table; at the end the champion (SPEC §6.2) is written
+// and its signature and recovery jobs follow.
+#pragma once
+
+#include "master/jobs/nsga2_job.h"
+
+namespace evosig {
+
+// The row format of results/evolution.csv and results/champions.csv.
+inline constexpr const char* kEvolutionHeader =
+    "encoding,replicate,generation,champion_displacement,champion_angle,best_obj0,mean_obj2,evaluations";
+inline constexpr const char* kChampionsHeader = "encoding,replicate,displacement,angle,gait";
+
+class EvolutionJob : public Nsga2Job {
+ public:
+  // A fresh run, or (saved != nullptr) the run as a checkpoint recorded it.
+  EvolutionJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding, std::uint32_t replicate,
+               const v1::JobState* saved = nullptr);
+
+  std::string key() const override;
+  std::string stage() const override { return "evolution"; }
+  std::vector<std::unique_ptr<Job>> FollowUps() override;
+  void Save(v1::JobState& state) override;
+
+ private:
+  void RecordGeneration() override;
+};
+
+}  // namespace evosig

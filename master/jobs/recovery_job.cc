@@ -1,0 +1,105 @@
+#include "master/jobs/recovery_job.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "master/jobs/part_marks.h"
+#include "common/genome/encoding.h"
+
+namespace evosig {
+
+namespace {
+
+std::string Label(v1::Encoding encoding, std::uint32_t replicate, int scenario) {
+  return fmt::format("{}_{}_s{}", EncodingName(encoding), ReplicateLabel(replicate), scenario + 1);
+}
+std::string Key(v1::Encoding encoding, std::uint32_t replicate, int scenario) {
+  return fmt::format("recovery/{}/{}/s{}", EncodingName(encoding), ReplicateLabel(replicate), scenario + 1);
+}
+std::filesystem::path RowsPath(const ExperimentContext& c, v1::Encoding encoding, std::uint32_t replicate, int scenario) {
+  return c.parts_dir / fmt::format("recovery_{}.csv", Label(encoding, replicate, scenario));
+}
+std::vector<std::uint32_t> ScenarioLegs(const ExperimentContext& context, int scenario) {
+  const auto& legs = context.config.recovery().scenarios(scenario).removed_legs();
+  return {legs.begin(), legs.end()};
+}
+// The initial population: mutants of the champion at the recovery intensity, from their own stream.
+std::vector<v1::Genome> InitialMutants(const ExperimentContext& context, const std::string& key,
+                                       const v1::Genome& champion) {
+  Rng rng(context.SeedFor(key + "/initial"));
+  std::vector<v1::Genome> mutants;
+  for (std::uint32_t i = 0; i < context.config.evolution().population_size(); ++i) {
+    v1::Genome m = champion;
+    evolution::MutateGenome(m, context.variation, context.config.recovery().intensity(), rng);
+    mutants.push_back(std::move(m));
+  }
+  return mutants;
+}
+
+}  // namespace
+
+RecoveryJob::RecoveryJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding,
+                         std::uint32_t replicate, int scenario, const v1::Genome& champion, double intact_displacement)
+    : Nsga2Job(context, encoding, replicate,
+               MakeAlgorithm(*context, encoding, context->SeedFor(Key(encoding, replicate, scenario)),
+                             InitialMutants(*context, Key(encoding, replicate, scenario), champion)),
+               ScenarioLegs(*context, scenario), context->config.recovery().generations(),
+               RowsPath(*context, encoding, replicate, scenario), {}, 0),
+      scenario_(scenario),
+      intact_displacement_(intact_displacement) {}
+
+RecoveryJob::RecoveryJob(std::shared_ptr<const ExperimentContext> context, const v1::JobState& saved)
+    : Nsga2Job(context, saved.encoding(), saved.replicate(),
+               RestoreAlgorithm(*context, saved.encoding(), saved.recovery().algorithm()),
+               ScenarioLegs(*context, static_cast<int>(saved.recovery().scenario())),
+               context->config.recovery().generations(),
+               RowsPath(*context, saved.encoding(), saved.replicate(), static_cast<int>(saved.recovery().scenario())),
+               Nsga2JobProgress{saved.recovery().told_initial(), saved.recovery().evaluations()},
+               MarkedBytes(saved, RowsPath(*context, saved.encoding(), saved.replicate(),
+                                           static_cast<int>(saved.recovery().scenario())))),
+      scenario_(static_cast<int>(saved.recovery().scenario())),
+      intact_displacement_(saved.recovery().intact_displacement()) {
+  for (int g = 0; g < saved.recovery().proportions_size(); ++g) proportions_.push_back({g, saved.recovery().proportions(g)});
+}
+
+std::string RecoveryJob::key() const { return Key(encoding_, replicate_, scenario_); }
+
+void RecoveryJob::Save(v1::JobState& state) {
+  state.set_encoding(encoding_);
+  state.set_replicate(replicate_);
+  auto* r = state.mutable_recovery();
+  SaveAlgorithm(*r);
+  for (const auto& point : proportions_) r->add_proportions(point.proportion);
+  r->set_scenario(static_cast<std::uint32_t>(scenario_));
+  r->set_intact_displacement(intact_displacement_);
+  Mark(state, rows_);
+}
+
+void RecoveryJob::RecordGeneration() {
+  // Best forward displacement among the living whose trajectory stays within the champion rule's
+  // angle; 0 when none does.
+  double best = 0;
+  for (const auto& individual : ea_.population()) {
+    const auto& r = individual.outcome;
+    if (evolution::IsAlive(r) && std::abs(r.angle_degrees()) <= context_->champion.max_angle_degrees)
+      best = std::max(best, r.forward_displacement());
+  }
+  // A champion that did not walk forward leaves nothing to recover: proportion 0.
+  const double proportion = intact_displacement_ > 0 ? best / intact_displacement_ : 0.0;
+  proportions_.push_back({static_cast<int>(ea_.generation()), proportion});
+  rows_.AppendLine(fmt::format("{},{},{},{},{},{}", EncodingName(encoding_), replicate_, scenario_ + 1,
+                               ea_.generation(), best, proportion));
+  if (!Finished()) return;
+  rows_.Sync();
+  PartFile summary(context_->parts_dir / fmt::format("recovery_summary_{}.csv", Label(encoding_, replicate_, scenario_)));
+  summary.TruncateTo(0);
+  const auto& recovery = context_->config.recovery();
+  summary.AppendLine(fmt::format("{},{},{},{},{}", EncodingName(encoding_), replicate_, scenario_ + 1,
+                                 analysis::GenerationsToThreshold(proportions_, recovery.threshold(),
+                                                                  static_cast<int>(recovery.generations())),
+                                 analysis::FinalProportion(proportions_)));
+  summary.Sync();
+}
+
+}  // namespace evosig

@@ -1,0 +1,41 @@
+// Stage 3 (SPEC §6.3): M mutants of a champion at each mutation intensity, evaluated on the intact
+// robot, giving the (f2, f1) points of its evolvability signature (SPEC §7).
+#pragma once
+
+#include <memory>
+
+#include "master/config/context.h"
+#include "master/jobs/job.h"
+
+namespace evosig {
+
+inline constexpr const char* kSignatureHeader =
+    "encoding,replicate,intensity,mutant,parent_displacement,mutant_displacement,f1,f2,mutant_dead,parent_gait,"
+    "mutant_gait";
+
+class SignatureJob : public Job {
+ public:
+  SignatureJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding, std::uint32_t replicate,
+               v1::Genome champion, v1::EvaluationResult champion_result, bool done = false);
+
+  std::string key() const override;
+  std::string stage() const override { return "signature"; }
+  bool Finished() const override { return done_; }
+  std::vector<TaskSpec> Batch() override;
+  std::uint64_t batch_number() const override { return 0; }
+  void Complete(std::vector<v1::EvaluationResult> results) override;
+  std::uint64_t evaluations_done() const override { return done_ ? mutants_.size() : 0; }
+  void Save(v1::JobState& state) override;
+
+ private:
+  std::shared_ptr<const ExperimentContext> context_;
+  v1::Encoding encoding_;
+  std::uint32_t replicate_;
+  v1::Genome champion_;
+  v1::EvaluationResult parent_;
+  std::vector<v1::Genome> mutants_;     // intensity-major, in config order
+  std::vector<double> intensities_;     // of each mutant
+  bool done_ = false;
+};
+
+}  // namespace evosig

@@ -1,0 +1,32 @@
+// Takes the master's checkpoints: at least every interval_seconds and after every interval_batches
+// completed generations, on a stop signal, and at the end. A checkpoint is taken between scheduler
+// turns, so every job is at a batch boundary plus the results of its current batch already in.
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+
+#include "master/run/scheduler.h"
+#include "proto/checkpoint.pb.h"
+
+namespace evosig {
+
+class Checkpointer {
+ public:
+  // `previous`: the checkpoint resumed from, or nullptr for a fresh run.
+  Checkpointer(std::filesystem::path run_dir, const v1::ExperimentConfig& config, const v1::Checkpoint* previous);
+
+  void MaybeWrite(Scheduler& scheduler, const SchedulerProgress& progress);
+  void Write(Scheduler& scheduler, const SchedulerProgress& progress);
+  double elapsed_seconds() const;
+
+ private:
+  std::filesystem::path dir_;
+  const v1::ExperimentConfig& config_;
+  std::uint64_t sequence_ = 0;
+  double elapsed_before_ = 0;
+  std::uint64_t batches_at_last_ = 0;
+  std::chrono::steady_clock::time_point started_, last_;
+};
+
+}  // namespace evosig

@@ -1,0 +1,70 @@
+#include "master/run/results_merge.h"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "master/jobs/evolution_job.h"
+#include "master/jobs/gait_job.h"
+#include "master/jobs/recovery_job.h"
+#include "master/jobs/signature_job.h"
+#include "common/genome/encoding.h"
+#include "common/util/atomic_file.h"
+#include "common/util/proto_io.h"
+
+namespace evosig {
+
+namespace {
+
+void Merge(const ExperimentContext& c, const std::string& table, const char* header,
+           const std::vector<std::string>& part_names) {
+  std::string out = std::string(header) + "\n";
+  bool any = false;
+  for (const auto& name : part_names) {
+    const auto path = c.parts_dir / name;
+    if (!std::filesystem::exists(path)) continue;
+    out += ReadWholeFile(path.string());
+    any = true;
+  }
+  if (any) WriteFileAtomically(c.results_dir / table, out);
+}
+
+}  // namespace
+
+void MergeResults(const ExperimentContext& c) {
+  std::vector<std::string> evolution, champions, gait, signature, recovery, summary;
+  for (int e : c.config.encodings()) {
+    const auto name = EncodingName(static_cast<v1::Encoding>(e));
+    for (std::uint32_t r = 0; r < c.config.replicates(); ++r) {
+      const std::string label = fmt::format("{}_{}", name, ReplicateLabel(r));
+      evolution.push_back(fmt::format("evolution_{}.csv", label));
+      champions.push_back(fmt::format("champion_{}.csv", label));
+      gait.push_back(fmt::format("gait_{}.csv", label));
+      signature.push_back(fmt::format("signature_{}.csv", label));
+      for (int s = 0; s < c.config.recovery().scenarios_size(); ++s) {
+        recovery.push_back(fmt::format("recovery_{}_s{}.csv", label, s + 1));
+        summary.push_back(fmt::format("recovery_summary_{}_s{}.csv", label, s + 1));
+      }
+    }
+  }
+  Merge(c, "evolution.csv", kEvolutionHeader, evolution);
+  Merge(c, "champions.csv", kChampionsHeader, champions);
+  Merge(c, "gait_frequency.csv", kGaitFrequencyHeader, gait);
+  Merge(c, "signature.csv", kSignatureHeader, signature);
+  Merge(c, "recovery.csv", kRecoveryHeader, recovery);
+  Merge(c, "recovery_summary.csv", kRecoverySummaryHeader, summary);
+}
+
+std::uint64_t PlannedEvaluations(const v1::ExperimentConfig& config) {
+  const std::uint64_t p = config.evolution().population_size();
+  std::uint64_t per_run = p * (config.evolution().generations() + 1ULL) + 1;  // + the gait evaluation
+  if (config.signature().enabled())
+    per_run += static_cast<std::uint64_t>(config.signature().mutants()) * config.signature().intensities_size();
+  if (config.recovery().enabled())
+    per_run += static_cast<std::uint64_t>(config.recovery().scenarios_size()) * p * (config.recovery().generations() + 1ULL);
+  return per_run * config.replicates() * config.encodings_size();
+}
+
+}  // namespace evosig

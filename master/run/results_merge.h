@@ -1,0 +1,16 @@
+// Builds the final result tables from the jobs' part files, in a fixed order (config encodings,
+// then replicate, then scenario), so they are byte-identical however the jobs were scheduled.
+#pragma once
+
+#include "master/config/context.h"
+
+namespace evosig {
+
+// Writes results/{evolution,champions,gait_frequency,signature,recovery,recovery_summary}.csv (each atomically:
+// a temporary file renamed into place). Tables whose stage did not run are not written.
+void MergeResults(const ExperimentContext& context);
+
+// Total evaluations the config asks for, every stage included (for progress and ETA).
+std::uint64_t PlannedEvaluations(const v1::ExperimentConfig& config);
+
+}  // namespace evosig

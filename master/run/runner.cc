@@ -1,0 +1,262 @@
+#include "master/run/runner.h"
+
+#include <csignal>
+#include <deque>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "master/analysis/report_runner.h"
+#include "master/cluster/bind_address.h"
+#include "master/cluster/broker.h"
+#include "master/cluster/zap_authenticator.h"
+#include "common/transport/curve_keys.h"
+#include "master/config/config.h"
+#include "master/config/context.h"
+#include "master/checkpoint/checkpoint_file.h"
+#include "master/run/checkpointer.h"
+#include "master/config/config_changes.h"
+#include "master/jobs/evolution_job.h"
+#include "master/jobs/job_restore.h"
+#include "master/run/local_workers.h"
+#include "master/run/results_merge.h"
+#include "master/run/scheduler.h"
+#include "common/sim/settings.h"
+#include "common/transport/protocol.h"
+#include "common/util/atomic_file.h"
+
+namespace evosig {
+namespace {
+
+std::atomic<bool> g_stop{false};
+void OnStopSignal(int) { g_stop = true; }
+
+void SetUpLogging(const std::filesystem::path& log_dir) {
+  std::filesystem::create_directories(log_dir);
+  auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+  auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>((log_dir / "master.log").string());
+  auto logger = std::make_shared<spdlog::logger>("evosig", spdlog::sinks_init_list{console, file});
+  logger->flush_on(spdlog::level::info);
+  spdlog::set_default_logger(logger);
+}
+
+std::string Duration(double seconds) {
+  if (!(seconds >= 0) || seconds > 1e9) return "?";
+  const auto s = static_cast<long long>(seconds + 0.5);
+  if (s >= 3600) return fmt::format("{}h{:02d}m", s / 3600, (s % 3600) / 60);
+  if (s >= 60) return fmt::format("{}m{:02d}s", s / 60, s % 60);
+  return fmt::format("{}s", s);
+}
+
+// The live progress line: throughput over the last ~10 s, ETA from the remaining evaluations.
+class ProgressLine {
+ public:
+  ProgressLine(std::uint64_t planned, const Broker& broker, const Scheduler& scheduler)
+      : planned_(planned), broker_(broker), scheduler_(scheduler) {}
+
+  void operator()(const SchedulerProgress& p) {
+    const auto now = std::chrono::steady_clock::now();
+    samples_.push_back({now, p.evaluations_done});
+    while (samples_.size() > 2 && now - samples_.front().first > std::chrono::seconds(10)) samples_.pop_front();
+    const double span = std::chrono::duration<double>(now - samples_.front().first).count();
+    const double rate = span > 0 ? (p.evaluations_done - samples_.front().second) / span : 0;
+    struct StageCount {
+      int finished = 0, known = 0;
+      std::uint64_t lowest = UINT64_MAX, highest = 0;  // generations being made by unfinished runs
+    };
+    std::map<std::string, StageCount> stages;
+    for (const auto& job : scheduler_.jobs()) {
+      auto& s = stages[job->stage()];
+      s.known++;
+      if (job->Finished()) {
+        s.finished++;
+        continue;
+      }
+      s.lowest = std::min(s.lowest, job->batch_number());
+      s.highest = std::max(s.highest, job->batch_number());
+    }
+    std::string runs;
+    for (const char* stage : {"evolution", "gait", "signature", "recovery"}) {
+      if (!stages.count(stage)) continue;
+      const StageCount& s = stages[stage];
+      runs += fmt::format(" {} {}/{}", stage, s.finished, s.known);
+      const bool generational = std::string(stage) == "evolution" || std::string(stage) == "recovery";
+      if (generational && s.finished < s.known)
+        runs += s.lowest == s.highest ? fmt::format(" (gen {})", s.lowest) : fmt::format(" (gen {}-{})", s.lowest, s.highest);
+    }
+    spdlog::info("evals {}/{} ({:.1f}%) | {:.1f} evals/s | {} workers | runs done:{} | ETA {}", p.evaluations_done,
+                 planned_, 100.0 * p.evaluations_done / std::max<std::uint64_t>(planned_, 1), rate,
+                 broker_.worker_count(), runs, rate > 0 ? Duration((planned_ - p.evaluations_done) / rate) : "?");
+  }
+
+ private:
+  std::uint64_t planned_;
+  const Broker& broker_;
+  const Scheduler& scheduler_;
+  std::deque<std::pair<std::chrono::steady_clock::time_point, std::uint64_t>> samples_;
+};
+
+// Serves one incarnation of the master: from the jobs in `scheduler` to the end or to a signal.
+int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& options, Broker& broker,
+          Scheduler& scheduler, Checkpointer& checkpointer) {
+  const auto& config = context->config;
+  const auto& out = options.out;
+  LocalWorkers workers;
+  std::vector<std::string> worker_keys;
+  if (options.curve)
+    worker_keys = {"--master-key", (out / "keys" / "master.pub").string(), "--key", (out / "keys" / "local-worker.key").string()};
+  workers.Start(options.worker_binary, broker.endpoint(), options.local_workers, out / "log", worker_keys);
+
+  const auto started = std::chrono::steady_clock::now();
+  const std::uint64_t done_before = scheduler.progress().evaluations_done;
+  ProgressLine progress(PlannedEvaluations(config), broker, scheduler);
+  checkpointer.Write(scheduler, scheduler.progress());  // resumable from the first second
+  const auto outcome = scheduler.Run(g_stop, std::ref(progress), [&](const SchedulerProgress& p) {
+    checkpointer.MaybeWrite(scheduler, p);
+  });
+  checkpointer.Write(scheduler, scheduler.progress());
+
+  if (outcome == Scheduler::Outcome::kStopped) {
+    // Remote workers are not told to stop: to them the master's absence is a pause.
+    spdlog::warn("stopped by a signal after a checkpoint; continue with `evosig-master resume {}`", out.string());
+    workers.Stop();
+    return 0;
+  }
+  MergeResults(*context);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const auto& p = scheduler.progress();
+  spdlog::info("all stages finished: {} evaluations ({} failed); this session {} in {:.2f} s ({:.1f} evals/s); results in {}",
+               p.evaluations_done, p.evaluations_failed, p.evaluations_done - done_before, seconds,
+               (p.evaluations_done - done_before) / std::max(seconds, 1e-9), (out / "results").string());
+  broker.ShutdownWorkers("the experiment is finished");
+  workers.Stop();
+  if (!options.report) return 0;
+  const int report = analysis::RunReport(out, options.python);
+  if (report == 0) spdlog::info("report: {}", (out / "report" / "index.html").string());
+  return report;
+}
+
+// The master's CURVE keys (made on first start) and a key for its local workers, authorized.
+std::string EnsureCurveKeys(const std::filesystem::path& keys) {
+  std::filesystem::create_directories(keys / "authorized");
+  if (!std::filesystem::exists(keys / "master.key")) WriteKeyPair(keys / "master", GenerateCurveKeyPair());
+  if (!std::filesystem::exists(keys / "local-worker.key")) {
+    const auto local = GenerateCurveKeyPair();
+    WriteKeyPair(keys / "local-worker", local);
+    WriteKeyPair(keys / "authorized" / "local-worker", {local.public_key, ""});
+    std::filesystem::remove(keys / "authorized" / "local-worker.key");
+  }
+  return ReadKeyFile(keys / "master.key");
+}
+
+// A master's network front: the ZAP handler (with CURVE) and the broker. Refuses to listen
+// beyond loopback without authentication unless told --insecure.
+struct Front {
+  std::unique_ptr<ZapAuthenticator> zap;
+  std::unique_ptr<Broker> broker;
+};
+
+void CheckBindPolicy(const ServeOptions& options) {
+  if (!options.curve && !options.insecure && !IsLoopbackEndpoint(options.bind))
+    throw InvalidConfig("refusing to bind " + options.bind + " without authentication: pass --curve (workers then need "
+                        "keys, see docs/deployment.md) or, on a trusted network only, --insecure");
+}
+
+Front StartFront(zmq::context_t& zmq_context, const v1::ExperimentConfig& config, const ServeOptions& options) {
+  BrokerSettings settings = BrokerSettingsOf(config);
+  settings.bind = options.bind;
+  settings.expected_build_id = BuildId();
+  settings.expected_settings_hash = SimulationSettingsHash(DefaultSimulationSettings());
+  Front front;
+  if (options.curve) {
+    settings.curve_secret_key = EnsureCurveKeys(options.out / "keys");
+    front.zap = std::make_unique<ZapAuthenticator>(zmq_context, options.out / "keys" / "authorized");
+  }
+  front.broker = std::make_unique<Broker>(zmq_context, settings);
+  WriteFileAtomically(options.out / "master.endpoint", front.broker->endpoint() + "\n");
+  spdlog::info("experiment '{}' ({} encodings x {} replicates) in {}; workers connect to {}{}", config.name(),
+               config.encodings_size(), config.replicates(), options.out.string(), front.broker->endpoint(),
+               options.curve ? " with CURVE (master key: " + (options.out / "keys" / "master.pub").string() + ")" : "");
+  return front;
+}
+
+void CatchStopSignals() {
+  std::signal(SIGTERM, OnStopSignal);
+  std::signal(SIGINT, OnStopSignal);
+  std::signal(SIGUSR1, OnStopSignal);
+}
+
+}  // namespace
+
+int RunExperiment(const v1::ExperimentConfig& config, const ServeOptions& options) {
+  CheckBindPolicy(options);
+  const auto& out = options.out;
+  if (std::filesystem::exists(out / "config.textproto") || std::filesystem::exists(out / "checkpoint")) {
+    spdlog::error("{} already holds a run; use `evosig-master resume {}` to continue it", out.string(), out.string());
+    return 2;
+  }
+  std::filesystem::create_directories(out / "results" / "parts");
+  SetUpLogging(out / "log");
+  CatchStopSignals();
+  WriteFileAtomically(out / "config.textproto", ConfigToText(config));
+  auto context = std::make_shared<const ExperimentContext>(config, out);
+  zmq::context_t zmq_context(1);
+  auto front = StartFront(zmq_context, config, options);
+  Broker& broker = *front.broker;
+  Scheduler scheduler(broker, context->config, config.seed());
+  for (int e : config.encodings())
+    for (std::uint32_t r = 0; r < config.replicates(); ++r)
+      scheduler.Add(std::make_unique<EvolutionJob>(context, static_cast<v1::Encoding>(e), r));
+  Checkpointer checkpointer(out, context->config, nullptr);
+  return Serve(context, options, broker, scheduler, checkpointer);
+}
+
+int ResumeExperiment(const ServeOptions& options, const std::string& config_file) {
+  CheckBindPolicy(options);
+  const auto& out = options.out;
+  if (!std::filesystem::is_directory(out)) {
+    spdlog::error("no run directory {}", out.string());
+    return 2;
+  }
+  SetUpLogging(out / "log");
+  CatchStopSignals();
+  v1::Checkpoint checkpoint;
+  try {
+    checkpoint = LoadNewestCheckpoint(out / "checkpoint");
+    ValidateConfig(checkpoint.config());
+  } catch (const std::exception& e) {
+    spdlog::error("cannot resume {}: {}", out.string(), e.what());
+    return 2;
+  }
+  v1::ExperimentConfig config = checkpoint.config();
+  if (!config_file.empty()) {
+    const v1::ExperimentConfig wanted = LoadConfigFile(config_file);  // InvalidConfig reaches main
+    for (const auto& path : ResumeConfigChanges(checkpoint, wanted)) spdlog::warn("resume with a changed config: {}", path);
+    config = wanted;
+    WriteFileAtomically(out / "config.textproto", ConfigToText(config));
+  }
+  spdlog::info("resuming from checkpoint {} ({} evaluations done)", checkpoint.sequence(), checkpoint.evaluations_done());
+  auto context = std::make_shared<const ExperimentContext>(config, out);
+  zmq::context_t zmq_context(1);
+  auto front = StartFront(zmq_context, config, options);
+  Broker& broker = *front.broker;
+  Scheduler scheduler(broker, context->config, config.seed());
+  try {
+    for (const auto& state : checkpoint.jobs())
+      scheduler.Add(RestoreJob(context, state), {state.partial().begin(), state.partial().end()});
+  } catch (const std::exception& e) {
+    spdlog::error("cannot resume {}: the checkpoint does not fit the experiment: {}", out.string(), e.what());
+    return 2;
+  }
+  SchedulerProgress progress;
+  progress.evaluations_done = checkpoint.evaluations_done();
+  progress.evaluations_failed = checkpoint.evaluations_failed();
+  scheduler.set_progress(progress);
+  Checkpointer checkpointer(out, context->config, &checkpoint);
+  return Serve(context, options, broker, scheduler, checkpointer);
+}
+
+}  // namespace evosig

@@ -1,0 +1,73 @@
+// Runs many jobs at once over the broker: every job's current batch is in the queue together, so
+// workers never idle at one run's generation barrier. Results are stored by (job, position) and a
+// job is told its batch only when all of it is in, so arrival order never matters.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "master/cluster/broker.h"
+#include "master/jobs/job.h"
+#include "proto/experiment.pb.h"
+
+namespace evosig {
+
+struct SchedulerProgress {
+  std::uint64_t batches_done = 0;  // completed batches (generations) of all jobs, this incarnation
+  std::uint64_t evaluations_done = 0;
+  std::uint64_t evaluations_failed = 0;  // tasks given up on after max_attempts
+  std::size_t jobs_running = 0;
+  std::size_t jobs_finished = 0;
+};
+
+class Scheduler {
+ public:
+  enum class Outcome { kFinished, kStopped };
+
+  Scheduler(Broker& broker, const v1::ExperimentConfig& config, std::uint64_t seed);
+
+  // `partial`: results of the job's current batch already in (from a checkpoint); not sent again.
+  void Add(std::unique_ptr<Job> job, std::vector<v1::PartialResult> partial = {});
+  // Until every job (and follow-up) has finished, or `stop` becomes true (then in-flight
+  // evaluations are abandoned; Snapshot keeps the results already in). `tick` is called about
+  // once a second, `between_batches` after every loop turn, when no job is inside Complete.
+  Outcome Run(const std::atomic<bool>& stop, const std::function<void(const SchedulerProgress&)>& tick,
+              const std::function<void(const SchedulerProgress&)>& between_batches = {});
+
+  // Every job's state with the results of its current batch that are already in.
+  std::vector<v1::JobState> Snapshot();
+  void set_progress(const SchedulerProgress& progress) { progress_ = progress; }
+
+  const std::vector<std::unique_ptr<Job>>& jobs() const { return jobs_; }
+  const SchedulerProgress& progress() const { return progress_; }
+
+ private:
+  struct Running {
+    std::vector<std::optional<v1::EvaluationResult>> results;
+    std::size_t missing = 0;
+  };
+  void StartBatch(std::size_t job_index, std::vector<v1::PartialResult> partial = {});
+  void FinishBatch(std::size_t job_index);
+  void Accept(const CompletedTask& completed);
+
+  Broker& broker_;
+  const v1::ExperimentConfig& config_;
+  std::uint64_t seed_;
+  std::uint64_t id_prefix_;
+  std::uint64_t next_id_ = 0;
+  std::vector<std::unique_ptr<Job>> jobs_;
+  std::unordered_map<std::size_t, Running> running_;  // by job index
+  std::unordered_map<std::size_t, std::vector<v1::PartialResult>> restored_partial_;
+  std::unordered_map<std::uint64_t, std::pair<std::size_t, std::size_t>> owners_;  // task id -> (job, position)
+  SchedulerProgress progress_;
+};
+
+// The result recorded for a task that failed on every attempt: dead, with the reason.
+v1::EvaluationResult FailedEvaluation(const v1::EvaluationTask& task, const std::string& why);
+
+}  // namespace evosig

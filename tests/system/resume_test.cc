@@ -1,0 +1,219 @@
+// Bit-exact resume through the real binaries: SIGKILL at random moments, SIGTERM with another
+// worker count, SIGKILL in the middle of a checkpoint write, corrupt and foreign checkpoints.
+#include <algorithm>
+#include <cstdlib>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "master/checkpoint/checkpoint_file.h"
+#include "tests/support/smoke_run.h"
+#include "common/util/proto_io.h"
+
+namespace evosig {
+namespace {
+
+using namespace evosig::testing;
+using Tree = std::vector<std::pair<std::string, std::string>>;
+
+std::vector<std::string> Resume(const std::filesystem::path& dir, int workers) {
+  return {kMaster, "resume", dir.string(), "--local-workers", std::to_string(workers), "--no-report"};
+}
+
+class ResumeTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { reference_ = new Tree(RunSmoke("resume_reference", 2)); }
+  static void TearDownTestSuite() { delete reference_; }
+  static void ExpectSameResults(const std::filesystem::path& dir) {
+    const Tree actual = TreeContents(dir / "results");
+    ASSERT_EQ(actual.size(), reference_->size());
+    for (std::size_t i = 0; i < actual.size(); ++i) {
+      EXPECT_EQ(actual[i].first, (*reference_)[i].first);
+      EXPECT_TRUE(actual[i].second == (*reference_)[i].second) << "differs: " << actual[i].first;
+    }
+  }
+  static Tree* reference_;
+};
+Tree* ResumeTest::reference_ = nullptr;
+
+// The sequence number of the newest checkpoint file in DIR/checkpoint (-1 when there is none).
+long long NewestCheckpoint(const std::filesystem::path& dir) {
+  long long newest = -1;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "checkpoint", error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() < 9 || name.rfind("ckpt-", 0) != 0 || name.substr(name.size() - 3) != ".pb") continue;
+    newest = std::max(newest, std::stoll(name.substr(5, name.size() - 8)));
+  }
+  return newest;
+}
+
+TEST_F(ResumeTest, RepeatedSigkillAtRandomMomentsGivesIdenticalResults) {
+  // Kills wait for events, not for times: each start (or resume) writes a checkpoint at once, so a
+  // kill comes only after a second new one (some work is then safe), plus a random moment of up to
+  // a second so it lands anywhere in the work between checkpoints. However slow the machine, every
+  // attempt makes progress.
+  const auto dir = FreshRunDir("sigkill");
+  std::filesystem::create_directories(dir);
+  std::mt19937 moments(2026);
+  int kills = 0;
+  int code = -1;
+  for (int attempt = 0; attempt < 100 && code != 0; ++attempt) {
+    const long long before = NewestCheckpoint(dir);
+    Process master(attempt == 0 ? MasterRun(dir, 2) : Resume(dir, 2), (dir / "master.out").string());
+    while ((code = master.Wait(std::chrono::milliseconds(20))) == -1 && NewestCheckpoint(dir) < before + 2) {
+    }
+    if (code == -1) code = master.Wait(std::chrono::milliseconds(moments() % 1000));
+    if (code == -1) {
+      master.Signal(SIGKILL);
+      master.Wait(std::chrono::seconds(10));
+      ++kills;
+    }
+  }
+  ASSERT_EQ(code, 0) << ReadFile(dir / "master.out");
+  EXPECT_GE(kills, 2) << "the run finished before it could be interrupted";
+  ExpectSameResults(dir);
+}
+
+TEST_F(ResumeTest, SigtermCheckpointsAndExitsZeroThenResumesWithAnotherWorkerCount) {
+  const auto dir = FreshRunDir("sigterm");
+  std::filesystem::create_directories(dir);
+  {
+    Process master(MasterRun(dir, 2), (dir / "master.out").string());
+    ASSERT_EQ(master.Wait(std::chrono::seconds(3)), -1);
+    const auto signalled = std::chrono::steady_clock::now();
+    master.Signal(SIGTERM);
+    EXPECT_EQ(master.Wait(std::chrono::seconds(10)), 0);
+    EXPECT_LT(std::chrono::steady_clock::now() - signalled, std::chrono::seconds(5));
+  }
+  EXPECT_NE(ReadFile(dir / "log" / "master.log").find("stopped by a signal after a checkpoint"), std::string::npos);
+  Process resumed(Resume(dir, 1), (dir / "master.out").string());
+  ASSERT_EQ(resumed.Wait(std::chrono::seconds(240)), 0) << ReadFile(dir / "master.out");
+  ExpectSameResults(dir);
+}
+
+TEST_F(ResumeTest, SigkillDuringACheckpointWriteResumesFromThePreviousOne) {
+  const auto dir = FreshRunDir("midwrite");
+  std::filesystem::create_directories(dir);
+  // Every checkpoint write pauses 30 s between its durable temporary file and the rename.
+  setenv("EVOSIG_TEST_CHECKPOINT_PAUSE", "30", 1);
+  Process master(MasterRun(dir, 2), (dir / "master.out").string());
+  unsetenv("EVOSIG_TEST_CHECKPOINT_PAUSE");
+  ASSERT_TRUE(WaitForFile(dir / "checkpoint" / "paused", std::chrono::seconds(30)));
+  // The very first checkpoint (taken at the start) is the one paused: kill it mid-write.
+  master.Signal(SIGKILL);
+  master.Wait(std::chrono::seconds(10));
+  bool temporary = false;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "checkpoint"))
+    temporary |= e.path().string().ends_with(".pb.tmp");
+  EXPECT_TRUE(temporary) << "the kill did not land between write and rename";
+  // No complete checkpoint exists yet, so resume must say so clearly...
+  Process refused(Resume(dir, 2), (dir / "refused.out").string());
+  EXPECT_EQ(refused.Wait(std::chrono::seconds(20)), 2);
+  EXPECT_NE(ReadFile(dir / "refused.out").find("no checkpoint in"), std::string::npos) << ReadFile(dir / "refused.out");
+  // ...and a run that got further before a kill mid-write resumes from its last complete one.
+  const auto dir2 = FreshRunDir("midwrite2");
+  std::filesystem::create_directories(dir2);
+  {
+    Process first(MasterRun(dir2, 2), (dir2 / "master.out").string());
+    ASSERT_EQ(first.Wait(std::chrono::seconds(4)), -1);
+    first.Signal(SIGKILL);
+    first.Wait(std::chrono::seconds(10));
+  }
+  setenv("EVOSIG_TEST_CHECKPOINT_PAUSE", "30", 1);
+  Process second(Resume(dir2, 2), (dir2 / "master.out").string());
+  unsetenv("EVOSIG_TEST_CHECKPOINT_PAUSE");
+  ASSERT_TRUE(WaitForFile(dir2 / "checkpoint" / "paused", std::chrono::seconds(30)));
+  second.Signal(SIGKILL);
+  second.Wait(std::chrono::seconds(10));
+  Process third(Resume(dir2, 2), (dir2 / "master.out").string());
+  ASSERT_EQ(third.Wait(std::chrono::seconds(240)), 0) << ReadFile(dir2 / "master.out");
+  ExpectSameResults(dir2);
+}
+
+TEST_F(ResumeTest, CorruptNewestCheckpointIsReportedAndThePreviousUsed) {
+  const auto dir = FreshRunDir("corrupt");
+  std::filesystem::create_directories(dir);
+  {
+    Process master(MasterRun(dir, 2), (dir / "master.out").string());
+    ASSERT_EQ(master.Wait(std::chrono::milliseconds(4500)), -1);
+    master.Signal(SIGKILL);
+    master.Wait(std::chrono::seconds(10));
+  }
+  std::filesystem::path newest;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "checkpoint"))
+    if (e.path().extension() == ".pb" && e.path() > newest) newest = e.path();
+  ASSERT_FALSE(newest.empty());
+  std::filesystem::resize_file(newest, std::filesystem::file_size(newest) / 2);  // truncated
+  Process resumed(Resume(dir, 2), (dir / "master.out").string());
+  ASSERT_EQ(resumed.Wait(std::chrono::seconds(240)), 0) << ReadFile(dir / "master.out");
+  EXPECT_NE(ReadFile(dir / "log" / "master.log").find("trying the previous checkpoint"), std::string::npos);
+  ExpectSameResults(dir);
+}
+
+TEST_F(ResumeTest, ForeignInputsGiveClearErrors) {
+  // A missing directory.
+  Process missing(Resume(FreshRunDir("nowhere"), 1), (std::filesystem::path(::testing::TempDir()) / "nowhere.out").string());
+  EXPECT_EQ(missing.Wait(std::chrono::seconds(20)), 2);
+  EXPECT_NE(ReadFile(std::filesystem::path(::testing::TempDir()) / "nowhere.out").find("no run directory"), std::string::npos);
+
+  // A checkpoint written by a newer format.
+  const auto dir = FreshRunDir("newer");
+  std::filesystem::create_directories(dir);
+  {
+    Process master(MasterRun(dir, 1), (dir / "master.out").string());
+    ASSERT_EQ(master.Wait(std::chrono::seconds(2)), -1);
+    master.Signal(SIGTERM);
+    ASSERT_EQ(master.Wait(std::chrono::seconds(10)), 0);
+  }
+  std::filesystem::path newest;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "checkpoint"))
+    if (e.path().extension() == ".pb" && e.path() > newest) newest = e.path();
+  std::string bytes = ReadFile(newest);
+  const std::uint32_t newer = kCheckpointFormatVersion + 1;
+  std::memcpy(bytes.data() + 8, &newer, sizeof newer);
+  std::ofstream(newest, std::ios::binary | std::ios::trunc) << bytes;
+  Process refused(Resume(dir, 1), (dir / "refused.out").string());
+  EXPECT_EQ(refused.Wait(std::chrono::seconds(20)), 2);
+  EXPECT_NE(ReadFile(dir / "refused.out").find("newer than this evosig"), std::string::npos) << ReadFile(dir / "refused.out");
+
+  // `run` on a directory that holds a run.
+  Process again(MasterRun(dir, 1), (dir / "again.out").string());
+  EXPECT_EQ(again.Wait(std::chrono::seconds(20)), 2);
+  EXPECT_NE(ReadFile(dir / "again.out").find("use `evosig-master resume"), std::string::npos);
+}
+
+TEST_F(ResumeTest, ChangedConfigIsRefusedUnlessTheChangeIsSafe) {
+  const auto dir = FreshRunDir("changed");
+  std::filesystem::create_directories(dir);
+  {
+    Process master(MasterRun(dir, 2), (dir / "master.out").string());
+    ASSERT_EQ(master.Wait(std::chrono::seconds(2)), -1);
+    master.Signal(SIGTERM);
+    ASSERT_EQ(master.Wait(std::chrono::seconds(10)), 0);
+  }
+  const auto unsafe = dir / "unsafe.textproto";
+  std::ofstream(unsafe) << "preset: \"smoke\"\nseed: 99\n";
+  std::vector<std::string> args = Resume(dir, 2);
+  args.push_back("--config");
+  args.push_back(unsafe.string());
+  Process refused(args, (dir / "refused.out").string());
+  EXPECT_EQ(refused.Wait(std::chrono::seconds(20)), 2);
+  EXPECT_NE(ReadFile(dir / "refused.out").find("'seed' differs"), std::string::npos) << ReadFile(dir / "refused.out");
+
+  const auto safe = dir / "safe.textproto";
+  std::ofstream(safe) << "preset: \"smoke\"\ncluster { task_timeout_seconds: 45 }\ncheckpoint { keep: 5 }\n";
+  args.back() = safe.string();
+  Process resumed(args, (dir / "master.out").string());
+  ASSERT_EQ(resumed.Wait(std::chrono::seconds(240)), 0) << ReadFile(dir / "master.out");
+  EXPECT_NE(ReadFile(dir / "log" / "master.log").find("resume with a changed config: cluster.task_timeout_seconds"),
+            std::string::npos);
+  ExpectSameResults(dir);
+  // Resuming a finished run only rewrites the same tables.
+  Process finished(Resume(dir, 1), (dir / "finished.out").string());
+  EXPECT_EQ(finished.Wait(std::chrono::seconds(60)), 0) << ReadFile(dir / "finished.out");
+  ExpectSameResults(dir);
+}
+
+}  // namespace
+}  // namespace evosig
