@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   resume_cmd->callback([&] { exit_code = Guarded([&] { return ResumeExperiment(serve, resume_config); }); });
 
   std::filesystem::path report_dir;
-  std::string python = "/usr/bin/python3";
+  std::string python = analysis::kDefaultPython;
   CLI::App* report_cmd = app.add_subcommand("report", "Recompute the statistics and write DIR/report/index.html");
   report_cmd->add_option("dir", report_dir, "Run directory")->required()->check(CLI::ExistingDirectory);
   report_cmd->add_option("--python", python, "Interpreter with matplotlib")->capture_default_str();

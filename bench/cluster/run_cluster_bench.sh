@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Cluster benchmarks (issue 4), printed as numbers:
+# Cluster benchmarks, printed as numbers:
 #  1. master capacity: evaluations per second one master sustains with workers that answer at once;
 #  2. scaling: throughput of real evaluations with 2 local workers over 1.
 # Usage: bench/cluster/run_cluster_bench.sh [BUILD_DIR] [SYNTHETIC_WORKERS]

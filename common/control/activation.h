@@ -1,4 +1,4 @@
-// The CPPN activation functions of SPEC §3.1.
+// The CPPN activation functions of protocol §3.1.
 #pragma once
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// ANN (SPEC §3.3): minimal HyperNEAT. A CPPN paints the weights and biases of a 14-14-12 network
+// ANN (protocol §3.3): minimal HyperNEAT. A CPPN paints the weights and biases of a 14-14-12 network
 // on the servo substrate; the network is closed-loop on its own previous outputs plus a 1 Hz clock.
 #pragma once
 

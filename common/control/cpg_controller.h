@@ -1,4 +1,4 @@
-// Direct, CPG and CPG-f/b: the coupled oscillators of SPEC §3.2 driving the joints, open loop or
+// Direct, CPG and CPG-f/b: the coupled oscillators of protocol §3.2 driving the joints, open loop or
 // with the phase reset of CPG-f/b.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The 12 coupled phase oscillators of SPEC §3.2:
+// The 12 coupled phase oscillators of protocol §3.2:
 //   dθ_i/dt = 2πF + Σ_j α_j w sin(θ_j − θ_i − φ_ij),  α_i'' = β(β/4 (A_i − α_i) − α_i'),  γ_i = α_i cos θ_i
 // integrated by explicit Euler, every right-hand side from the previous state (as the original code).
 #pragma once

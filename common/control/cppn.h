@@ -1,6 +1,6 @@
 // A CPPN compiled for fast queries: neurons in topological order, incoming edges in flat arrays.
 // A query propagates once in that order, which equals nn2's synchronous update run for `depth`
-// steps on a feed-forward graph (SPEC §3.1).
+// steps on a feed-forward graph (protocol §3.1).
 #pragma once
 
 #include <span>

@@ -1,5 +1,5 @@
-// Where things sit on the robot's two substrates: the 4 x 3 oscillator grid of the CPG (SPEC §3.2)
-// and the 12 servo positions used by SUPG and ANN (SPEC §3.4).
+// Where things sit on the robot's two substrates: the 4 x 3 oscillator grid of the CPG (protocol §3.2)
+// and the 12 servo positions used by SUPG and ANN (protocol §3.4).
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-// SUPG (SPEC §3.3): 12 single-unit pattern generators, one CPPN queried at each servo position with
+// SUPG (protocol §3.3): 12 single-unit pattern generators, one CPPN queried at each servo position with
 // a per-leg timer that restarts on touchdown, after a per-leg start offset.
 #pragma once
 

@@ -59,7 +59,7 @@ bool DriftedTooFar(const std::array<double, 3>& from, const std::array<double, 3
   return false;
 }
 
-// The run, the settling and the flip check, on a world restored to the start state (SPEC §1.4 as
+// The run, the settling and the flip check, on a world restored to the start state (protocol §1.4 as
 // the authors' Simu::_make_robot_init does it; each difference is a setting, docs/fidelity.md).
 // Fills position, death and contacts of `result`; may throw OdeError.
 void Simulate(const v1::EvaluationTask& task, const RobotState& start, v1::EvaluationResult& result,
@@ -127,7 +127,7 @@ void Simulate(const v1::EvaluationTask& task, const RobotState& start, v1::Evalu
   }
 
   if (finite && !stopped) {
-    // Post-run settling with the last targets held (SPEC §1.4 step 4).
+    // Post-run settling with the last targets held (protocol §1.4 step 4).
     const auto origin = world.TorsoPosition();
     const bool drift_every_step = s.settle_drift_check() == v1::SETTLE_DRIFT_EVERY_STEP;
     StillnessCounter stillness(origin, s.settle_stable_tolerance(), s.settle_stable_steps());

@@ -1,4 +1,4 @@
-// One evaluation (SPEC §1.4-§1.5): genome -> controller -> 5 s of ODE -> settling -> result.
+// One evaluation (protocol §1.4-§1.5): genome -> controller -> 5 s of ODE -> settling -> result.
 // This is the whole of a worker's science; it keeps no state between calls except the cache of
 // settled start poses, which depends only on the settings and the removed legs.
 #pragma once

@@ -1,4 +1,4 @@
-// What each of the five encodings needs from a genome (SPEC §3.3): its name, the CPPN's ports and
+// What each of the five encodings needs from a genome (protocol §3.3): its name, the CPPN's ports and
 // the activation functions its neurons may use.
 #pragma once
 

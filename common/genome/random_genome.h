@@ -1,4 +1,4 @@
-// The initial genomes of SPEC §3.1 / §3.3, drawn from a project-owned random stream.
+// The initial genomes of protocol §3.1 / §3.3, drawn from a project-owned random stream.
 #pragma once
 
 #include "proto/genome.pb.h"

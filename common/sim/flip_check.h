@@ -1,4 +1,4 @@
-// The flip check of the authors' Simu (protocol: SPEC §1.4 step 5): after settling, every target
+// The flip check of the authors' Simu (protocol: protocol §1.4 step 5): after settling, every target
 // is set to 0 and the world is stepped until the torso touches the ground, at most `max_steps`
 // times; a robot that rests on its back (or falls onto it) then touches, and is dead.
 #pragma once

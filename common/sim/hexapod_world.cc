@@ -31,7 +31,7 @@ constexpr double kServoDeadZone = 1e-5;
 dGeomID MakeCapsule(dWorldID world, dBodyID& body, double mass, double radius, double length,
                     const dVector3 centre, const dVector3 axis) {
   body = dBodyCreate(world);
-  // ODE's capsule length excludes the two hemispherical caps; the SPEC's includes them.
+  // ODE's capsule length excludes the two hemispherical caps; the protocol's includes them.
   const double cylinder = length - 2 * radius;
   dMass m;
   dMassSetCapsuleTotal(&m, mass, 3, radius, cylinder);
@@ -73,7 +73,7 @@ HexapodWorld::HexapodWorld(const v1::SimulationSettings& settings, const std::ve
   dWorldSetGravity(world_, 0, 0, settings.gravity());
   dWorldSetContactMaxCorrectingVel(world_, settings.contact_max_correcting_vel());
   dWorldSetQuickStepNumIterations(world_, static_cast<int>(settings.quickstep_iterations()));
-  // World ERP and CFM stay at ODE's defaults (SPEC §1.3).
+  // World ERP and CFM stay at ODE's defaults (protocol §1.3).
   ground_ = dCreatePlane(nullptr, 0, 0, 1, 0);
   contact_group_ = dJointGroupCreate(0);
   contact_buffer_.resize(settings.max_contacts_per_pair());

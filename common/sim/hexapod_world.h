@@ -1,4 +1,4 @@
-// One ODE world holding one hexapod (SPEC §1): the bodies, the 18 hinge servos, the ground and the
+// One ODE world holding one hexapod (protocol §1): the bodies, the 18 hinge servos, the ground and the
 // contact rules. A world is built fresh in the build pose for every evaluation and then given the
 // settled start state, so nothing of one evaluation (ODE's geom lists, warm data) leaks into the next.
 #pragma once

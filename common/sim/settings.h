@@ -1,4 +1,4 @@
-// The simulator's settings: SPEC §1 and §3.2 as defaults, any of which a config may override.
+// The simulator's settings: protocol §1 and §3.2 as defaults, any of which a config may override.
 #pragma once
 
 #include <cstdint>
@@ -14,7 +14,7 @@ class InvalidSettings : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Every field present, with the value SPEC.md gives.
+// Every field present, with the value the protocol gives (docs/protocol.md, docs/fidelity.md).
 v1::SimulationSettings DefaultSimulationSettings();
 
 // The defaults with every field that `overrides` has present replaced by its value.

@@ -1,4 +1,4 @@
-// The settled start pose of SPEC §1.4 step 1: the robot dropped with a fine step until it rests.
+// The settled start pose of protocol §1.4 step 1: the robot dropped with a fine step until it rests.
 // It is computed once per robot variant (settings + removed legs) and every evaluation of that
 // variant starts from an exact copy.
 #pragma once

@@ -1,4 +1,4 @@
-// The SPEC's settling test (§1.4 steps 1 and 4): the torso is stable once it has moved less than a
+// The protocol's settling test (§1.4 steps 1 and 4): the torso is stable once it has moved less than a
 // tolerance on more than a given number of consecutive steps.
 #pragma once
 

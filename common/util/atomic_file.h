@@ -1,6 +1,6 @@
 // Durable atomic replacement of a file: write a temporary file in the same directory, fsync it,
 // rename it over the target, fsync the directory. A crash leaves either the old or the new file,
-// never half of one (reference/distributed_practices.md §4.1).
+// never half of one (write to a temporary file, fsync, rename, fsync the directory).
 #pragma once
 
 #include <filesystem>

@@ -1,4 +1,4 @@
-// Beneficial mutations (SPEC §7, the paper's Fig. 6 and S1): mutants that are viable (f1 > -1,
+// Beneficial mutations (protocol §7, the paper's Fig. 6 and S1): mutants that are viable (f1 > -1,
 // strict: f1 > -0.5) and produce a diverse gait (f2 > 0.5).
 #pragma once
 
@@ -10,7 +10,7 @@ inline constexpr double kViablePerformanceChange = -1.0;        // f1 < -1: leth
 inline constexpr double kStrictViablePerformanceChange = -0.5;  // at most 50 % loss
 inline constexpr double kDiverseGait = 0.5;                     // f2 > 0.5
 
-// Dead mutants (torso or legs touched, SPEC §1.4) are never beneficial, whatever their f1: in
+// Dead mutants (torso or legs touched, protocol §1.4) are never beneficial, whatever their f1: in
 // evolution they would score -10000 and leave no offspring. They still count as mutants.
 bool IsBeneficial(double f1, double f2, bool dead);
 bool IsStrictlyBeneficial(double f1, double f2, bool dead);

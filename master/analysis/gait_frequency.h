@@ -1,4 +1,4 @@
-// Gait frequency of a joint target signal (SPEC §7; the paper reports e.g. 3.81 ± 0.73 Hz for
+// Gait frequency of a joint target signal (protocol §7; the paper reports e.g. 3.81 ± 0.73 Hz for
 // SUPG), in the two ways evosig computes it: as the authors' servo_frequency() counts it, and as
 // the dominant DFT frequency.
 #pragma once

@@ -1,4 +1,4 @@
-// Rank-based tests of SPEC §8, as scipy.stats computes them (normal / chi-squared approximations,
+// Rank-based tests of protocol §8, as scipy.stats computes them (normal / chi-squared approximations,
 // tie-corrected). Ranks are mid-ranks for ties.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Damage-recovery summaries of SPEC §7 from one run's per-generation proportion series (the best
+// Damage-recovery summaries of protocol §7 from one run's per-generation proportion series (the best
 // forward displacement with |δ| ≤ 1° on the damaged robot divided by the intact champion's).
 #pragma once
 

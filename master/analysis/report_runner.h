@@ -17,6 +17,9 @@ std::filesystem::path ReportScriptPath();
 // the report was written (also when only its figures were skipped, which is logged as a warning
 // naming the missing matplotlib), 1 when the statistics failed (malformed CSV: logged with file and
 // line), the script is missing, the interpreter cannot be started, or the script failed.
+// The interpreter with Debian's numpy and matplotlib (not the first python3 on some PATHs).
+inline constexpr const char* kDefaultPython = "/usr/bin/python3";
+
 int RunReport(const std::filesystem::path& run_dir, const std::string& python);
 
 }  // namespace evosig::analysis

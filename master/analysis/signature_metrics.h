@@ -1,4 +1,4 @@
-// The two coordinates of a mutant in the evolvability signature (SPEC §7): f1, the relative change
+// The two coordinates of a mutant in the evolvability signature (protocol §7): f1, the relative change
 // of forward displacement, and f2, the gait diversity (one minus the normalised mutual information
 // of the parent's and the mutant's binary behaviour vectors).
 #pragma once
@@ -12,7 +12,7 @@ namespace evosig::analysis {
 // undefined, so it saturates at ±this (finite, so CSVs stay numeric; far outside any plot range).
 inline constexpr double kSaturatedPerformanceChange = 1e6;
 
-// f1 = (P' - P) / |P|. Identical to SPEC's (P' - P) / P for every P > 0 (a champion walks forward);
+// f1 = (P' - P) / |P|. Identical to the protocol's (P' - P) / P for every P > 0 (a champion walks forward);
 // dividing by |P| keeps "f1 > 0 = the mutant walked further forward" if a parent ever went backward.
 // P = 0: 0 when P' = 0, else ±kSaturatedPerformanceChange by the sign of P'. A non-finite P or P'
 // (a simulation that blew up) gives -kSaturatedPerformanceChange: such a mutant counts as lethal.

@@ -241,7 +241,7 @@ void AddRecoverySummary(const RecoverySummaryTable& t, Outputs& out, std::vector
   }
 }
 
-// ---- gait_frequency.csv: the champions' gait frequency (SPEC §7), one value per replicate.
+// ---- gait_frequency.csv: the champions' gait frequency (protocol §7), one value per replicate.
 void AddGaitFrequency(const GaitFrequencyTable& t, std::vector<Quantity>& quantities) {
   Quantity count_mean, count_max, dft_mean;
   count_mean.name = "gait_frequency_hz";

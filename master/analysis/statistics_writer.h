@@ -1,5 +1,5 @@
 // Turns the result CSVs of a run directory into the tables and density grids of the report
-// (SPEC §7–§8). A pure function of DIR/results/*.csv: it can be rerun at any time and writes
+// (protocol §7–§8). A pure function of DIR/results/*.csv: it can be rerun at any time and writes
 // byte-identical files for identical inputs. docs/analysis.md lists every file and column.
 #pragma once
 
@@ -9,7 +9,7 @@
 namespace evosig::analysis {
 
 struct StatisticsOptions {
-  double signature_f1_lo = -2.0;  // y range of the signature density (SPEC §7 default [-2, 1])
+  double signature_f1_lo = -2.0;  // y range of the signature density (protocol §7 default [-2, 1])
   double signature_f1_hi = 1.0;
   std::size_t grid_points = 100;  // per axis
 };

@@ -6,6 +6,7 @@
 #include <google/protobuf/text_format.h>
 
 #include "common/genome/encoding.h"
+#include "master/cluster/broker_settings.h"
 #include "common/sim/settings.h"
 #include "common/util/proto_io.h"
 
@@ -21,23 +22,26 @@ v1::ExperimentConfig PaperPreset() {
   c.set_replicates(20);
   c.mutable_evolution()->set_population_size(100);
   c.mutable_evolution()->set_generations(8000);
+  // The operators' numbers come from their settings' defaults (protocol §4), written once there.
+  const evolution::RealVariationSettings direct;
   auto* d = c.mutable_direct_variation();
-  d->set_mutation_probability(0.1);
-  d->set_mutation_eta(10);
-  d->set_crossover_probability(0.1);
-  d->set_crossover_eta(10);
-  d->set_sbx_equal_genes(v1::SBX_EQUAL_GENES_ZERO);
+  d->set_mutation_probability(direct.mutation_probability);
+  d->set_mutation_eta(direct.mutation_eta);
+  d->set_crossover_probability(direct.crossover_probability);
+  d->set_crossover_eta(direct.crossover_eta);
+  d->set_sbx_equal_genes(v1::SBX_EQUAL_GENES_ZERO);  // the 2014 sferes2's (docs/fidelity.md); the generic core is textbook
+  const evolution::CppnMutationSettings cppn;
   auto* n = c.mutable_cppn_variation();
-  n->set_weight_probability(0.1);
-  n->set_weight_eta(10);
-  n->set_activation_probability(0.01);
-  n->set_add_connection_probability(0.05);
-  n->set_delete_connection_probability(0.1);
-  n->set_add_neuron_probability(0.05);
-  n->set_delete_neuron_probability(0.01);
-  n->set_max_neurons(kMaxCppnNeurons);
-  n->set_max_connections(kMaxCppnConnections);
-  n->set_add_connection_duplicates(true);
+  n->set_weight_probability(cppn.weight_probability);
+  n->set_weight_eta(cppn.weight_eta);
+  n->set_activation_probability(cppn.activation_probability);
+  n->set_add_connection_probability(cppn.add_connection_probability);
+  n->set_delete_connection_probability(cppn.delete_connection_probability);
+  n->set_add_neuron_probability(cppn.add_neuron_probability);
+  n->set_delete_neuron_probability(cppn.delete_neuron_probability);
+  n->set_max_neurons(static_cast<std::uint32_t>(cppn.max_neurons));
+  n->set_max_connections(static_cast<std::uint32_t>(cppn.max_connections));
+  n->set_add_connection_duplicates(cppn.add_connection_duplicates);
   c.mutable_mutation_intensity()->set_reading(v1::INTENSITY_SCALES_STEP);
   auto* o = c.mutable_objectives();
   o->set_goal_x(0);
@@ -61,10 +65,11 @@ v1::ExperimentConfig PaperPreset() {
   r->set_threshold(0.85);
   r->set_intensity(1.0);
   auto* k = c.mutable_cluster();
-  k->set_heartbeat_interval_ms(1000);
-  k->set_liveness(5);
-  k->set_task_timeout_seconds(300);
-  k->set_max_attempts(3);
+  const BrokerSettings broker;
+  k->set_heartbeat_interval_ms(broker.heartbeat_interval_ms);
+  k->set_liveness(broker.liveness);
+  k->set_task_timeout_seconds(broker.task_timeout_seconds);
+  k->set_max_attempts(broker.max_attempts);
   c.mutable_checkpoint()->set_interval_seconds(600);
   c.mutable_checkpoint()->set_keep(3);
   return c;
@@ -94,7 +99,6 @@ v1::ExperimentConfig SmokePreset() {
   c.mutable_recovery()->set_generations(1);
   // Fast failure detection so fault-injection tests finish quickly.
   c.mutable_cluster()->set_heartbeat_interval_ms(200);
-  c.mutable_cluster()->set_liveness(5);
   c.mutable_cluster()->set_task_timeout_seconds(30);
   c.mutable_checkpoint()->set_interval_seconds(1);
   return c;

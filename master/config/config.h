@@ -19,7 +19,7 @@ class InvalidConfig : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// "smoke" (seconds, for tests), "demo" (every stage, minutes on 2 cores), "paper" (SPEC's numbers).
+// "smoke" (seconds, for tests), "demo" (every stage, minutes on 2 cores), "paper" (the protocol's numbers).
 std::vector<std::string> PresetNames();
 v1::ExperimentConfig Preset(const std::string& name);  // InvalidConfig for an unknown name
 

@@ -1,6 +1,6 @@
-// The champion of a final population (SPEC §6.2): the living individual with the best obj0 among
+// The champion of a final population (protocol §6.2): the living individual with the best obj0 among
 // those whose trajectory angle satisfies |delta| <= max_angle_degrees (1 degree).
-// The SPEC is silent when nobody qualifies; then, in this order:
+// The protocol is silent when nobody qualifies; then, in this order:
 //   1. no living individual has |delta| <= max_angle_degrees: the living individual with the
 //      smallest |delta|, ties broken by the best obj0;
 //   2. every individual is dead: index 0.

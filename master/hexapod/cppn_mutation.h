@@ -1,5 +1,5 @@
-// Mutation of a CPPN genome (SPEC §4; nn2's DnnFF::mutate as described in
-// reference/original_code_facts.md §3.3). One call tries, in this order:
+// Mutation of a CPPN genome (protocol §4; nn2's DnnFF::mutate, gen_dnn_ff.hpp, as read in
+// docs/fidelity.md). One call tries, in this order:
 //   1. each connection: with p_weight, polynomial mutation of its gene g = (w + 2)/4 on [0, 1]
 //      (sferes2's simple form, eta_m), w = 4g - 2;
 //   2. each hidden and output neuron: with p_activation, a uniform redraw over the encoding's

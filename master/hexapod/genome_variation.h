@@ -1,4 +1,4 @@
-// Variation of the project's genomes (SPEC §4): Direct genes by SBX and polynomial mutation, CPPNs
+// Variation of the project's genomes (protocol §4): Direct genes by SBX and polynomial mutation, CPPNs
 // by mutation only (their crossover copies the parents, as sferes2's gen::Hnn::cross).
 #pragma once
 
@@ -12,7 +12,7 @@
 namespace evosig::evolution {
 
 struct GenomeVariationSettings {
-  RealVariationSettings direct;  // SPEC §4 defaults: p_m 0.1, eta_m 10, p_c 0.1, eta_c 10, [0, 1]
+  RealVariationSettings direct;  // protocol §4 defaults: p_m 0.1, eta_m 10, p_c 0.1, eta_c 10, [0, 1]
   CppnMutationSettings cppn;
 };
 
@@ -21,7 +21,7 @@ struct GenomeVariationSettings {
 std::pair<v1::Genome, v1::Genome> CrossGenomes(const v1::Genome& a, const v1::Genome& b,
                                                const GenomeVariationSettings& settings, Rng& rng);
 
-// One application of the mutation operator at intensity k (SPEC §4; k = 1 during evolution).
+// One application of the mutation operator at intensity k (protocol §4; k = 1 during evolution).
 void MutateGenome(v1::Genome& genome, const GenomeVariationSettings& settings, double intensity,
                   Rng& rng);
 

@@ -1,4 +1,4 @@
-// The three objectives of SPEC §2, computed from the workers' evaluation results:
+// The three objectives of protocol §2, computed from the workers' evaluation results:
 //   obj0 = -||(x, y) - goal||, rounded to distance_resolution (1 cm);
 //   obj1 = -|delta| in degrees, rounded to angle_resolution (0.01 degree);
 //   obj2 = (1/N) sum over the living j != i of Hamming(B_i, B_j), N = size of the ranked population;

@@ -1,5 +1,5 @@
-// Stage 1 (SPEC §6.1): NSGA-II on the intact robot for one encoding and replicate. Each
-// generation appends a row to the evolution table; at the end the champion (SPEC §6.2) is written
+// Stage 1 (protocol §6.1): NSGA-II on the intact robot for one encoding and replicate. Each
+// generation appends a row to the evolution table; at the end the champion (protocol §6.2) is written
 // and its signature and recovery jobs follow.
 #pragma once
 

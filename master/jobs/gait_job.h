@@ -1,4 +1,4 @@
-// The champion's gait frequency (SPEC §7): the champion is evaluated once more on the intact robot
+// The champion's gait frequency (protocol §7): the champion is evaluated once more on the intact robot
 // with its joint target signals recorded. Per servo, the frequency is counted as the authors'
 // Simu::servo_frequency() counts it (descending onsets per second) and, beside it, taken as the
 // dominant DFT frequency; each is averaged over the 18 servos as the paper does ("averaged across

@@ -1,4 +1,4 @@
-// Stage 4 (SPEC §6.4): for one damage scenario, a population of mutants of the champion evolves on
+// Stage 4 (protocol §6.4): for one damage scenario, a population of mutants of the champion evolves on
 // the damaged robot. Each generation records the best displacement with |δ| within the champion
 // rule's angle over the champion's intact displacement; at the end, the generations to reach the
 // threshold (G_d when never) and the final proportion.

@@ -18,7 +18,7 @@ SignatureJob::SignatureJob(std::shared_ptr<const ExperimentContext> context, v1:
       champion_(champion),
       parent_(std::move(champion_result)),
       done_(done) {
-  // One application of the mutation operator per mutant (SPEC §6.3), from the job's own stream.
+  // One application of the mutation operator per mutant (protocol §6.3), from the job's own stream.
   Rng rng(context_->SeedFor(key()));
   const auto& signature = context_->config.signature();
   for (double k : signature.intensities())

@@ -1,5 +1,5 @@
-// Stage 3 (SPEC §6.3): M mutants of a champion at each mutation intensity, evaluated on the intact
-// robot, giving the (f2, f1) points of its evolvability signature (SPEC §7).
+// Stage 3 (protocol §6.3): M mutants of a champion at each mutation intensity, evaluated on the intact
+// robot, giving the (f2, f1) points of its evolvability signature (protocol §7).
 #pragma once
 
 #include <memory>

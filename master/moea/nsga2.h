@@ -1,4 +1,4 @@
-// NSGA-II as in sferes2 (SPEC §5), driven from outside by ask/tell so that evaluations can run
+// NSGA-II as in sferes2 (protocol §5), driven from outside by ask/tell so that evaluations can run
 // anywhere and in any order:
 //
 //   Nsga2<Genome, Outcome> ea(settings, variation, objectives, Rng(seed));
@@ -68,7 +68,7 @@ class Nsga2 {
   using IndividualT = Individual<Genome, Outcome>;
   using StateT = Nsga2State<Genome, Outcome>;
 
-  // The initial population is `initial` when given (e.g. mutants of a champion, SPEC §6.4; at
+  // The initial population is `initial` when given (e.g. mutants of a champion, protocol §6.4; at
   // least population_size of them, the best population_size survive), else population_size
   // genomes from variation->Random.
   Nsga2(Nsga2Settings settings, std::shared_ptr<const Variation<Genome>> variation,

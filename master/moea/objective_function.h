@@ -1,5 +1,5 @@
 // Turns evaluation outcomes into objectives (maximised). It sees the whole population being
-// ranked at once because an objective may depend on the others (behavioural diversity, SPEC §2).
+// ranked at once because an objective may depend on the others (behavioural diversity, protocol §2).
 #pragma once
 
 #include <cstddef>

@@ -1,5 +1,5 @@
 // Polynomial mutation of one real gene (Deb & Agrawal), in the two forms in use:
-// - kSimple: sferes2's EvoFloat form, the one the paper's code used (SPEC §4):
+// - kSimple: sferes2's EvoFloat form, the one the paper's code used (protocol §4):
 //     delta = (2u)^(1/(eta+1)) - 1 if u < 0.5, else 1 - (2(1-u))^(1/(eta+1)),  delta in (-1, 1)
 //   and x <- clip(x + k * delta * (hi - lo), lo, hi).
 // - kBoundaryAware: Deb's revised form (NSGA-II C code, DEAP's mutPolynomialBounded), which shapes

@@ -1,5 +1,5 @@
 // Variation of a vector of real genes on [lower, upper]: SBX crossover and per-gene polynomial
-// mutation. Used by the Direct encoding (SPEC §4) and by the ZDT/DTLZ benchmark runs.
+// mutation. Used by the Direct encoding (protocol §4) and by the ZDT/DTLZ benchmark runs.
 #pragma once
 
 #include <span>
@@ -21,14 +21,14 @@ struct RealVariationSettings {
   double crossover_probability = 0.1;
   double crossover_eta = 10.0;
   // Given a crossed pair, each gene is crossed with this probability. sferes2's EvoFloat crosses
-  // every gene (1.0, the SPEC default); Deb's NSGA-II code and DEAP use 0.5.
+  // every gene (1.0, the protocol default); Deb's NSGA-II code and DEAP use 0.5.
   double crossover_gene_probability = 1.0;
   // The generic operators are the textbook ones; the hexapod presets choose the 2014 sferes2 SBX.
   SbxEqualGenes equal_genes = SbxEqualGenes::kInherit;
   IntensityReading intensity_reading = IntensityReading::kScalesStep;
 };
 
-// Probability p scaled by intensity k and capped at 1 (SPEC §4).
+// Probability p scaled by intensity k and capped at 1 (protocol §4).
 double ScaledProbability(double p, double intensity);
 
 // Turns a and b (copies of the parents, equal lengths) into the two children.

@@ -1,4 +1,4 @@
-// Parent selection of NSGA-II as sferes2's _selection / _tournament (SPEC §5).
+// Parent selection of NSGA-II as sferes2's _selection / _tournament (protocol §5).
 #pragma once
 
 #include <cstddef>

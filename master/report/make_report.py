@@ -44,7 +44,7 @@ SCENARIO = {1: "Scenario 1: right-middle leg removed",
             3: "Scenario 3: right-middle and left-rear legs removed"}
 SUPPLEMENT_TABLE = {1: "S3", 2: "S4", 3: "S5"}
 
-# SPEC §9 / the paper's text: the numbers a reproduction is read against.
+# protocol §9 / the paper's text: the numbers a reproduction is read against.
 PAPER_FINAL_DISPLACEMENT = {"direct": (1.92, 0.19), "cpg": (1.79, 0.08), "cpg-fb": (1.68, 0.13),
                             "ann": (2.93, 1.60), "supg": (2.78, 1.43)}
 PAPER_SIGNATURE = {"direct": (11.9, 0.33), "cpg": (12.7, 0.36), "cpg-fb": (16.6, 0.74),
@@ -453,7 +453,7 @@ def headline_section(run):
         rows.append([f"SUPG generations to recover 85 %, scenario {s} (median)", "SUPG",
                      fmt(paper, 5), fmt(mine[0], 5) + f" (IQR {fmt(mine[1], 4)})" if mine else "–",
                      agreement(paper, mine)])
-    return ("<p>The paper's headline numbers (SPEC §9, Tarapore &amp; Mouret 2015) beside this "
+    return ("<p>The paper's headline numbers (Tarapore &amp; Mouret 2015, results and abstract) beside this "
             "run's. “✓” marks a paper median inside this run's interquartile range. The median "
             "signature is the median over all pooled mutants at intensity 1 (decrement = "
             "−100·f<sub>1</sub>).</p>\n" +

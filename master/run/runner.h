@@ -6,19 +6,21 @@
 #include <filesystem>
 #include <string>
 
+#include "master/analysis/report_runner.h"
+#include "master/cluster/broker_settings.h"
 #include "proto/experiment.pb.h"
 
 namespace evosig {
 
 struct ServeOptions {
   std::filesystem::path out;            // the run directory
-  std::string bind = "tcp://127.0.0.1:0";
+  std::string bind = kLoopbackEphemeralBind;
   int local_workers = 0;
   std::string worker_binary;
   bool curve = false;                   // CURVE encryption + authorized worker keys (DIR/keys)
   bool insecure = false;                // allow a non-loopback bind without CURVE
   bool report = true;                   // write the report at the end
-  std::string python = "/usr/bin/python3";
+  std::string python = analysis::kDefaultPython;
 };
 
 // Exit codes: 0 finished, or stopped by a signal after a checkpoint (resumable); 1 failure;

@@ -17,7 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Every figure of SPEC §8, by the id make_report.py gives its <figure>.
+// Every figure of protocol §8, by the id make_report.py gives its <figure>.
 const char* const kFigureIds[] = {
     "fig-performance-timeline", "fig-final-performance",   "fig-signature-density",
     "fig-beneficial",           "fig-beneficial-strict",   "fig-signature-intensities",

@@ -1,4 +1,4 @@
-// f1 and f2 of SPEC §7 on hand-computed cases. With N entries, Roulston's terms are
+// f1 and f2 of protocol §7 on hand-computed cases. With N entries, Roulston's terms are
 // (S - 1)/(2N) for an entropy and (S_a + S_b - S_joint - 1)/(2N) for a joint entropy.
 #include "master/analysis/signature_metrics.h"
 

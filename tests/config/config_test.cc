@@ -41,7 +41,7 @@ TEST(Config, EveryPresetIsValidAndThePaperPresetHasTheSpecNumbers) {
     EXPECT_EQ(c.direct_variation().sbx_equal_genes(), v1::SBX_EQUAL_GENES_ZERO) << name;
     EXPECT_EQ(c.mutation_intensity().reading(), v1::INTENSITY_SCALES_STEP) << name;
   }
-  // SPEC §9: 5 x 20 x (8000 + 3 x 10000) x 100 ≈ 3.8e8 evaluations.
+  // protocol §9: 5 x 20 x (8000 + 3 x 10000) x 100 ≈ 3.8e8 evaluations.
   EXPECT_NEAR(static_cast<double>(PlannedEvaluations(paper)), 3.8e8, 0.02e8);
 }
 
@@ -58,7 +58,7 @@ recovery { scenarios { removed_legs: 2 } })",
   EXPECT_EQ(c.replicates(), 3u);
   EXPECT_EQ(c.evolution().population_size(), 16u);  // from the demo preset
   EXPECT_DOUBLE_EQ(c.simulation().friction_mu(), 0.9);
-  EXPECT_DOUBLE_EQ(c.simulation().slip(), 0.01);  // untouched SPEC default
+  EXPECT_DOUBLE_EQ(c.simulation().slip(), 0.01);  // untouched protocol default
   ASSERT_EQ(c.recovery().scenarios_size(), 1);
   EXPECT_EQ(c.recovery().scenarios(0).removed_legs(0), 2u);
 }

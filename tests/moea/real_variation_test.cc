@@ -30,7 +30,7 @@ class RealMutationIntensity : public ::testing::TestWithParam<double> {};
 
 TEST_P(RealMutationIntensity, RateAndMeanPerturbationScaleWithK) {
   const double k = GetParam();
-  RealVariationSettings settings;  // SPEC: p 0.1, eta 10, [0, 1], simple form
+  RealVariationSettings settings;  // protocol §4: p 0.1, eta 10, [0, 1], simple form
   constexpr std::size_t kGenes = 200000;
   std::vector<double> genes(kGenes, 0.5);
   Rng rng(17);
