@@ -16,6 +16,9 @@ add_library(evosig_analysis STATIC
   statistics_writer.cc)
 target_compile_features(evosig_analysis PUBLIC cxx_std_20)  # its headers use std::span
 target_link_libraries(evosig_analysis PUBLIC Eigen3::Eigen fmt::fmt evosig_util PRIVATE spdlog::spdlog Boost::headers)
-# The report script runs from the source tree unless EVOSIG_REPORT_SCRIPT names another one.
+# The report script: EVOSIG_REPORT_SCRIPT if set, else the installed one beside an installed master
+# (PREFIX/share/evosig), else the source tree's.
+include(GNUInstallDirs)
 target_compile_definitions(evosig_analysis PRIVATE
-  EVOSIG_REPORT_SCRIPT_DEFAULT="${evosig_SOURCE_DIR}/master/report/make_report.py")
+  EVOSIG_REPORT_SCRIPT_DEFAULT="${evosig_SOURCE_DIR}/master/report/make_report.py"
+  EVOSIG_REPORT_SCRIPT_INSTALLED="${CMAKE_INSTALL_DATADIR}/evosig/make_report.py")

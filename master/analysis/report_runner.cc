@@ -43,6 +43,14 @@ int RunProcess(const std::vector<std::string>& args, int* spawn_error) {
 std::filesystem::path ReportScriptPath() {
   if (const char* overridden = std::getenv("EVOSIG_REPORT_SCRIPT"); overridden && *overridden)
     return overridden;
+  // An installed master (PREFIX/bin) finds the script in PREFIX/share/evosig; a master in the build
+  // tree uses the source tree's.
+  std::error_code error;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    const auto installed = self.parent_path() / ".." / EVOSIG_REPORT_SCRIPT_INSTALLED;
+    if (std::filesystem::exists(installed, error)) return std::filesystem::weakly_canonical(installed, error);
+  }
   return EVOSIG_REPORT_SCRIPT_DEFAULT;
 }
 
@@ -58,6 +66,7 @@ int RunReport(const std::filesystem::path& run_dir, const std::string& python) {
     spdlog::error("report: script {} not found (set EVOSIG_REPORT_SCRIPT)", script.string());
     return 1;
   }
+  spdlog::info("report: {} {}", python, script.string());
   int spawn_error = 0;
   const int status = RunProcess({python, script.string(), run_dir.string()}, &spawn_error);
   if (status == -1) {

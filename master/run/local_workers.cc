@@ -45,7 +45,7 @@ void LocalWorkers::Start(const std::string& binary, const std::string& endpoint,
     }
     pids_.push_back(pid);
   }
-  spdlog::info("started {} local worker(s) on {}", count, endpoint);
+  spdlog::info("started {} local worker(s) ({}) on {}", count, binary, endpoint);
 }
 
 void LocalWorkers::Stop(double grace_seconds) {
