@@ -38,7 +38,7 @@ class FakeJob : public Job {
   }
 
   std::vector<std::vector<v1::EvaluationResult>> completed;  // every batch's results, as told
-  std::vector<std::unique_ptr<Job>> follow_ups;               // handed over when finished
+  std::vector<std::unique_ptr<Job>> follow_ups;              // handed over when finished
 
  private:
   int id_;

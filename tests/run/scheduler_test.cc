@@ -1,0 +1,331 @@
+// The Scheduler over a real Broker and a fake worker thread (Run blocks, as in the master), with
+// fake jobs. The worker decides which tasks it holds to answer and in what order, so arrival order
+// is the test's to choose; nothing waits a fixed time, and a run that never ends is stopped after kBound.
+#include "master/run/scheduler.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <numeric>
+#include <set>
+#include <thread>
+
+#include "common/sim/settings.h"
+#include "common/transport/protocol.h"
+#include "common/util/contact_bits.h"
+#include "tests/run/fake_job.h"
+
+namespace evosig {
+namespace {
+
+using testing::FakeJob;
+using namespace std::chrono_literals;
+constexpr auto kBound = 20s;  // only reached when a run would never finish
+
+using Held = std::vector<v1::EvaluationTask>;
+// Which held tasks to answer now, in answer order (indices into `held`).
+using Policy = std::function<std::vector<std::size_t>(const Held& held)>;
+
+double TagOf(const v1::EvaluationTask& task) { return task.genome().direct_genes(0); }
+
+Policy AnswerAll() {
+  return [](const Held& held) {
+    std::vector<std::size_t> order(held.size());
+    std::iota(order.begin(), order.end(), 0);
+    return order;
+  };
+}
+// Holds tasks until it has `n`, then answers them all in reverse order of arrival.
+Policy HoldThenReverse(std::size_t n) {
+  return [n](const Held& held) {
+    if (held.size() < n) return std::vector<std::size_t>{};
+    std::vector<std::size_t> order(held.size());
+    std::iota(order.rbegin(), order.rend(), 0);
+    return order;
+  };
+}
+// Holds tasks until it has `n`, then answers them in the order 0, 3, 6, ... (mod n): the jobs interleaved.
+Policy HoldThenInterleave(std::size_t n) {
+  return [n](const Held& held) {
+    if (held.size() < n) return std::vector<std::size_t>{};
+    std::size_t stride = 3;
+    while (std::gcd(stride, held.size()) != 1) ++stride;
+    std::vector<std::size_t> order;
+    for (std::size_t k = 0; k < held.size(); ++k) order.push_back(k * stride % held.size());
+    return order;
+  };
+}
+
+// A worker on its own thread with a credit of 64. A result echoes the genome's tag as x and the
+// task's seed as death_detail; a task whose tag `fails` is answered with a TaskFailure instead.
+class ThreadedWorker {
+ public:
+  ThreadedWorker(zmq::context_t& context, std::string endpoint, Policy policy, std::function<bool(double)> fails)
+      : context_(context),
+        endpoint_(std::move(endpoint)),
+        policy_(std::move(policy)),
+        fails_(std::move(fails)),
+        thread_([this] { Serve(); }) {}
+  ~ThreadedWorker() {
+    stop_ = true;
+    thread_.join();
+  }
+  std::size_t most_held() const { return most_held_; }
+  std::size_t received() const { return received_; }
+
+ private:
+  v1::Envelope OutcomeOf(const v1::EvaluationTask& task) {
+    auto e = MakeEnvelope();
+    if (fails_ && fails_(TagOf(task))) {
+      e.mutable_outcome()->mutable_failure()->set_task_id(task.task_id());
+      e.mutable_outcome()->mutable_failure()->set_message("fake failure of tag " + std::to_string(TagOf(task)));
+      return e;
+    }
+    auto* r = e.mutable_outcome()->mutable_result();
+    const auto rows = static_cast<std::uint32_t>(ControlSteps(task.settings()));
+    r->set_task_id(task.task_id());
+    r->set_x(TagOf(task));
+    r->set_death_detail(std::to_string(task.seed()));
+    r->set_contact_rows(rows);
+    r->set_contact_legs(6);
+    r->set_contacts(std::string(PackedBytes(rows * 6ULL), '\0'));
+    return e;
+  }
+
+  void Serve() {
+    zmq::socket_t socket(context_, zmq::socket_type::dealer);
+    socket.set(zmq::sockopt::linger, 0);
+    socket.connect(endpoint_);
+    auto hello = MakeEnvelope();
+    hello.mutable_hello()->set_build_id(BuildId());
+    hello.mutable_hello()->set_capacity(64);
+    socket.send(Pack(hello), zmq::send_flags::none);
+    Held held;
+    while (!stop_) {
+      zmq::pollitem_t item{socket.handle(), 0, ZMQ_POLLIN, 0};
+      zmq::poll(&item, 1, 2ms);  // also how often a policy waiting on a flag looks again
+      zmq::message_t frame;
+      while (socket.recv(frame, zmq::recv_flags::dontwait)) {
+        std::string error;
+        auto e = Unpack(frame, error);
+        if (e && e->has_task()) {
+          held.push_back(e->task());
+          ++received_;
+        }
+      }
+      most_held_ = std::max(most_held_.load(), held.size());
+      std::vector<bool> answered(held.size(), false);
+      for (std::size_t i : policy_(held)) {
+        socket.send(Pack(OutcomeOf(held[i])), zmq::send_flags::none);
+        answered[i] = true;
+      }
+      Held rest;
+      for (std::size_t i = 0; i < held.size(); ++i)
+        if (!answered[i]) rest.push_back(std::move(held[i]));
+      held = std::move(rest);
+    }
+  }
+
+  zmq::context_t& context_;
+  std::string endpoint_;
+  Policy policy_;
+  std::function<bool(double)> fails_;
+  std::atomic<bool> stop_{false};
+  std::atomic<std::size_t> most_held_{0}, received_{0};
+  std::thread thread_;  // last: starts once everything above is set
+};
+
+BrokerSettings Settings(std::uint32_t max_attempts) {
+  static int n = 0;
+  BrokerSettings s;
+  s.bind = "inproc://scheduler-test-" + std::to_string(n++);
+  s.liveness = 100000;  // the worker never goes silent long enough to be forgotten
+  s.max_attempts = max_attempts;
+  return s;
+}
+
+// A broker, its fake worker and the config the scheduler reads. Members in construction order.
+struct Rig {
+  explicit Rig(Policy policy, std::function<bool(double)> fails = {}, std::uint32_t max_attempts = 3)
+      : broker(context, Settings(max_attempts)),
+        worker(context, broker.endpoint(), std::move(policy), std::move(fails)) {
+    *config.mutable_simulation() = DefaultSimulationSettings();
+  }
+  zmq::context_t context;
+  v1::ExperimentConfig config;
+  Broker broker;
+  ThreadedWorker worker;
+};
+
+FakeJob* AddJob(Scheduler& scheduler, int id, std::size_t size, std::uint64_t batches) {
+  auto job = std::make_unique<FakeJob>(id, size, batches);
+  FakeJob* raw = job.get();
+  scheduler.Add(std::move(job));
+  return raw;
+}
+
+// Runs to the end; stops after kBound so that a scheduler that would hang fails instead.
+Scheduler::Outcome RunBounded(Scheduler& scheduler,
+                              const std::function<void(const SchedulerProgress&)>& each_turn = {}) {
+  std::atomic<bool> stop{false};
+  const auto until = std::chrono::steady_clock::now() + kBound;
+  return scheduler.Run(
+      stop, [](const SchedulerProgress&) {},
+      [&](const SchedulerProgress& p) {
+        if (each_turn) each_turn(p);
+        if (std::chrono::steady_clock::now() > until) stop = true;
+      });
+}
+
+TEST(Scheduler, BatchesOfEveryJobAreInTheQueueAtOnce) {
+  Rig rig(HoldThenReverse(12));  // answers nothing until all three batches are out
+  Scheduler scheduler(rig.broker, rig.config, 1);
+  std::vector<FakeJob*> jobs;
+  for (int id = 0; id < 3; ++id) jobs.push_back(AddJob(scheduler, id, 4, 1));
+  ASSERT_EQ(RunBounded(scheduler), Scheduler::Outcome::kFinished);
+  EXPECT_EQ(rig.worker.most_held(), 12u);
+  for (auto* job : jobs) EXPECT_EQ(job->completed.size(), 1u);
+}
+
+TEST(Scheduler, ResultsReachTheirJobAndPositionWhateverTheOrderTheyArriveIn) {
+  Rig rig(HoldThenInterleave(10));
+  Scheduler scheduler(rig.broker, rig.config, 1);
+  FakeJob* a = AddJob(scheduler, 1, 5, 3);
+  FakeJob* b = AddJob(scheduler, 2, 5, 3);
+  ASSERT_EQ(RunBounded(scheduler), Scheduler::Outcome::kFinished);
+  for (auto [id, job] : {std::pair{1, a}, std::pair{2, b}}) {
+    ASSERT_EQ(job->completed.size(), 3u) << "job " << id;
+    for (std::uint64_t batch = 0; batch < 3; ++batch) {
+      const auto& results = job->completed[batch];
+      ASSERT_EQ(results.size(), 5u);
+      for (std::size_t p = 0; p < 5; ++p) {
+        EXPECT_EQ(results[p].x(), FakeJob::Tag(id, batch, p))
+            << "job " << id << " batch " << batch << " position " << p;
+        EXPECT_EQ(results[p].task_id(), 0u) << "a task id (different every run) left in a result";
+      }
+    }
+  }
+  EXPECT_EQ(scheduler.progress().batches_done, 6u);
+  EXPECT_EQ(scheduler.progress().evaluations_done, 30u);
+  EXPECT_EQ(scheduler.progress().jobs_finished, 2u);
+}
+
+TEST(Scheduler, AJobIsToldItsBatchOnlyWhenAllOfItIsIn) {
+  std::atomic<bool> release{false};
+  // Answers positions 0 and 2 at once; position 1 (tag 1) only once released.
+  Rig rig([&](const Held& held) {
+    std::vector<std::size_t> order;
+    for (std::size_t i = 0; i < held.size(); ++i)
+      if (TagOf(held[i]) != 1 || release) order.push_back(i);
+    return order;
+  });
+  Scheduler scheduler(rig.broker, rig.config, 1);
+  FakeJob* job = AddJob(scheduler, 0, 3, 1);
+  bool seen_two_of_three = false;
+  const auto outcome = RunBounded(scheduler, [&](const SchedulerProgress& p) {
+    if (p.evaluations_done != 2 || release) return;
+    seen_two_of_three = true;
+    EXPECT_TRUE(job->completed.empty()) << "completed with one result missing";
+    // What a checkpoint would keep: the two results already in, at their positions.
+    const auto states = scheduler.Snapshot();
+    ASSERT_EQ(states.size(), 1u);
+    ASSERT_EQ(states[0].partial_size(), 2);
+    EXPECT_EQ(states[0].partial(0).position(), 0u);
+    EXPECT_EQ(states[0].partial(0).result().x(), FakeJob::Tag(0, 0, 0));
+    EXPECT_EQ(states[0].partial(1).position(), 2u);
+    EXPECT_EQ(states[0].partial(1).result().x(), FakeJob::Tag(0, 0, 2));
+    release = true;
+  });
+  ASSERT_EQ(outcome, Scheduler::Outcome::kFinished);
+  EXPECT_TRUE(seen_two_of_three);
+  ASSERT_EQ(job->completed.size(), 1u);
+  ASSERT_EQ(job->completed[0].size(), 3u);
+  for (std::size_t p = 0; p < 3; ++p) EXPECT_EQ(job->completed[0][p].x(), FakeJob::Tag(0, 0, p));
+}
+
+// seeds[job][batch * size + position], as the worker saw them.
+std::vector<std::vector<std::string>> SeedsOfARun(Policy policy, std::uint64_t experiment_seed) {
+  Rig rig(std::move(policy));
+  Scheduler scheduler(rig.broker, rig.config, experiment_seed);
+  std::vector<FakeJob*> jobs = {AddJob(scheduler, 1, 4, 2), AddJob(scheduler, 2, 4, 2)};
+  EXPECT_EQ(RunBounded(scheduler), Scheduler::Outcome::kFinished);
+  std::vector<std::vector<std::string>> seeds;
+  for (auto* job : jobs) {
+    auto& s = seeds.emplace_back();
+    for (const auto& batch : job->completed)
+      for (const auto& r : batch) s.push_back(r.death_detail());
+  }
+  return seeds;
+}
+
+TEST(Scheduler, TaskSeedsDependOnWhatIsEvaluatedNotOnArrivalOrder) {
+  const auto reversed = SeedsOfARun(HoldThenReverse(8), 99);
+  const auto interleaved = SeedsOfARun(HoldThenInterleave(8), 99);
+  const auto in_order = SeedsOfARun(AnswerAll(), 99);
+  ASSERT_EQ(reversed.size(), 2u);
+  ASSERT_EQ(reversed[0].size(), 8u);
+  EXPECT_EQ(reversed, interleaved);
+  EXPECT_EQ(reversed, in_order);
+  std::set<std::string> distinct;
+  for (const auto& job : reversed) distinct.insert(job.begin(), job.end());
+  EXPECT_EQ(distinct.size(), 16u) << "two tasks (jobs, batches or positions) share a seed";
+  EXPECT_NE(SeedsOfARun(AnswerAll(), 100), reversed) << "the experiment seed does not reach the task seeds";
+}
+
+TEST(Scheduler, ATaskFailingEveryAttemptIsRecordedDeadAsEvaluationFailed) {
+  Rig rig(
+      AnswerAll(), [](double tag) { return tag == 1; }, /*max_attempts=*/2);
+  Scheduler scheduler(rig.broker, rig.config, 1);
+  FakeJob* job = AddJob(scheduler, 0, 3, 1);
+  ASSERT_EQ(RunBounded(scheduler), Scheduler::Outcome::kFinished);
+  ASSERT_EQ(job->completed.size(), 1u);
+  const auto& results = job->completed[0];
+  ASSERT_EQ(results.size(), 3u);
+  EXPECT_FALSE(results[0].dead());
+  EXPECT_FALSE(results[2].dead());
+  EXPECT_TRUE(results[1].dead());
+  EXPECT_EQ(results[1].death_reason(), v1::DEATH_REASON_EVALUATION_FAILED);
+  EXPECT_NE(results[1].death_detail().find("fake failure of tag"), std::string::npos) << results[1].death_detail();
+  EXPECT_EQ(results[1].contact_rows(), static_cast<std::uint32_t>(ControlSteps(rig.config.simulation())));
+  EXPECT_EQ(rig.worker.received(), 4u);  // the failing task twice
+  EXPECT_EQ(scheduler.progress().evaluations_failed, 1u);
+  EXPECT_EQ(scheduler.progress().evaluations_done, 3u);
+}
+
+TEST(Scheduler, FollowUpsRunOnceTheirJobHasFinished) {
+  Rig rig(AnswerAll());
+  Scheduler scheduler(rig.broker, rig.config, 1);
+  auto follow_up = std::make_unique<FakeJob>(2, 2, 2);
+  FakeJob* second = follow_up.get();
+  FakeJob* first = AddJob(scheduler, 1, 2, 1);
+  first->follow_ups.push_back(std::move(follow_up));
+  ASSERT_EQ(RunBounded(scheduler), Scheduler::Outcome::kFinished);
+  EXPECT_EQ(scheduler.jobs().size(), 2u);
+  EXPECT_EQ(first->completed.size(), 1u);
+  ASSERT_EQ(second->completed.size(), 2u);
+  EXPECT_EQ(second->completed[1][1].x(), FakeJob::Tag(2, 1, 1));
+  EXPECT_EQ(scheduler.progress().jobs_finished, 2u);
+}
+
+TEST(Scheduler, ResultsRestoredFromACheckpointAreNotSentAgain) {
+  Rig rig(AnswerAll());
+  Scheduler scheduler(rig.broker, rig.config, 1);
+  auto job = std::make_unique<FakeJob>(0, 3, 1);
+  FakeJob* raw = job.get();
+  v1::PartialResult restored;
+  restored.set_position(1);
+  restored.mutable_result()->set_x(42);
+  scheduler.Add(std::move(job), {restored});
+  ASSERT_EQ(RunBounded(scheduler), Scheduler::Outcome::kFinished);
+  EXPECT_EQ(rig.worker.received(), 2u);
+  ASSERT_EQ(raw->completed.size(), 1u);
+  EXPECT_EQ(raw->completed[0][0].x(), FakeJob::Tag(0, 0, 0));
+  EXPECT_EQ(raw->completed[0][1].x(), 42);
+  EXPECT_EQ(raw->completed[0][2].x(), FakeJob::Tag(0, 0, 2));
+}
+
+}  // namespace
+}  // namespace evosig
