@@ -17,6 +17,7 @@ PACKAGES=(
   python3-deap           # reference NSGA-II for the validation benchmark
   slurm-wlm munge        # deploy/slurm/test_slurm.sh: a throw-away single-node Slurm 22.05 (started by hand, no systemd)
   python3-yaml           # deploy/k8s/check_manifests.py parses the Kubernetes manifests
+  clang-format           # CTest `format`: every C++ file follows .clang-format
 )
 
 SUDO=""

@@ -2,10 +2,10 @@
 //   run     start an experiment from a preset or a config file
 //   resume  continue one from its newest valid checkpoint
 //   report  rebuild the statistics and the HTML report of a run directory
-#include <thread>
+#include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
-#include <spdlog/spdlog.h>
+#include <thread>
 
 #include "master/analysis/report_runner.h"
 #include "master/config/config.h"
@@ -56,9 +56,10 @@ int main(int argc, char** argv) {
 
   std::string preset, config_file;
   CLI::App* run_cmd = app.add_subcommand("run", "Run an experiment from a preset or a config file");
-  auto* preset_opt = run_cmd->add_option("--preset", preset, "smoke, demo or paper")->check(CLI::IsMember(PresetNames()));
-  auto* config_opt =
-      run_cmd->add_option("--config", config_file, "ExperimentConfig in protobuf text format")->check(CLI::ExistingFile);
+  auto* preset_opt =
+      run_cmd->add_option("--preset", preset, "smoke, demo or paper")->check(CLI::IsMember(PresetNames()));
+  auto* config_opt = run_cmd->add_option("--config", config_file, "ExperimentConfig in protobuf text format")
+                         ->check(CLI::ExistingFile);
   preset_opt->excludes(config_opt);
   run_cmd->add_option("--out", serve.out, "Run directory (must not hold a run yet)")->required();
   AddServeOptions(run_cmd, serve);

@@ -31,6 +31,9 @@ evosig_unit_tests(config evosig_config evosig_run)
 evosig_unit_tests(jobs evosig_jobs evosig_eval)
 
 evosig_unit_tests(checkpoint evosig_checkpoint)
+evosig_unit_tests(cluster evosig_cluster)
+evosig_unit_tests(run evosig_run)
+evosig_unit_tests(util evosig_util)
 
 # End-to-end suites in tests/system: one binary that starts the real master and worker binaries over
 # real sockets (SIGKILL, SIGSTOP, malformed peers, resume). Each suite is one CTest entry, since a
@@ -55,3 +58,6 @@ set_tests_properties(deploy_slurm PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS 
 # Install like a real program: the installed binaries run the smoke experiment and write the report.
 add_test(NAME install_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(install_smoke PROPERTIES TIMEOUT 600)
+
+# The house style (.clang-format), checked on every C++ file.
+add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${PROJECT_SOURCE_DIR})

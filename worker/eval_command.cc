@@ -1,20 +1,20 @@
 #include "worker/eval_command.h"
 
+#include <google/protobuf/text_format.h>
+#include <google/protobuf/util/json_util.h>
+#include <spdlog/spdlog.h>
+
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
-#include <google/protobuf/text_format.h>
-#include <google/protobuf/util/json_util.h>
-#include <spdlog/spdlog.h>
-
 #include "common/eval/evaluate.h"
 #include "common/genome/encoding.h"
 #include "common/genome/random_genome.h"
 #include "common/genome/validate.h"
-#include "common/util/proto_io.h"
 #include "common/sim/settings.h"
+#include "common/util/proto_io.h"
 #include "worker/trace_csv.h"
 
 namespace evosig {

@@ -1,14 +1,14 @@
 #include "worker/evaluator_thread.h"
 
+#include <spdlog/spdlog.h>
+
 #include <chrono>
 #include <exception>
 
-#include <spdlog/spdlog.h>
-
 #include "common/eval/evaluate.h"
-#include "proto/wire.pb.h"
 #include "common/sim/settings.h"
 #include "common/util/contact_bits.h"
+#include "proto/wire.pb.h"
 
 namespace evosig {
 namespace {

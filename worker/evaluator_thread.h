@@ -4,7 +4,6 @@
 
 #include <atomic>
 #include <string>
-
 #include <zmq.hpp>
 
 namespace evosig {

@@ -1,17 +1,18 @@
 // evosig-worker: evaluates genomes on the ODE hexapod. `eval` runs one evaluation locally.
-#include <cstdio>
-
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
-#include "worker/eval_command.h"
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
 #include "common/transport/curve_keys.h"
+#include "worker/eval_command.h"
 #include "worker/worker_loop.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"evosig worker: hexapod evaluations for the evosig master.\n"
-               "  evosig-worker --connect tcp://MASTER:5555   serve a master\n"
-               "  evosig-worker eval ...                      evaluate one genome locally"};
+  CLI::App app{
+      "evosig worker: hexapod evaluations for the evosig master.\n"
+      "  evosig-worker --connect tcp://MASTER:5555   serve a master\n"
+      "  evosig-worker eval ...                      evaluate one genome locally"};
   evosig::WorkerOptions options;
   app.add_option("--connect", options.endpoint, "The master's endpoint, e.g. tcp://10.0.0.1:5555");
   app.add_option("--capacity", options.capacity, "Tasks held at once")->capture_default_str()->check(CLI::Range(1, 64));
@@ -20,7 +21,8 @@ int main(int argc, char** argv) {
   app.add_flag("--synthetic", options.synthetic, "Benchmark only: answer tasks at once without simulating");
   auto* master_key = app.add_option("--master-key", options.master_key_file, "CURVE: the master's public key file")
                          ->check(CLI::ExistingFile);
-  auto* key = app.add_option("--key", options.key_file, "CURVE: this worker's secret key file")->check(CLI::ExistingFile);
+  auto* key =
+      app.add_option("--key", options.key_file, "CURVE: this worker's secret key file")->check(CLI::ExistingFile);
   master_key->needs(key);
   key->needs(master_key);
 

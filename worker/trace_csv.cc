@@ -1,8 +1,8 @@
 #include "worker/trace_csv.h"
 
-#include <stdexcept>
-
 #include <fmt/format.h>
+
+#include <stdexcept>
 
 namespace evosig {
 

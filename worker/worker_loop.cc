@@ -1,5 +1,6 @@
 #include "worker/worker_loop.h"
 
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -10,12 +11,10 @@
 #include <random>
 #include <thread>
 
-#include <spdlog/spdlog.h>
-
-#include "worker/evaluator_thread.h"
 #include "common/sim/settings.h"
 #include "common/transport/curve_keys.h"
 #include "common/transport/protocol.h"
+#include "worker/evaluator_thread.h"
 
 namespace evosig {
 namespace {
@@ -35,8 +34,7 @@ std::string HostName() {
 // Paranoid-Pirate style reconnection: a fresh socket (and routing id) per attempt, with backoff.
 class MasterConnection {
  public:
-  MasterConnection(zmq::context_t& context, const WorkerOptions& options)
-      : context_(context), options_(options) {
+  MasterConnection(zmq::context_t& context, const WorkerOptions& options) : context_(context), options_(options) {
     if (!options.master_key_file.empty()) {
       master_key_ = ReadKeyFile(options.master_key_file);
       secret_key_ = ReadKeyFile(options.key_file);
@@ -128,7 +126,8 @@ int RunWorker(const WorkerOptions& options) {
         std::string error;
         auto envelope = Unpack(frame, error);
         if (!envelope || !VersionMismatch(*envelope).empty()) {
-          spdlog::warn("dropped a malformed message from the master: {}", envelope ? VersionMismatch(*envelope) : error);
+          spdlog::warn("dropped a malformed message from the master: {}",
+                       envelope ? VersionMismatch(*envelope) : error);
           continue;
         }
         master.Heard();
@@ -153,12 +152,15 @@ int RunWorker(const WorkerOptions& options) {
             pipe.send(zmq::buffer(bytes), zmq::send_flags::none);
             break;
           }
-          case v1::Envelope::kReconnect: master.Open(); break;
+          case v1::Envelope::kReconnect:
+            master.Open();
+            break;
           case v1::Envelope::kShutdown:
             spdlog::info("the master asked this worker to stop: {}", envelope->shutdown().reason());
             g_signalled = true;
             break;
-          default: break;  // heartbeats only refresh liveness
+          default:
+            break;  // heartbeats only refresh liveness
         }
         if (g_signalled) break;
       }

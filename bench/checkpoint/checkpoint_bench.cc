@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "master/checkpoint/checkpoint_file.h"
 #include "common/genome/encoding.h"
 #include "common/genome/random_genome.h"
+#include "master/checkpoint/checkpoint_file.h"
 
 int main() {
   using namespace evosig;

@@ -6,15 +6,15 @@
 #include <memory>
 #include <numeric>
 
-#include "master/moea/crowding.h"
-#include "master/moea/environmental_selection.h"
+#include "common/genome/random_genome.h"
+#include "common/util/contact_bits.h"
 #include "master/hexapod/genome_variation.h"
 #include "master/hexapod/hexapod_objectives.h"
+#include "master/moea/crowding.h"
+#include "master/moea/environmental_selection.h"
 #include "master/moea/non_dominated_sort.h"
 #include "master/moea/nsga2.h"
 #include "master/moea/tournament.h"
-#include "common/genome/random_genome.h"
-#include "common/util/contact_bits.h"
 
 namespace evosig::evolution {
 namespace {

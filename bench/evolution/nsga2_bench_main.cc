@@ -3,7 +3,6 @@
 // reference point 1.1 on every objective. Validates the algorithm against a reference NSGA-II
 // (tests/moea/deap_reference.py); see docs/evolution.md.
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <memory>
 #include <vector>
@@ -17,13 +16,12 @@ namespace {
 
 using evosig::evolution::BenchmarkProblem;
 
-int Run(const BenchmarkProblem& problem, std::size_t population, std::size_t generations,
-        std::uint64_t seed, const evosig::evolution::RealVariationSettings& variation_settings) {
+int Run(const BenchmarkProblem& problem, std::size_t population, std::size_t generations, std::uint64_t seed,
+        const evosig::evolution::RealVariationSettings& variation_settings) {
   namespace ev = evosig::evolution;
   auto variation = std::make_shared<ev::RealVectorVariation>(problem.variables, variation_settings);
   auto objectives = std::make_shared<ev::MinimisedObjectives>(problem.objectives);
-  ev::Nsga2<std::vector<double>, std::vector<double>> ea({population}, variation, objectives,
-                                                          evosig::Rng(seed));
+  ev::Nsga2<std::vector<double>, std::vector<double>> ea({population}, variation, objectives, evosig::Rng(seed));
   // The initial population, then `generations` batches of children.
   for (std::size_t g = 0; g <= generations; ++g) {
     const auto& batch = ea.Ask();
@@ -60,16 +58,14 @@ int main(int argc, char** argv) {
   double mutation_probability = -1.0;  // default 1/n
   app.add_option("--problem", problem_name, "zdt1, zdt2, zdt3 or dtlz2")->capture_default_str();
   app.add_option("--pop", population, "population size (multiple of 4)")->capture_default_str();
-  app.add_option("--gens", generations, "generations of children after the initial population")
-      ->capture_default_str();
+  app.add_option("--gens", generations, "generations of children after the initial population")->capture_default_str();
   app.add_option("--seed", seed, "random seed")->capture_default_str();
   app.add_option("--cx-prob", settings.crossover_probability, "SBX probability per pair")->capture_default_str();
   app.add_option("--cx-eta", settings.crossover_eta, "SBX distribution index")->capture_default_str();
   app.add_option("--cx-gene-prob", settings.crossover_gene_probability, "SBX probability per variable")
       ->capture_default_str();
   app.add_option("--mut-prob", mutation_probability, "mutation probability per variable (default 1/n)");
-  app.add_option("--mut-eta", settings.mutation_eta, "polynomial mutation distribution index")
-      ->capture_default_str();
+  app.add_option("--mut-eta", settings.mutation_eta, "polynomial mutation distribution index")->capture_default_str();
   app.add_option("--mutation", mutation_form, "polynomial form: bounded (Deb/DEAP) or simple (sferes2)")
       ->check(CLI::IsMember({"bounded", "simple"}))
       ->capture_default_str();

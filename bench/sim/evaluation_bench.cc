@@ -3,10 +3,9 @@
 // evaluation, microseconds per physics step, and the share of time inside ODE (collision + step).
 // With --genome-files, instead evaluates the given genomes (protobuf JSON) --repeat times each and
 // prints {"evaluations": N, "ms_per_evaluation": X} (used by bench/original/compare.py --time).
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
-
-#include <CLI/CLI.hpp>
 
 #include "common/eval/evaluate.h"
 #include "common/genome/encoding.h"
@@ -58,9 +57,13 @@ int main(int argc, char** argv) {
   std::vector<std::string> genome_files;
   int repeat = 1;
   std::string settings_file;
-  app.add_option("--genome-files", genome_files, "Time these genomes (protobuf JSON) instead")->check(CLI::ExistingFile);
-  app.add_option("--repeat", repeat, "Evaluations of each genome file")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--settings", settings_file, "SimulationSettings text file for --genome-files")->check(CLI::ExistingFile);
+  app.add_option("--genome-files", genome_files, "Time these genomes (protobuf JSON) instead")
+      ->check(CLI::ExistingFile);
+  app.add_option("--repeat", repeat, "Evaluations of each genome file")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--settings", settings_file, "SimulationSettings text file for --genome-files")
+      ->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
   if (!genome_files.empty()) return TimeGenomeFiles(genome_files, repeat, settings_file);
 
@@ -71,8 +74,8 @@ int main(int argc, char** argv) {
 
   std::printf("stepper: %s, control step %.3f s, %d random genomes per encoding\n",
               quick ? "dWorldQuickStep" : "dWorldStep", settings.control_step(), genomes);
-  std::printf("%-8s %10s %10s %10s %12s %10s %8s\n", "encoding", "evals/s", "ms/eval", "steps", "us/step",
-              "ODE share", "dead");
+  std::printf("%-8s %10s %10s %10s %12s %10s %8s\n", "encoding", "evals/s", "ms/eval", "steps", "us/step", "ODE share",
+              "dead");
   double total_ms = 0;
   int total = 0;
   for (auto encoding : AllEncodings()) {
@@ -103,7 +106,6 @@ int main(int argc, char** argv) {
     total += genomes;
   }
   // The authors' evaluation is timed against this one side by side by bench/original/compare.py --time.
-  std::printf("all      %10.1f %10.2f\n",
-              1e3 * total / total_ms, total_ms / total);
+  std::printf("all      %10.1f %10.2f\n", 1e3 * total / total_ms, total_ms / total);
   return 0;
 }

@@ -56,8 +56,7 @@ AnnController::AnnController(const Cppn& cppn, const v1::SimulationSettings& set
 
 void AnnController::Reset() { previous_.setZero(); }
 
-Eigen::Matrix<double, kAnnOutputs, 1> AnnController::Propagate(
-    const Eigen::Matrix<double, kAnnInputs, 1>& in) const {
+Eigen::Matrix<double, kAnnOutputs, 1> AnnController::Propagate(const Eigen::Matrix<double, kAnnInputs, 1>& in) const {
   auto tanh = [](double v) { return std::tanh(v); };
   Eigen::Matrix<double, kAnnHidden, 1> hidden =
       (kNeuronGain * (weights_.input_to_hidden * in) + weights_.hidden_bias).unaryExpr(tanh);

@@ -31,8 +31,7 @@ CpgParameters CpgParametersFromGenes(const v1::Genome& genome, const v1::Simulat
   CpgParameters p = WithDynamics(settings);
   const auto bounds = OscillatorAmplitudeBounds(settings);
   for (int i = 0; i < kOscillators; ++i) p.amplitude[i] = genome.direct_genes(i) * bounds[i];
-  for (int k = 0; k < kTreeCouplings; ++k)
-    p.tree_bias[k] = genome.direct_genes(kOscillators + k) * 2.0 * kPi;
+  for (int k = 0; k < kTreeCouplings; ++k) p.tree_bias[k] = genome.direct_genes(kOscillators + k) * 2.0 * kPi;
   return p;
 }
 

@@ -11,11 +11,11 @@
 namespace evosig {
 
 struct CpgParameters {
-  std::array<double, kOscillators> amplitude{};          // A_i, radians
-  std::array<double, kTreeCouplings> tree_bias{};        // φ on kTreeCouplingPairs, radians in [0, 2π]
-  double frequency = 1.0;                                // F, Hz
-  double coupling_weight = 20.0;                         // w
-  double beta = 10.0;                                    // β
+  std::array<double, kOscillators> amplitude{};    // A_i, radians
+  std::array<double, kTreeCouplings> tree_bias{};  // φ on kTreeCouplingPairs, radians in [0, 2π]
+  double frequency = 1.0;                          // F, Hz
+  double coupling_weight = 20.0;                   // w
+  double beta = 10.0;                              // β
 };
 
 class CpgNetwork {

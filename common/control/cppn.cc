@@ -49,8 +49,7 @@ Cppn::Cppn(const v1::Cppn& genome) {
   for (int v : topo) {
     const auto& neuron = genome.neurons(v);
     if (neuron.role() == v1::NEURON_ROLE_INPUT) continue;
-    Node node{neuron.activation(), static_cast<int>(sources_.size()),
-              static_cast<int>(incoming[v].size())};
+    Node node{neuron.activation(), static_cast<int>(sources_.size()), static_cast<int>(incoming[v].size())};
     for (int c : incoming[v]) {
       sources_.push_back(slot[index.at(genome.connections(c).source())]);
       weights_.push_back(genome.connections(c).weight());

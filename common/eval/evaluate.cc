@@ -28,16 +28,14 @@ void Kill(v1::EvaluationResult& result, v1::DeathReason reason, const std::strin
   result.set_death_detail(detail);
 }
 
-TraceSample Sample(double t, const JointTargets& targets, const HexapodWorld& world,
-                   const FootContacts& contacts) {
+TraceSample Sample(double t, const JointTargets& targets, const HexapodWorld& world, const FootContacts& contacts) {
   TraceSample s;
   s.time = t;
   for (int leg = 0; leg < kLegs; ++leg) {
     const double joint_targets[3] = {targets[leg][0], targets[leg][1], -targets[leg][1]};
     for (int j = 0; j < kJointsPerLeg; ++j) {
       s.targets[3 * leg + j] = joint_targets[j];
-      s.angles[3 * leg + j] =
-          world.has_leg(leg) ? world.JointAngle(leg, j) : std::numeric_limits<double>::quiet_NaN();
+      s.angles[3 * leg + j] = world.has_leg(leg) ? world.JointAngle(leg, j) : std::numeric_limits<double>::quiet_NaN();
     }
   }
   s.torso_position = world.TorsoPosition();
@@ -49,8 +47,7 @@ TraceSample Sample(double t, const JointTargets& targets, const HexapodWorld& wo
 void KillOnContactFlags(v1::EvaluationResult& result, const StepOutcome& flags, double t) {
   if (flags.torso_touched_ground)
     Kill(result, v1::DEATH_REASON_TORSO_CONTACT, "torso touched the ground at t = " + std::to_string(t));
-  if (flags.legs_touched)
-    Kill(result, v1::DEATH_REASON_LEG_COLLISION, "two legs touched at t = " + std::to_string(t));
+  if (flags.legs_touched) Kill(result, v1::DEATH_REASON_LEG_COLLISION, "two legs touched at t = " + std::to_string(t));
 }
 
 bool DriftedTooFar(const std::array<double, 3>& from, const std::array<double, 3>& to, double limit) {
@@ -62,8 +59,8 @@ bool DriftedTooFar(const std::array<double, 3>& from, const std::array<double, 3
 // The run, the settling and the flip check, on a world restored to the start state (protocol §1.4 as
 // the authors' Simu::_make_robot_init does it; each difference is a setting, docs/fidelity.md).
 // Fills position, death and contacts of `result`; may throw OdeError.
-void Simulate(const v1::EvaluationTask& task, const RobotState& start, v1::EvaluationResult& result,
-              TraceSink* trace, PhysicsTimers* timers) {
+void Simulate(const v1::EvaluationTask& task, const RobotState& start, v1::EvaluationResult& result, TraceSink* trace,
+              PhysicsTimers* timers) {
   const auto& s = task.settings();
   HexapodWorld world(s, RemovedLegs(task));
   world.set_timers(timers);

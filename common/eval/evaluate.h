@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "common/control/layout.h"
-#include "proto/evaluation.pb.h"
 #include "common/sim/start_state.h"
+#include "proto/evaluation.pb.h"
 
 namespace evosig {
 
@@ -37,8 +37,8 @@ class TraceSink {
 // Throws InvalidGenome or InvalidTask for bad input. A simulation that blows up is not an error:
 // it returns dead with DEATH_REASON_NON_FINITE and ODE's message in death_detail.
 // `timers`, when given, accumulates the time spent inside ODE (for the benchmark).
-v1::EvaluationResult Evaluate(const v1::EvaluationTask& task, StartStateCache& start_states,
-                              TraceSink* trace = nullptr, PhysicsTimers* timers = nullptr);
+v1::EvaluationResult Evaluate(const v1::EvaluationTask& task, StartStateCache& start_states, TraceSink* trace = nullptr,
+                              PhysicsTimers* timers = nullptr);
 
 // Checks the task's settings and removed legs; throws InvalidTask naming the problem.
 void ValidateTask(const v1::EvaluationTask& task);

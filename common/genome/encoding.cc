@@ -7,12 +7,11 @@ namespace evosig {
 namespace {
 
 using v1::Activation;
-constexpr std::array<Activation, 4> kFourFunctions = {
-    Activation::ACTIVATION_SINE, Activation::ACTIVATION_SIGMOID, Activation::ACTIVATION_GAUSSIAN,
-    Activation::ACTIVATION_LINEAR};
-constexpr std::array<Activation, 5> kFiveFunctions = {
-    Activation::ACTIVATION_SINE, Activation::ACTIVATION_SIGMOID, Activation::ACTIVATION_GAUSSIAN,
-    Activation::ACTIVATION_LINEAR, Activation::ACTIVATION_TANH_SINE};
+constexpr std::array<Activation, 4> kFourFunctions = {Activation::ACTIVATION_SINE, Activation::ACTIVATION_SIGMOID,
+                                                      Activation::ACTIVATION_GAUSSIAN, Activation::ACTIVATION_LINEAR};
+constexpr std::array<Activation, 5> kFiveFunctions = {Activation::ACTIVATION_SINE, Activation::ACTIVATION_SIGMOID,
+                                                      Activation::ACTIVATION_GAUSSIAN, Activation::ACTIVATION_LINEAR,
+                                                      Activation::ACTIVATION_TANH_SINE};
 
 // CPG, CPG-f/b and ANN query (x1, y1, x2, y2, bias); SUPG queries (x, y, timer, bias).
 const std::array<EncodingTraits, 5> kTraits = {{
@@ -22,9 +21,8 @@ const std::array<EncodingTraits, 5> kTraits = {{
     {v1::ENCODING_ANN, "ann", true, 5, 2, kFourFunctions},
     {v1::ENCODING_SUPG, "supg", true, 4, 2, kFiveFunctions},
 }};
-constexpr std::array<v1::Encoding, 5> kAll = {v1::ENCODING_DIRECT, v1::ENCODING_CPG,
-                                              v1::ENCODING_CPG_FB, v1::ENCODING_ANN,
-                                              v1::ENCODING_SUPG};
+constexpr std::array<v1::Encoding, 5> kAll = {v1::ENCODING_DIRECT, v1::ENCODING_CPG, v1::ENCODING_CPG_FB,
+                                              v1::ENCODING_ANN, v1::ENCODING_SUPG};
 
 }  // namespace
 

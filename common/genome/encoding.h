@@ -18,9 +18,9 @@ inline constexpr double kCppnWeightMax = 2.0;
 
 struct EncodingTraits {
   v1::Encoding encoding;
-  std::string_view name;            // as on the command line: direct, cpg, cpg-fb, ann, supg
+  std::string_view name;  // as on the command line: direct, cpg, cpg-fb, ann, supg
   bool uses_cppn;
-  int cppn_inputs;                  // including the bias, which is the last input
+  int cppn_inputs;  // including the bias, which is the last input
   int cppn_outputs;
   std::span<const v1::Activation> activations;  // allowed for hidden and output neurons
 };

@@ -1,8 +1,8 @@
 // The initial genomes of protocol §3.1 / §3.3, drawn from a project-owned random stream.
 #pragma once
 
-#include "proto/genome.pb.h"
 #include "common/random/rng.h"
+#include "proto/genome.pb.h"
 
 namespace evosig {
 

@@ -48,30 +48,35 @@ void ValidateCppn(const v1::Genome& genome, const EncodingTraits& traits) {
       Fail("neuron id " + std::to_string(n.id()) + " is not below next_neuron_id " +
            std::to_string(cppn.next_neuron_id()));
     switch (n.role()) {
-      case v1::NEURON_ROLE_INPUT: ++inputs; break;
-      case v1::NEURON_ROLE_OUTPUT: ++outputs; [[fallthrough]];
+      case v1::NEURON_ROLE_INPUT:
+        ++inputs;
+        break;
+      case v1::NEURON_ROLE_OUTPUT:
+        ++outputs;
+        [[fallthrough]];
       case v1::NEURON_ROLE_HIDDEN:
         if (!Allowed(traits, n.activation()))
-          Fail("neuron " + std::to_string(n.id()) + " has activation " +
-               v1::Activation_Name(n.activation()) + ", not allowed for " + std::string(traits.name));
+          Fail("neuron " + std::to_string(n.id()) + " has activation " + v1::Activation_Name(n.activation()) +
+               ", not allowed for " + std::string(traits.name));
         break;
-      default: Fail("neuron " + std::to_string(n.id()) + " has no valid role");
+      default:
+        Fail("neuron " + std::to_string(n.id()) + " has no valid role");
     }
   }
   if (inputs != traits.cppn_inputs)
-    Fail(std::string(traits.name) + " CPPN needs " + std::to_string(traits.cppn_inputs) +
-         " inputs, got " + std::to_string(inputs));
+    Fail(std::string(traits.name) + " CPPN needs " + std::to_string(traits.cppn_inputs) + " inputs, got " +
+         std::to_string(inputs));
   if (outputs != traits.cppn_outputs)
-    Fail(std::string(traits.name) + " CPPN needs " + std::to_string(traits.cppn_outputs) +
-         " outputs, got " + std::to_string(outputs));
+    Fail(std::string(traits.name) + " CPPN needs " + std::to_string(traits.cppn_outputs) + " outputs, got " +
+         std::to_string(outputs));
 
   const int n = cppn.neurons_size();
   std::vector<std::vector<int>> successors(n);
   std::vector<int> indegree(n, 0);
   for (int c = 0; c < cppn.connections_size(); ++c) {
     const auto& conn = cppn.connections(c);
-    const std::string which = "connection " + std::to_string(c) + " (" + std::to_string(conn.source()) +
-                              " -> " + std::to_string(conn.target()) + ")";
+    const std::string which = "connection " + std::to_string(c) + " (" + std::to_string(conn.source()) + " -> " +
+                              std::to_string(conn.target()) + ")";
     auto s = index.find(conn.source());
     auto t = index.find(conn.target());
     if (s == index.end() || t == index.end()) Fail(which + " names a neuron that does not exist");

@@ -47,7 +47,9 @@ class Rng {
     }
   }
   template <typename T>
-  void Shuffle(std::vector<T>& items) { Shuffle(std::span<T>(items)); }
+  void Shuffle(std::vector<T>& items) {
+    Shuffle(std::span<T>(items));
+  }
 
   // 0, 1, ..., n-1 in random order.
   std::vector<std::size_t> Permutation(std::size_t n);

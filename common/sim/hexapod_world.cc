@@ -28,8 +28,8 @@ constexpr double kMaxSpeed = 1e4;
 // The original servo zeroes commands below this (avoids creeping on a held target).
 constexpr double kServoDeadZone = 1e-5;
 
-dGeomID MakeCapsule(dWorldID world, dBodyID& body, double mass, double radius, double length,
-                    const dVector3 centre, const dVector3 axis) {
+dGeomID MakeCapsule(dWorldID world, dBodyID& body, double mass, double radius, double length, const dVector3 centre,
+                    const dVector3 axis) {
   body = dBodyCreate(world);
   // ODE's capsule length excludes the two hemispherical caps; the protocol's includes them.
   const double cylinder = length - 2 * radius;
@@ -128,12 +128,11 @@ void HexapodWorld::BuildLeg(int index) {
   along(s.coxa_length(), 0, s2_anchor);
   along(knee, 0, s3_anchor);
 
-  leg.geoms[0] = MakeCapsule(world_, leg.bodies[0], s.coxa_mass(), s.coxa_radius(), s.coxa_length(),
-                             coxa_centre, d);
-  leg.geoms[1] = MakeCapsule(world_, leg.bodies[1], s.femur_mass(), s.femur_radius(), s.femur_length(),
-                             femur_centre, d);
-  leg.geoms[2] = MakeCapsule(world_, leg.bodies[2], s.tibia_mass(), s.tibia_radius(), s.tibia_length(),
-                             tibia_centre, vertical);
+  leg.geoms[0] = MakeCapsule(world_, leg.bodies[0], s.coxa_mass(), s.coxa_radius(), s.coxa_length(), coxa_centre, d);
+  leg.geoms[1] =
+      MakeCapsule(world_, leg.bodies[1], s.femur_mass(), s.femur_radius(), s.femur_length(), femur_centre, d);
+  leg.geoms[2] =
+      MakeCapsule(world_, leg.bodies[2], s.tibia_mass(), s.tibia_radius(), s.tibia_length(), tibia_centre, vertical);
   leg.bounding_radius = {s.coxa_length() / 2, s.femur_length() / 2, s.tibia_length() / 2};
   leg.joints[0] = MakeServo(world_, torso_, leg.bodies[0], hip_anchor, vertical, s);
   leg.joints[1] = MakeServo(world_, leg.bodies[0], leg.bodies[1], s2_anchor, hinge_axis, s);
@@ -181,8 +180,8 @@ void HexapodWorld::Restore(const RobotState& state, bool at_rest) {
     }
   }
   previous_angles_valid_ = false;
-  angle_bias_ = settings_.servo_angle() == v1::SERVO_ANGLE_PREVIOUS_STEP ? state.servo_angle_bias
-                                                                          : decltype(angle_bias_){};
+  angle_bias_ =
+      settings_.servo_angle() == v1::SERVO_ANGLE_PREVIOUS_STEP ? state.servo_angle_bias : decltype(angle_bias_){};
 }
 
 void HexapodWorld::DriveServos(const JointTargets& targets) {
@@ -193,8 +192,7 @@ void HexapodWorld::DriveServos(const JointTargets& targets) {
     const Leg& leg = legs_[index];
     if (!leg.present) continue;
     // s3 = −s2 keeps the tibia vertical.
-    const std::array<double, kJointsPerLeg> target = {targets[index][0], targets[index][1],
-                                                      -targets[index][1]};
+    const std::array<double, kJointsPerLeg> target = {targets[index][0], targets[index][1], -targets[index][1]};
     for (int j = 0; j < kJointsPerLeg; ++j) {
       const double now = dJointGetHingeAngle(leg.joints[j]);
       const double angle = (stale ? previous_angles_[index][j] : now) + angle_bias_[index][j];

@@ -3,10 +3,10 @@
 // settled start state, so nothing of one evaluation (ODE's geom lists, warm data) leaks into the next.
 #pragma once
 
+#include <ode/ode.h>
+
 #include <array>
 #include <vector>
-
-#include <ode/ode.h>
 
 #include "common/control/layout.h"
 #include "proto/evaluation.pb.h"

@@ -1,11 +1,11 @@
 #include "common/sim/ode_runtime.h"
 
+#include <ode/ode.h>
+#include <spdlog/spdlog.h>
+
 #include <cstdarg>
 #include <cstdio>
 #include <mutex>
-
-#include <ode/ode.h>
-#include <spdlog/spdlog.h>
 
 namespace evosig {
 namespace {

@@ -1,13 +1,13 @@
 #include "common/sim/settings.h"
 
-#include "common/util/fnv1a.h"
+#include <google/protobuf/descriptor.h>
+#include <google/protobuf/reflection.h>
 
 #include <cmath>
 #include <cstring>
 #include <numbers>
 
-#include <google/protobuf/descriptor.h>
-#include <google/protobuf/reflection.h>
+#include "common/util/fnv1a.h"
 
 namespace evosig {
 
@@ -123,15 +123,15 @@ void ValidateSimulationSettings(const v1::SimulationSettings& s) {
           "must be > 0 and at most a million control steps");
   Require(s.stepper() == v1::STEPPER_WORLD_STEP || s.stepper() == v1::STEPPER_QUICK_STEP, "stepper",
           "must be STEPPER_WORLD_STEP or STEPPER_QUICK_STEP");
-  Require(s.cpg_timing() == v1::CPG_TIMING_SIMULATED || s.cpg_timing() == v1::CPG_TIMING_ORIGINAL_CODE,
-          "cpg_timing", "must be CPG_TIMING_SIMULATED or CPG_TIMING_ORIGINAL_CODE");
-  Require(s.servo_angle() == v1::SERVO_ANGLE_PREVIOUS_STEP || s.servo_angle() == v1::SERVO_ANGLE_CURRENT,
-          "servo_angle", "must be SERVO_ANGLE_PREVIOUS_STEP or SERVO_ANGLE_CURRENT");
+  Require(s.cpg_timing() == v1::CPG_TIMING_SIMULATED || s.cpg_timing() == v1::CPG_TIMING_ORIGINAL_CODE, "cpg_timing",
+          "must be CPG_TIMING_SIMULATED or CPG_TIMING_ORIGINAL_CODE");
+  Require(s.servo_angle() == v1::SERVO_ANGLE_PREVIOUS_STEP || s.servo_angle() == v1::SERVO_ANGLE_CURRENT, "servo_angle",
+          "must be SERVO_ANGLE_PREVIOUS_STEP or SERVO_ANGLE_CURRENT");
   Require(s.contact_rows() == v1::CONTACT_ROWS_BEFORE_STEP || s.contact_rows() == v1::CONTACT_ROWS_AFTER_STEP,
           "contact_rows", "must be CONTACT_ROWS_BEFORE_STEP or CONTACT_ROWS_AFTER_STEP");
-  Require(s.cpg_reset_order() == v1::CPG_RESET_AFTER_INTEGRATION ||
-              s.cpg_reset_order() == v1::CPG_RESET_BEFORE_INTEGRATION,
-          "cpg_reset_order", "must be CPG_RESET_AFTER_INTEGRATION or CPG_RESET_BEFORE_INTEGRATION");
+  Require(
+      s.cpg_reset_order() == v1::CPG_RESET_AFTER_INTEGRATION || s.cpg_reset_order() == v1::CPG_RESET_BEFORE_INTEGRATION,
+      "cpg_reset_order", "must be CPG_RESET_AFTER_INTEGRATION or CPG_RESET_BEFORE_INTEGRATION");
   Require(s.settle_drift_check() == v1::SETTLE_DRIFT_AT_END || s.settle_drift_check() == v1::SETTLE_DRIFT_EVERY_STEP,
           "settle_drift_check", "must be SETTLE_DRIFT_AT_END or SETTLE_DRIFT_EVERY_STEP");
   Require(s.flip_check_steps() <= 1000000, "flip_check_steps", "must be at most 1e6");
@@ -176,7 +176,8 @@ std::uint64_t SimulationSettingsHash(const v1::SimulationSettings& s) {
         mix(&v, sizeof v);
         break;
       }
-      default: break;
+      default:
+        break;
     }
   }
   return h;

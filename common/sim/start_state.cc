@@ -1,8 +1,8 @@
 #include "common/sim/start_state.h"
 
-#include <cmath>
-
 #include <spdlog/spdlog.h>
+
+#include <cmath>
 
 #include "common/sim/ode_runtime.h"
 #include "common/sim/settings.h"
@@ -29,8 +29,7 @@ RobotState SettleStartState(const v1::SimulationSettings& settings, const std::v
   return world.Capture(outcome.feet);
 }
 
-const RobotState& StartStateCache::Get(const v1::SimulationSettings& settings,
-                                       const std::vector<int>& removed_legs) {
+const RobotState& StartStateCache::Get(const v1::SimulationSettings& settings, const std::vector<int>& removed_legs) {
   unsigned mask = 0;
   for (int leg : removed_legs) mask |= 1u << leg;
   const auto key = std::make_pair(SimulationSettingsHash(settings), mask);

@@ -1,10 +1,9 @@
 #include "common/transport/curve_keys.h"
 
 #include <sys/stat.h>
+#include <zmq.h>
 
 #include <fstream>
-
-#include <zmq.h>
 
 namespace evosig {
 

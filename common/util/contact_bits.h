@@ -30,8 +30,7 @@ inline std::uint32_t HammingDistance(std::string_view a, std::string_view b) {
     d += static_cast<std::uint32_t>(std::popcount(x ^ y));
   }
   for (; i < a.size(); ++i)
-    d += static_cast<std::uint32_t>(
-        std::popcount(static_cast<unsigned>(static_cast<unsigned char>(a[i] ^ b[i]))));
+    d += static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(static_cast<unsigned char>(a[i] ^ b[i]))));
   return d;
 }
 

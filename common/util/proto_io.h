@@ -2,10 +2,10 @@
 // with errors that name the file and what was wrong.
 #pragma once
 
+#include <google/protobuf/message.h>
+
 #include <stdexcept>
 #include <string>
-
-#include <google/protobuf/message.h>
 
 namespace evosig {
 

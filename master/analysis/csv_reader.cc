@@ -1,8 +1,8 @@
 #include "master/analysis/csv_reader.h"
 
-#include <charconv>
-
 #include <fmt/format.h>
+
+#include <charconv>
 
 namespace evosig::analysis {
 namespace {
@@ -27,8 +27,7 @@ void StripCarriageReturn(std::string& line) {
 
 }  // namespace
 
-CsvReader::CsvReader(std::filesystem::path path,
-                     std::initializer_list<std::string_view> required_columns)
+CsvReader::CsvReader(std::filesystem::path path, std::initializer_list<std::string_view> required_columns)
     : path_(std::move(path)), in_(path_) {
   if (!in_) throw CsvError(fmt::format("{}: cannot open", path_.string()));
   ++line_;

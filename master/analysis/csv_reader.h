@@ -32,7 +32,7 @@ class CsvReader {
 
   std::size_t Column(std::string_view name) const;  // index in the header; CsvError if absent
   std::string_view Text(std::size_t column) const;
-  double Number(std::size_t column) const;    // CsvError unless the whole field is a number
+  double Number(std::size_t column) const;      // CsvError unless the whole field is a number
   long long Integer(std::size_t column) const;  // CsvError unless the whole field is an integer
 
   std::size_t line() const { return line_; }

@@ -30,9 +30,7 @@ std::vector<double> Sorted(std::span<const double> values) {
 
 }  // namespace
 
-double Quantile(std::span<const double> values, double q) {
-  return QuantileOfSorted(Sorted(values), q);
-}
+double Quantile(std::span<const double> values, double q) { return QuantileOfSorted(Sorted(values), q); }
 
 double Median(std::span<const double> values) { return Quantile(values, 0.5); }
 

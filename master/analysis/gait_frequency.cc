@@ -32,8 +32,7 @@ double DominantFrequency(std::span<const double> signal, double sample_period, b
     double re = 0.0, im = 0.0;
     for (std::size_t t = 0; t < n; ++t) {
       // (k t) mod n keeps the angle small, so long signals lose no precision in sin/cos.
-      const double angle = 2.0 * std::numbers::pi * static_cast<double>((k * t) % n) /
-                           static_cast<double>(n);
+      const double angle = 2.0 * std::numbers::pi * static_cast<double>((k * t) % n) / static_cast<double>(n);
       const double x = signal[t] - mean;
       re += x * std::cos(angle);
       im -= x * std::sin(angle);
@@ -44,8 +43,8 @@ double DominantFrequency(std::span<const double> signal, double sample_period, b
   for (std::size_t k = 2; k <= half; ++k)
     if (magnitude[k] > magnitude[peak]) peak = k;
   // Constant signal: all magnitudes are rounding noise of zero.
-  const double scale = std::accumulate(signal.begin(), signal.end(), 0.0,
-                                       [&](double s, double x) { return s + std::fabs(x - mean); });
+  const double scale =
+      std::accumulate(signal.begin(), signal.end(), 0.0, [&](double s, double x) { return s + std::fabs(x - mean); });
   if (magnitude[peak] <= 1e-12 * (scale + 1e-300)) return 0.0;
   double bin = static_cast<double>(peak);
   if (interpolate && peak > 1 && peak < half) {

@@ -16,7 +16,6 @@ int DescendingOnsets(std::span<const double> signal);
 // (so DC never wins). With `interpolate`, the peak bin is refined by fitting a parabola through the
 // magnitudes of bins k-1, k, k+1 (not at the ends of the range), which recovers frequencies between
 // bins. Returns 0 for fewer than 4 samples or a constant signal. sample_period > 0 in seconds.
-double DominantFrequency(std::span<const double> signal, double sample_period,
-                         bool interpolate = true);
+double DominantFrequency(std::span<const double> signal, double sample_period, bool interpolate = true);
 
 }  // namespace evosig::analysis

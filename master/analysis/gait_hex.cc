@@ -28,15 +28,13 @@ std::string HexFromPacked(std::string_view packed) {
 
 std::string PackedFromHex(std::string_view hex) {
   if (hex.size() % 2 != 0)
-    throw std::invalid_argument("gait hex has an odd number of digits (" +
-                                std::to_string(hex.size()) + ")");
+    throw std::invalid_argument("gait hex has an odd number of digits (" + std::to_string(hex.size()) + ")");
   std::string packed(hex.size() / 2, '\0');
   for (std::size_t i = 0; i < hex.size(); i += 2) {
     const int high = HexDigitValue(hex[i]);
     const int low = HexDigitValue(hex[i + 1]);
     if (high < 0 || low < 0)
-      throw std::invalid_argument("gait hex has a non-hex character at digit " +
-                                  std::to_string(high < 0 ? i : i + 1));
+      throw std::invalid_argument("gait hex has a non-hex character at digit " + std::to_string(high < 0 ? i : i + 1));
     packed[i / 2] = static_cast<char>(high * 16 + low);
   }
   return packed;

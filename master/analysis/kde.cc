@@ -30,8 +30,7 @@ bool WellConditioned(const Eigen::Matrix2d& cov) {
 
 }  // namespace
 
-GaussianKde2d::GaussianKde2d(std::span<const Eigen::Vector2d> points,
-                             const Eigen::Vector2d& fallback_bandwidth) {
+GaussianKde2d::GaussianKde2d(std::span<const Eigen::Vector2d> points, const Eigen::Vector2d& fallback_bandwidth) {
   if (points.empty()) throw std::invalid_argument("GaussianKde2d: no points");
   for (const auto& p : points)
     if (!p.allFinite()) throw std::invalid_argument("GaussianKde2d: non-finite point");
@@ -70,8 +69,7 @@ std::vector<double> EvaluateOnGrid(const GaussianKde2d& kde, const GridAxis& x, 
   std::vector<double> density;
   density.reserve(x.points * y.points);
   for (std::size_t iy = 0; iy < y.points; ++iy)
-    for (std::size_t ix = 0; ix < x.points; ++ix)
-      density.push_back(kde(Eigen::Vector2d(x.At(ix), y.At(iy))));
+    for (std::size_t ix = 0; ix < x.points; ++ix) density.push_back(kde(Eigen::Vector2d(x.At(ix), y.At(iy))));
   return density;
 }
 

@@ -3,11 +3,10 @@
 // full matrix), density(x) = 1/(n √det(2πΣ)) Σ_i exp(-½ (x - x_i)ᵀ Σ⁻¹ (x - x_i)).
 #pragma once
 
+#include <Eigen/Dense>
 #include <cstddef>
 #include <span>
 #include <vector>
-
-#include <Eigen/Dense>
 
 namespace evosig::analysis {
 
@@ -29,8 +28,8 @@ class GaussianKde2d {
  private:
   std::vector<Eigen::Vector2d> points_;  // whitened: L⁻¹ x_i with Σ = L Lᵀ
   Eigen::Matrix2d covariance_;
-  Eigen::Matrix2d whitening_;            // L⁻¹
-  double normalisation_ = 0.0;           // 1 / (n √det(2πΣ))
+  Eigen::Matrix2d whitening_;   // L⁻¹
+  double normalisation_ = 0.0;  // 1 / (n √det(2πΣ))
   bool regularised_ = false;
 };
 

@@ -1,12 +1,11 @@
 #include "master/analysis/rank_tests.h"
 
 #include <algorithm>
+#include <boost/math/distributions/chi_squared.hpp>
+#include <boost/math/distributions/normal.hpp>
 #include <cmath>
 #include <limits>
 #include <numeric>
-
-#include <boost/math/distributions/chi_squared.hpp>
-#include <boost/math/distributions/normal.hpp>
 
 namespace evosig::analysis {
 namespace {
@@ -21,8 +20,7 @@ struct Ranking {
 Ranking MidRanks(const std::vector<double>& pooled) {
   std::vector<std::size_t> order(pooled.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t i, std::size_t j) { return pooled[i] < pooled[j]; });
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return pooled[i] < pooled[j]; });
   Ranking r;
   r.ranks.assign(pooled.size(), 0.0);
   for (std::size_t start = 0; start < order.size();) {
@@ -40,8 +38,7 @@ Ranking MidRanks(const std::vector<double>& pooled) {
 
 }  // namespace
 
-MannWhitneyResult MannWhitneyU(std::span<const double> a, std::span<const double> b,
-                               bool continuity_correction) {
+MannWhitneyResult MannWhitneyU(std::span<const double> a, std::span<const double> b, bool continuity_correction) {
   MannWhitneyResult result;
   result.n_a = a.size();
   result.n_b = b.size();
@@ -52,8 +49,8 @@ MannWhitneyResult MannWhitneyU(std::span<const double> a, std::span<const double
   std::vector<double> pooled(a.begin(), a.end());
   pooled.insert(pooled.end(), b.begin(), b.end());
   const Ranking ranking = MidRanks(pooled);
-  const double rank_sum_a = std::accumulate(ranking.ranks.begin(),
-                                            ranking.ranks.begin() + static_cast<long>(a.size()), 0.0);
+  const double rank_sum_a =
+      std::accumulate(ranking.ranks.begin(), ranking.ranks.begin() + static_cast<long>(a.size()), 0.0);
   const auto n1 = static_cast<double>(a.size());
   const auto n2 = static_cast<double>(b.size());
   const double n = n1 + n2;
@@ -61,8 +58,7 @@ MannWhitneyResult MannWhitneyU(std::span<const double> a, std::span<const double
   result.effect_size = result.u / (n1 * n2);
 
   const double u_max = std::max(result.u, n1 * n2 - result.u);
-  const double sigma =
-      std::sqrt(n1 * n2 / 12.0 * ((n + 1.0) - ranking.tie_term / (n * (n - 1.0))));
+  const double sigma = std::sqrt(n1 * n2 / 12.0 * ((n + 1.0) - ranking.tie_term / (n * (n - 1.0))));
   if (!(sigma > 0.0)) {
     result.p_value = 1.0;  // no variation at all: no evidence of a difference
     return result;
@@ -71,8 +67,7 @@ MannWhitneyResult MannWhitneyU(std::span<const double> a, std::span<const double
   if (continuity_correction) numerator -= 0.5;
   const double z = numerator / sigma;
   const boost::math::normal standard_normal;
-  result.p_value = std::clamp(2.0 * boost::math::cdf(boost::math::complement(standard_normal, z)),
-                              0.0, 1.0);
+  result.p_value = std::clamp(2.0 * boost::math::cdf(boost::math::complement(standard_normal, z)), 0.0, 1.0);
   return result;
 }
 

@@ -23,8 +23,7 @@ struct MannWhitneyResult {
 // Equals scipy.stats.mannwhitneyu(a, b, alternative='two-sided', method='asymptotic').
 // Edge cases (scipy gives NaN): every value tied (σ = 0) → p = 1; an empty sample → U, p and
 // effect size NaN.
-MannWhitneyResult MannWhitneyU(std::span<const double> a, std::span<const double> b,
-                               bool continuity_correction = true);
+MannWhitneyResult MannWhitneyU(std::span<const double> a, std::span<const double> b, bool continuity_correction = true);
 
 struct KruskalWallisResult {
   double h = 0.0;        // tie-corrected H

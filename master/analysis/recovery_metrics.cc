@@ -5,8 +5,7 @@
 
 namespace evosig::analysis {
 
-int GenerationsToThreshold(std::span<const RecoveryPoint> series, double threshold,
-                           int never_reached) {
+int GenerationsToThreshold(std::span<const RecoveryPoint> series, double threshold, int never_reached) {
   for (std::size_t i = 1; i < series.size(); ++i)
     if (series[i].generation <= series[i - 1].generation)
       throw std::invalid_argument("GenerationsToThreshold: generations not ascending");

@@ -1,15 +1,14 @@
 #include "master/analysis/report_runner.h"
 
+#include <spawn.h>
+#include <spdlog/spdlog.h>
+#include <sys/wait.h>
+
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <vector>
-
-#include <spawn.h>
-#include <sys/wait.h>
-
-#include <spdlog/spdlog.h>
 
 #include "master/analysis/statistics_writer.h"
 
@@ -41,8 +40,7 @@ int RunProcess(const std::vector<std::string>& args, int* spawn_error) {
 }  // namespace
 
 std::filesystem::path ReportScriptPath() {
-  if (const char* overridden = std::getenv("EVOSIG_REPORT_SCRIPT"); overridden && *overridden)
-    return overridden;
+  if (const char* overridden = std::getenv("EVOSIG_REPORT_SCRIPT"); overridden && *overridden) return overridden;
   // An installed master (PREFIX/bin) finds the script in PREFIX/share/evosig; a master in the build
   // tree uses the source tree's.
   std::error_code error;
@@ -75,9 +73,10 @@ int RunReport(const std::filesystem::path& run_dir, const std::string& python) {
     return 1;
   }
   if (status == kReportWithoutFigures) {
-    spdlog::warn("report: {} cannot import matplotlib: {} has every table but no figures "
-                 "(install python3-matplotlib or pass another --python)",
-                 python, (run_dir / "report" / "index.html").string());
+    spdlog::warn(
+        "report: {} cannot import matplotlib: {} has every table but no figures "
+        "(install python3-matplotlib or pass another --python)",
+        python, (run_dir / "report" / "index.html").string());
     return 0;
   }
   if (status != 0) {

@@ -1,8 +1,8 @@
 #include "master/analysis/result_tables.h"
 
-#include <array>
-
 #include <fmt/format.h>
+
+#include <array>
 
 #include "master/analysis/csv_reader.h"
 
@@ -14,8 +14,7 @@ constexpr std::array<std::string_view, 5> kPaperOrder = {"direct", "cpg", "cpg-f
 bool ReadFlag(const CsvReader& reader, std::size_t column) {
   const long long value = reader.Integer(column);
   if (value != 0 && value != 1)
-    throw CsvError(fmt::format("{}:{}: flag must be 0 or 1, got {}", reader.path().string(),
-                               reader.line(), value));
+    throw CsvError(fmt::format("{}:{}: flag must be 0 or 1, got {}", reader.path().string(), reader.line(), value));
   return value == 1;
 }
 
@@ -29,8 +28,7 @@ EncodingKey::EncodingKey(std::string_view encoding_name) : rank(5), name(encodin
 EvolutionTable ReadEvolution(const std::filesystem::path& csv) {
   CsvReader reader(csv, {"encoding", "replicate", "generation", "champion_displacement", "evaluations"});
   const std::size_t encoding = reader.Column("encoding"), replicate = reader.Column("replicate"),
-                    generation = reader.Column("generation"),
-                    displacement = reader.Column("champion_displacement"),
+                    generation = reader.Column("generation"), displacement = reader.Column("champion_displacement"),
                     evaluations = reader.Column("evaluations");
   EvolutionTable table;
   while (reader.Next()) {
@@ -48,12 +46,12 @@ EvolutionTable ReadEvolution(const std::filesystem::path& csv) {
 SignatureTable ReadSignature(const std::filesystem::path& csv) {
   CsvReader reader(csv, {"encoding", "replicate", "intensity", "f1", "f2", "mutant_dead"});
   const std::size_t encoding = reader.Column("encoding"), replicate = reader.Column("replicate"),
-                    intensity = reader.Column("intensity"), f1 = reader.Column("f1"),
-                    f2 = reader.Column("f2"), dead = reader.Column("mutant_dead");
+                    intensity = reader.Column("intensity"), f1 = reader.Column("f1"), f2 = reader.Column("f2"),
+                    dead = reader.Column("mutant_dead");
   SignatureTable table;
   while (reader.Next()) {
-    ReplicateSignature& s = table.by_replicate[{EncodingKey(reader.Text(encoding)),
-                                                reader.Number(intensity), reader.Integer(replicate)}];
+    ReplicateSignature& s =
+        table.by_replicate[{EncodingKey(reader.Text(encoding)), reader.Number(intensity), reader.Integer(replicate)}];
     const double x = reader.Number(f1), y = reader.Number(f2);
     s.counts.Add(x, y, ReadFlag(reader, dead));
     s.f1.push_back(x);
@@ -69,8 +67,9 @@ RecoveryTable ReadRecovery(const std::filesystem::path& csv) {
   reader.Column("replicate");
   RecoveryTable table;
   while (reader.Next())
-    table.proportion_by_generation[{EncodingKey(reader.Text(encoding)), reader.Integer(scenario),
-                                    reader.Integer(generation)}]
+    table
+        .proportion_by_generation[{EncodingKey(reader.Text(encoding)), reader.Integer(scenario),
+                                   reader.Integer(generation)}]
         .push_back(reader.Number(proportion));
   return table;
 }
@@ -78,19 +77,18 @@ RecoveryTable ReadRecovery(const std::filesystem::path& csv) {
 RecoverySummaryTable ReadRecoverySummary(const std::filesystem::path& csv) {
   CsvReader reader(csv, {"encoding", "replicate", "scenario", "generations_to_85", "final_proportion"});
   const std::size_t encoding = reader.Column("encoding"), replicate = reader.Column("replicate"),
-                    scenario = reader.Column("scenario"),
-                    generations = reader.Column("generations_to_85"),
+                    scenario = reader.Column("scenario"), generations = reader.Column("generations_to_85"),
                     final_proportion = reader.Column("final_proportion");
   RecoverySummaryTable table;
   while (reader.Next())
-    table.by_run[{EncodingKey(reader.Text(encoding)), reader.Integer(scenario),
-                  reader.Integer(replicate)}] =
+    table.by_run[{EncodingKey(reader.Text(encoding)), reader.Integer(scenario), reader.Integer(replicate)}] =
         RecoveryOutcome{reader.Number(generations), reader.Number(final_proportion)};
   return table;
 }
 
 GaitFrequencyTable ReadGaitFrequency(const std::filesystem::path& csv) {
-  CsvReader reader(csv, {"encoding", "replicate", "gait_frequency_hz", "gait_frequency_max_hz", "gait_frequency_dft_hz"});
+  CsvReader reader(csv,
+                   {"encoding", "replicate", "gait_frequency_hz", "gait_frequency_max_hz", "gait_frequency_dft_hz"});
   const std::size_t encoding = reader.Column("encoding"), replicate = reader.Column("replicate"),
                     count_mean = reader.Column("gait_frequency_hz"), count_max = reader.Column("gait_frequency_max_hz"),
                     dft_mean = reader.Column("gait_frequency_dft_hz");

@@ -12,9 +12,8 @@ namespace {
 
 void RequireBits(std::string_view packed, std::size_t entries, const char* which) {
   if (packed.size() < PackedBytes(entries))
-    throw std::invalid_argument(std::string("GaitDiversity: ") + which + " has " +
-                                std::to_string(packed.size() * 8) + " bits, need " +
-                                std::to_string(entries));
+    throw std::invalid_argument(std::string("GaitDiversity: ") + which + " has " + std::to_string(packed.size() * 8) +
+                                " bits, need " + std::to_string(entries));
 }
 
 // Shannon entropy of a histogram plus Roulston's term (symbols_seen - ... computed by the caller).
@@ -80,8 +79,7 @@ double CorrectedJointEntropy(std::string_view a, std::string_view b, std::size_t
   const Histogram ha = BitHistogram(a, entries);
   const Histogram hb = BitHistogram(b, entries);
   const Histogram joint = PairHistogram(a, b, entries);
-  return joint.entropy +
-         Correction(ha.symbols_seen + hb.symbols_seen - joint.symbols_seen - 1, entries);
+  return joint.entropy + Correction(ha.symbols_seen + hb.symbols_seen - joint.symbols_seen - 1, entries);
 }
 
 double GaitDiversity(std::string_view a, std::string_view b, std::size_t entries) {

@@ -24,8 +24,7 @@ double PerformanceChange(double parent_displacement, double mutant_displacement)
 double CorrectedEntropy(std::string_view packed, std::size_t entries);
 
 // Corrected joint entropy of the bit pairs (a_k, b_k): raw + (S_a + S_b - S_joint - 1)/(2N).
-double CorrectedJointEntropy(std::string_view packed_a, std::string_view packed_b,
-                             std::size_t entries);
+double CorrectedJointEntropy(std::string_view packed_a, std::string_view packed_b, std::size_t entries);
 
 // f2 = 1 - (H(A) + H(B) - H(A,B)) / max(H(A), H(B)) over the first `entries` bits of two packed
 // behaviour vectors (bit k = LSB-first bit k&7 of byte k>>3, as common/util/contact_bits.h), with

@@ -1,14 +1,14 @@
 #include "master/analysis/statistics_writer.h"
 
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
-#include <spdlog/spdlog.h>
 
 #include "common/util/atomic_file.h"
 #include "master/analysis/descriptive.h"
@@ -41,8 +41,8 @@ std::string PairwiseTable(const Quantity& q) {
   for (auto a = q.by_encoding.begin(); a != q.by_encoding.end(); ++a)
     for (auto b = std::next(a); b != q.by_encoding.end(); ++b) {
       const MannWhitneyResult r = MannWhitneyU(a->second, b->second);
-      out += fmt::format("{},{},{},{},{},{},{}\n", a->first.name, b->first.name, r.n_a, r.n_b,
-                         Num(r.u), Num(r.p_value), Num(r.effect_size));
+      out += fmt::format("{},{},{},{},{},{},{}\n", a->first.name, b->first.name, r.n_a, r.n_b, Num(r.u), Num(r.p_value),
+                         Num(r.effect_size));
     }
   return out;
 }
@@ -52,8 +52,8 @@ std::string MediansTable(const std::vector<Quantity>& quantities) {
   for (const Quantity& q : quantities)
     for (const auto& [encoding, values] : q.by_encoding) {
       const Summary s = Summarize(values);
-      out += fmt::format("{},{},{},{},{},{},{}\n", q.name, encoding.name, s.n, Num(s.median),
-                         Num(s.q1), Num(s.q3), Num(s.iqr));
+      out += fmt::format("{},{},{},{},{},{},{}\n", q.name, encoding.name, s.n, Num(s.median), Num(s.q1), Num(s.q3),
+                         Num(s.iqr));
     }
   return out;
 }
@@ -92,8 +92,8 @@ void AddEvolution(const EvolutionTable& t, Outputs& out, std::vector<Quantity>& 
   std::string timeline = "encoding,generation,n,median,q1,q3\n";
   for (const auto& [key, values] : t.displacement_by_generation) {
     const Summary s = Summarize(values);
-    timeline += fmt::format("{},{},{},{},{},{}\n", key.first.name, key.second, s.n, Num(s.median),
-                            Num(s.q1), Num(s.q3));
+    timeline +=
+        fmt::format("{},{},{},{},{},{}\n", key.first.name, key.second, s.n, Num(s.median), Num(s.q1), Num(s.q3));
   }
   out["stats/performance_timeline.csv"] = timeline;
 
@@ -112,8 +112,8 @@ void AddEvolution(const EvolutionTable& t, Outputs& out, std::vector<Quantity>& 
   }
   std::string scale_csv = "encoding,replicates,last_generation_min,last_generation_max,evaluations\n";
   for (const auto& [encoding, s] : scale)
-    scale_csv += fmt::format("{},{},{},{},{}\n", encoding.name, s.runs, s.min_generation,
-                             s.max_generation, Num(s.evaluations));
+    scale_csv +=
+        fmt::format("{},{},{},{},{}\n", encoding.name, s.runs, s.min_generation, s.max_generation, Num(s.evaluations));
   out["stats/scale.csv"] = scale_csv;
 }
 
@@ -125,22 +125,20 @@ void AddSignature(const SignatureTable& t, const StatisticsOptions& options, Out
 
   // beneficial.csv in (encoding, replicate, intensity) order.
   std::map<std::tuple<EncodingKey, long long, double>, const ReplicateSignature*> by_run;
-  for (const auto& [key, s] : t.by_replicate)
-    by_run[{std::get<0>(key), std::get<2>(key), std::get<1>(key)}] = &s;
+  for (const auto& [key, s] : t.by_replicate) by_run[{std::get<0>(key), std::get<2>(key), std::get<1>(key)}] = &s;
   std::string beneficial =
       "encoding,replicate,intensity,proportion_beneficial,proportion_beneficial_strict,mutants,dead\n";
   for (const auto& [key, s] : by_run)
-    beneficial += fmt::format("{},{},{},{},{},{},{}\n", std::get<0>(key).name, std::get<1>(key),
-                              Num(std::get<2>(key)), Num(s->counts.Proportion()),
-                              Num(s->counts.StrictProportion()), s->counts.mutants, s->counts.dead);
+    beneficial +=
+        fmt::format("{},{},{},{},{},{},{}\n", std::get<0>(key).name, std::get<1>(key), Num(std::get<2>(key)),
+                    Num(s->counts.Proportion()), Num(s->counts.StrictProportion()), s->counts.mutants, s->counts.dead);
   out["beneficial.csv"] = beneficial;
 
   const GridAxis x_axis{0.0, 1.0, options.grid_points};
   const GridAxis y_axis{options.signature_f1_lo, options.signature_f1_hi, options.grid_points};
   const double steps = static_cast<double>(std::max<std::size_t>(options.grid_points, 2) - 1);
   const Eigen::Vector2d one_grid_step((x_axis.hi - x_axis.lo) / steps, (y_axis.hi - y_axis.lo) / steps);
-  std::string kde_summary =
-      "encoding,intensity,points,skipped_non_finite,regularised,cov_f2_f2,cov_f2_f1,cov_f1_f1\n";
+  std::string kde_summary = "encoding,intensity,points,skipped_non_finite,regularised,cov_f2_f2,cov_f2_f1,cov_f1_f1\n";
 
   for (double k : intensities) {
     const std::string label = IntensityLabel(k);
@@ -185,16 +183,17 @@ void AddSignature(const SignatureTable& t, const StatisticsOptions& options, Out
       grid.reserve(grid.size() + density.size() * 64);
       for (std::size_t iy = 0; iy < y_axis.points; ++iy)
         for (std::size_t ix = 0; ix < x_axis.points; ++ix)
-          grid += fmt::format("{},{},{}\n", Num(x_axis.At(ix)), Num(y_axis.At(iy)),
-                              Num(density[iy * x_axis.points + ix]));
+          grid +=
+              fmt::format("{},{},{}\n", Num(x_axis.At(ix)), Num(y_axis.At(iy)), Num(density[iy * x_axis.points + ix]));
       out[fmt::format("kde/signature_{}_k{}.csv", encoding.name, label)] = grid;
       const Eigen::Matrix2d& c = kde.kernel_covariance();
-      kde_summary += fmt::format("{},{},{},{},{},{},{},{}\n", encoding.name, Num(k), p.size(),
-                                 skipped[encoding], kde.regularised() ? 1 : 0, Num(c(0, 0)),
-                                 Num(c(0, 1)), Num(c(1, 1)));
+      kde_summary += fmt::format("{},{},{},{},{},{},{},{}\n", encoding.name, Num(k), p.size(), skipped[encoding],
+                                 kde.regularised() ? 1 : 0, Num(c(0, 0)), Num(c(0, 1)), Num(c(1, 1)));
       if (kde.regularised())
-        spdlog::warn("statistics: signature of {} at k={} is degenerate ({} points); kernel "
-                     "widened by one grid step", encoding.name, label, p.size());
+        spdlog::warn(
+            "statistics: signature of {} at k={} is degenerate ({} points); kernel "
+            "widened by one grid step",
+            encoding.name, label, p.size());
     }
     for (Quantity* q : {&benefit, &strict, &pooled_f1, &pooled_f2, &replicate_f1, &replicate_f2})
       quantities.push_back(std::move(*q));
@@ -209,8 +208,8 @@ void AddRecoveryTimeline(const RecoveryTable& t, Outputs& out) {
   std::string timeline = "encoding,scenario,generation,n,median,q1,q3\n";
   for (const auto& [key, values] : t.proportion_by_generation) {
     const Summary s = Summarize(values);
-    timeline += fmt::format("{},{},{},{},{},{},{}\n", std::get<0>(key).name, std::get<1>(key),
-                            std::get<2>(key), s.n, Num(s.median), Num(s.q1), Num(s.q3));
+    timeline += fmt::format("{},{},{},{},{},{},{}\n", std::get<0>(key).name, std::get<1>(key), std::get<2>(key), s.n,
+                            Num(s.median), Num(s.q1), Num(s.q3));
   }
   out["stats/recovery_timeline.csv"] = timeline;
 }
@@ -234,8 +233,7 @@ void AddRecoverySummary(const RecoverySummaryTable& t, Outputs& out, std::vector
                                  ? fmt::format("stats/s{}_recovery_scenario{}.csv", scenario + 2, scenario)
                                  : fmt::format("stats/recovery_scenario{}.csv", scenario);
     out[file] = PairwiseTable(pair.first);
-    out[fmt::format("stats/recovery_final_proportion_scenario{}.csv", scenario)] =
-        PairwiseTable(pair.second);
+    out[fmt::format("stats/recovery_final_proportion_scenario{}.csv", scenario)] = PairwiseTable(pair.second);
     quantities.push_back(std::move(pair.first));
     quantities.push_back(std::move(pair.second));
   }
@@ -291,14 +289,12 @@ void WriteStatistics(const fs::path& run_dir, const StatisticsOptions& options) 
   std::vector<Quantity> quantities;
 
   EvolutionTable evolution;
-  if (ReadIfPresent(results / "evolution.csv", ReadEvolution, evolution))
-    AddEvolution(evolution, out, quantities);
+  if (ReadIfPresent(results / "evolution.csv", ReadEvolution, evolution)) AddEvolution(evolution, out, quantities);
   SignatureTable signature;
   if (ReadIfPresent(results / "signature.csv", ReadSignature, signature))
     AddSignature(signature, options, out, quantities);
   RecoveryTable recovery;
-  if (ReadIfPresent(results / "recovery.csv", ReadRecovery, recovery))
-    AddRecoveryTimeline(recovery, out);
+  if (ReadIfPresent(results / "recovery.csv", ReadRecovery, recovery)) AddRecoveryTimeline(recovery, out);
   RecoverySummaryTable summary;
   if (ReadIfPresent(results / "recovery_summary.csv", ReadRecoverySummary, summary))
     AddRecoverySummary(summary, out, quantities);

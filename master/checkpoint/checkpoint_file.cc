@@ -1,13 +1,13 @@
 #include "master/checkpoint/checkpoint_file.h"
 
-#include <algorithm>
-#include <cstring>
-#include <vector>
-
 #include <fmt/format.h>
 #include <google/protobuf/io/coded_stream.h>
 #include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 #include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cstring>
+#include <vector>
 
 #include "common/util/atomic_file.h"
 #include "common/util/fnv1a.h"
@@ -66,16 +66,21 @@ std::string EncodeCheckpoint(const v1::Checkpoint& checkpoint) {
 }
 
 v1::Checkpoint DecodeCheckpoint(const std::string& bytes, const std::string& name) {
-  if (bytes.size() < kHeaderBytes) throw CheckpointError(name + " is truncated (" + std::to_string(bytes.size()) + " bytes)");
-  if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) throw CheckpointError(name + " is not an evosig checkpoint");
+  if (bytes.size() < kHeaderBytes)
+    throw CheckpointError(name + " is truncated (" + std::to_string(bytes.size()) + " bytes)");
+  if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+    throw CheckpointError(name + " is not an evosig checkpoint");
   const auto version = Get<std::uint32_t>(bytes, 8);
   if (version > kCheckpointFormatVersion)
-    throw CheckpointError(fmt::format("{} has format version {}, newer than this evosig's {}: resume it with a newer "
-                                      "build", name, version, kCheckpointFormatVersion));
+    throw CheckpointError(
+        fmt::format("{} has format version {}, newer than this evosig's {}: resume it with a newer "
+                    "build",
+                    name, version, kCheckpointFormatVersion));
   const auto length = Get<std::uint64_t>(bytes, 12);
   const auto checksum = Get<std::uint64_t>(bytes, 20);
   if (bytes.size() - kHeaderBytes != length)
-    throw CheckpointError(fmt::format("{} is truncated: {} payload bytes of {}", name, bytes.size() - kHeaderBytes, length));
+    throw CheckpointError(
+        fmt::format("{} is truncated: {} payload bytes of {}", name, bytes.size() - kHeaderBytes, length));
   if (Fnv1a(bytes.data() + kHeaderBytes, length) != checksum) throw CheckpointError(name + " fails its checksum");
   v1::Checkpoint checkpoint;
   if (!checkpoint.ParseFromArray(bytes.data() + kHeaderBytes, static_cast<int>(length)))

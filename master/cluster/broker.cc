@@ -1,13 +1,13 @@
 #include "master/cluster/broker.h"
 
-#include <algorithm>
-
 #include <spdlog/spdlog.h>
 
-#include "master/cluster/bind_address.h"
+#include <algorithm>
+
 #include "common/sim/settings.h"
 #include "common/transport/protocol.h"
 #include "common/util/contact_bits.h"
+#include "master/cluster/bind_address.h"
 
 namespace evosig {
 
@@ -25,7 +25,8 @@ std::string CheckResult(const v1::EvaluationTask& task, const v1::EvaluationResu
   if (r.contact_rows() != rows || r.contact_legs() != 6)
     return "result has a " + std::to_string(r.contact_rows()) + "x" + std::to_string(r.contact_legs()) +
            " contact matrix, expected " + std::to_string(rows) + "x6";
-  if (r.contacts().size() != PackedBytes(static_cast<std::size_t>(rows) * 6)) return "result's contact bytes have the wrong length";
+  if (r.contacts().size() != PackedBytes(static_cast<std::size_t>(rows) * 6))
+    return "result's contact bytes have the wrong length";
   if (!r.dead() && !(std::isfinite(r.x()) && std::isfinite(r.y()) && std::isfinite(r.angle_degrees())))
     return "a living result with a non-finite position";
   return {};
@@ -66,8 +67,8 @@ std::vector<CompletedTask> Broker::Poll(std::chrono::milliseconds timeout) {
   do {
     Dispatch();
     const auto remaining = std::chrono::duration_cast<std::chrono::milliseconds>(until - Clock::now());
-    const auto wait = std::clamp(remaining, std::chrono::milliseconds(0),
-                                 std::chrono::milliseconds(settings_.heartbeat_interval_ms));
+    const auto wait =
+        std::clamp(remaining, std::chrono::milliseconds(0), std::chrono::milliseconds(settings_.heartbeat_interval_ms));
     zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
     try {
       zmq::poll(&item, 1, wait);
@@ -119,12 +120,15 @@ void Broker::Handle(const std::string& identity, const zmq::message_t& frame, st
   auto worker = workers_.find(identity);
   if (worker != workers_.end()) worker->second.last_heard = Clock::now();
   switch (envelope->body_case()) {
-    case v1::Envelope::kHeartbeat: break;
-    case v1::Envelope::kOutcome: OnOutcome(identity, envelope->outcome(), done); break;
+    case v1::Envelope::kHeartbeat:
+      break;
+    case v1::Envelope::kOutcome:
+      OnOutcome(identity, envelope->outcome(), done);
+      break;
     default:
       ++stats_.malformed;
-      spdlog::warn("dropped an unexpected {} from {}", envelope->GetDescriptor()->FindFieldByNumber(envelope->body_case())->name(),
-                   Printable(identity));
+      spdlog::warn("dropped an unexpected {} from {}",
+                   envelope->GetDescriptor()->FindFieldByNumber(envelope->body_case())->name(), Printable(identity));
       return;
   }
   if (worker == workers_.end()) {
@@ -291,7 +295,8 @@ void Broker::Maintain(std::vector<CompletedTask>& done) {
   for (const auto& [id, task] : tasks_)
     if (!task.worker.empty() && now > task.deadline) overdue.push_back(id);
   std::sort(overdue.begin(), overdue.end());
-  for (std::uint64_t id : overdue) Fail(id, "no answer within " + std::to_string(settings_.task_timeout_seconds) + " s", done);
+  for (std::uint64_t id : overdue)
+    Fail(id, "no answer within " + std::to_string(settings_.task_timeout_seconds) + " s", done);
 }
 
 void Broker::Forget(const std::string& identity, const std::string& why, std::vector<CompletedTask>& done) {

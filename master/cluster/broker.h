@@ -16,28 +16,26 @@
 #include <string>
 #include <unordered_map>
 #include <vector>
-
 #include <zmq.hpp>
 
+#include "master/cluster/broker_settings.h"
 #include "proto/evaluation.pb.h"
 #include "proto/wire.pb.h"
-#include "master/cluster/broker_settings.h"
 
 namespace evosig {
-
 
 struct CompletedTask {
   std::uint64_t task_id = 0;
   bool ok = false;
-  v1::EvaluationResult result;   // when ok
-  std::string failure;           // when !ok: why it failed on every attempt
+  v1::EvaluationResult result;  // when ok
+  std::string failure;          // when !ok: why it failed on every attempt
 };
 
 struct BrokerStats {
-  std::uint64_t malformed = 0;        // frames dropped as unreadable or misaddressed
-  std::uint64_t refused = 0;          // hellos refused (version, build, settings)
-  std::uint64_t resent = 0;           // tasks sent again after a loss, timeout or failure
-  std::uint64_t duplicates = 0;       // results for tasks no longer outstanding
+  std::uint64_t malformed = 0;   // frames dropped as unreadable or misaddressed
+  std::uint64_t refused = 0;     // hellos refused (version, build, settings)
+  std::uint64_t resent = 0;      // tasks sent again after a loss, timeout or failure
+  std::uint64_t duplicates = 0;  // results for tasks no longer outstanding
   std::uint64_t workers_lost = 0;
 };
 
@@ -73,7 +71,7 @@ class Broker {
     v1::EvaluationTask task;
     std::uint32_t failures = 0;
     std::string last_failure;
-    std::string worker;  // routing id holding it, empty while queued
+    std::string worker;                // routing id holding it, empty while queued
     std::vector<std::string> sent_to;  // only these workers may answer it
     Clock::time_point deadline;
   };

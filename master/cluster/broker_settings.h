@@ -13,10 +13,10 @@ inline constexpr const char* kLoopbackEphemeralBind = "tcp://127.0.0.1:0";
 struct BrokerSettings {
   std::string bind = kLoopbackEphemeralBind;  // port 0: an ephemeral port, see Broker::endpoint()
   std::uint32_t heartbeat_interval_ms = 1000;
-  std::uint32_t liveness = 5;             // missed heartbeats before a worker is forgotten
-  double task_timeout_seconds = 300;      // a task not answered by then is sent again
-  std::uint32_t max_attempts = 3;         // failures before a task completes as failed
-  std::string expected_build_id;          // empty: accept any build
+  std::uint32_t liveness = 5;                // missed heartbeats before a worker is forgotten
+  double task_timeout_seconds = 300;         // a task not answered by then is sent again
+  std::uint32_t max_attempts = 3;            // failures before a task completes as failed
+  std::string expected_build_id;             // empty: accept any build
   std::uint64_t expected_settings_hash = 0;  // 0: accept any
   // Z85 CURVE secret key: the socket is a CURVE server and a ZapAuthenticator (zap_authenticator.h)
   // must already serve the context. Empty: no encryption or authentication.

@@ -1,9 +1,9 @@
 #include "master/cluster/zap_authenticator.h"
 
-#include <vector>
-
 #include <spdlog/spdlog.h>
 #include <zmq.h>
+
+#include <vector>
 
 #include "common/transport/curve_keys.h"
 

@@ -1,14 +1,14 @@
 #include "master/config/config.h"
 
+#include <google/protobuf/text_format.h>
+
 #include <cmath>
 #include <set>
 
-#include <google/protobuf/text_format.h>
-
 #include "common/genome/encoding.h"
-#include "master/cluster/broker_settings.h"
 #include "common/sim/settings.h"
 #include "common/util/proto_io.h"
+#include "master/cluster/broker_settings.h"
 
 namespace evosig {
 namespace {
@@ -29,7 +29,8 @@ v1::ExperimentConfig PaperPreset() {
   d->set_mutation_eta(direct.mutation_eta);
   d->set_crossover_probability(direct.crossover_probability);
   d->set_crossover_eta(direct.crossover_eta);
-  d->set_sbx_equal_genes(v1::SBX_EQUAL_GENES_ZERO);  // the 2014 sferes2's (docs/fidelity.md); the generic core is textbook
+  d->set_sbx_equal_genes(
+      v1::SBX_EQUAL_GENES_ZERO);  // the 2014 sferes2's (docs/fidelity.md); the generic core is textbook
   const evolution::CppnMutationSettings cppn;
   auto* n = c.mutable_cppn_variation();
   n->set_weight_probability(cppn.weight_probability);
@@ -160,13 +161,16 @@ void ValidateConfig(const v1::ExperimentConfig& c) {
   if (c.encodings_size() == 0) Bad("encodings", "is empty");
   std::set<int> seen;
   for (int e : c.encodings()) {
-    if (EncodingName(static_cast<v1::Encoding>(e)) == "unknown") Bad("encodings", "has an unknown encoding " + std::to_string(e));
-    if (!seen.insert(e).second) Bad("encodings", "lists " + std::string(EncodingName(static_cast<v1::Encoding>(e))) + " twice");
+    if (EncodingName(static_cast<v1::Encoding>(e)) == "unknown")
+      Bad("encodings", "has an unknown encoding " + std::to_string(e));
+    if (!seen.insert(e).second)
+      Bad("encodings", "lists " + std::string(EncodingName(static_cast<v1::Encoding>(e))) + " twice");
   }
   if (c.replicates() < 1 || c.replicates() > 10000) Bad("replicates", "must be in [1, 10000]");
   const auto& ev = c.evolution();
   if (ev.population_size() < 4 || ev.population_size() % 4 != 0 || ev.population_size() > 100000)
-    Bad("evolution.population_size", "must be a positive multiple of 4 (at most 100000), got " + std::to_string(ev.population_size()));
+    Bad("evolution.population_size",
+        "must be a positive multiple of 4 (at most 100000), got " + std::to_string(ev.population_size()));
   if (ev.generations() > 10000000) Bad("evolution.generations", "must be at most 1e7");
   const auto& d = c.direct_variation();
   Probability(d.mutation_probability(), "direct_variation.mutation_probability");
@@ -216,13 +220,15 @@ void ValidateConfig(const v1::ExperimentConfig& c) {
       for (auto leg : r.scenarios(i).removed_legs())
         if (leg > 5 || !legs.insert(leg).second)
           Bad("recovery.scenarios[" + std::to_string(i) + "]", "must list distinct legs in 0..5");
-      if (legs.empty() || legs.size() > 5) Bad("recovery.scenarios[" + std::to_string(i) + "]", "must remove 1 to 5 legs");
+      if (legs.empty() || legs.size() > 5)
+        Bad("recovery.scenarios[" + std::to_string(i) + "]", "must remove 1 to 5 legs");
     }
     Positive(r.threshold(), "recovery.threshold");
     Positive(r.intensity(), "recovery.intensity");
   }
   const auto& k = c.cluster();
-  if (k.heartbeat_interval_ms() < 10 || k.heartbeat_interval_ms() > 600000) Bad("cluster.heartbeat_interval_ms", "must be in [10, 600000]");
+  if (k.heartbeat_interval_ms() < 10 || k.heartbeat_interval_ms() > 600000)
+    Bad("cluster.heartbeat_interval_ms", "must be in [10, 600000]");
   if (k.liveness() < 1 || k.liveness() > 1000) Bad("cluster.liveness", "must be in [1, 1000]");
   Positive(k.task_timeout_seconds(), "cluster.task_timeout_seconds");
   if (k.max_attempts() < 1 || k.max_attempts() > 100) Bad("cluster.max_attempts", "must be in [1, 100]");

@@ -14,11 +14,17 @@ using google::protobuf::util::MessageDifferencer;
 class PathCollector : public MessageDifferencer::Reporter {
  public:
   void ReportAdded(const google::protobuf::Message&, const google::protobuf::Message&,
-                   const std::vector<MessageDifferencer::SpecificField>& path) override { Add(path); }
+                   const std::vector<MessageDifferencer::SpecificField>& path) override {
+    Add(path);
+  }
   void ReportDeleted(const google::protobuf::Message&, const google::protobuf::Message&,
-                     const std::vector<MessageDifferencer::SpecificField>& path) override { Add(path); }
+                     const std::vector<MessageDifferencer::SpecificField>& path) override {
+    Add(path);
+  }
   void ReportModified(const google::protobuf::Message&, const google::protobuf::Message&,
-                      const std::vector<MessageDifferencer::SpecificField>& path) override { Add(path); }
+                      const std::vector<MessageDifferencer::SpecificField>& path) override {
+    Add(path);
+  }
   std::vector<std::string> paths;
 
  private:

@@ -2,9 +2,9 @@
 
 #include <fmt/format.h>
 
-#include "master/config/config.h"
 #include "common/random/rng.h"
 #include "common/util/fnv1a.h"
+#include "master/config/config.h"
 
 namespace evosig {
 

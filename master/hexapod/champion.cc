@@ -6,8 +6,7 @@
 
 namespace evosig::evolution {
 
-Champion SelectChampion(std::span<const v1::EvaluationResult* const> population,
-                        const ChampionSettings& settings) {
+Champion SelectChampion(std::span<const v1::EvaluationResult* const> population, const ChampionSettings& settings) {
   if (population.empty()) throw std::invalid_argument("no champion in an empty population");
   std::optional<std::size_t> qualified, closest;
   double qualified_obj0 = 0.0, closest_angle = 0.0, closest_obj0 = 0.0;

@@ -28,7 +28,6 @@ struct Champion {
 };
 
 // `population` must not be empty (std::invalid_argument).
-Champion SelectChampion(std::span<const v1::EvaluationResult* const> population,
-                        const ChampionSettings& settings = {});
+Champion SelectChampion(std::span<const v1::EvaluationResult* const> population, const ChampionSettings& settings = {});
 
 }  // namespace evosig::evolution

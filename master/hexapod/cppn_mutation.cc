@@ -4,10 +4,10 @@
 #include <unordered_map>
 #include <vector>
 
-#include "master/moea/polynomial_mutation.h"
-#include "master/moea/real_variation.h"
 #include "common/genome/encoding.h"
 #include "common/genome/random_genome.h"
+#include "master/moea/polynomial_mutation.h"
+#include "master/moea/real_variation.h"
 
 namespace evosig::evolution {
 namespace {
@@ -19,8 +19,8 @@ void MutateWeights(v1::Cppn& cppn, const CppnMutationSettings& s, double intensi
   for (auto& c : *cppn.mutable_connections()) {
     if (!rng.Bernoulli(p)) continue;
     const double gene = (c.weight() - kCppnWeightMin) / kWeightRange;
-    const double mutated = PolynomialMutate(gene, 0.0, 1.0, s.weight_eta, PolynomialForm::kSimple,
-                                            intensity, rng, s.intensity_reading);
+    const double mutated =
+        PolynomialMutate(gene, 0.0, 1.0, s.weight_eta, PolynomialForm::kSimple, intensity, rng, s.intensity_reading);
     c.set_weight(std::clamp(mutated * kWeightRange + kCppnWeightMin, kCppnWeightMin, kCppnWeightMax));
   }
 }
@@ -82,8 +82,7 @@ void AddConnection(v1::Cppn& cppn, const CppnMutationSettings& s, Rng& rng) {
     for (int t : g.successors[static_cast<std::size_t>(source)]) excluded[static_cast<std::size_t>(t)] = true;
   std::vector<int> targets;
   for (int i = 0; i < cppn.neurons_size(); ++i)
-    if (!excluded[static_cast<std::size_t>(i)] && cppn.neurons(i).role() != v1::NEURON_ROLE_INPUT)
-      targets.push_back(i);
+    if (!excluded[static_cast<std::size_t>(i)] && cppn.neurons(i).role() != v1::NEURON_ROLE_INPUT) targets.push_back(i);
   if (targets.empty()) return;
   const int target = targets[rng.Below(targets.size())];
 
@@ -135,9 +134,7 @@ void DeleteNeuron(v1::Cppn& cppn, Rng& rng) {
   cppn.mutable_neurons()->erase(cppn.mutable_neurons()->begin() + victim);
   auto* connections = cppn.mutable_connections();
   connections->erase(std::remove_if(connections->begin(), connections->end(),
-                                    [id](const v1::Connection& c) {
-                                      return c.source() == id || c.target() == id;
-                                    }),
+                                    [id](const v1::Connection& c) { return c.source() == id || c.target() == id; }),
                      connections->end());
 }
 
@@ -149,13 +146,9 @@ void MutateCppn(v1::Genome& genome, const CppnMutationSettings& settings, double
   MutateActivations(genome, settings, intensity, rng);
   if (rng.Bernoulli(ScaledProbability(settings.add_connection_probability, intensity)))
     AddConnection(cppn, settings, rng);
-  if (rng.Bernoulli(ScaledProbability(settings.delete_connection_probability, intensity)))
-    DeleteConnection(cppn, rng);
-  if (rng.Bernoulli(ScaledProbability(settings.add_neuron_probability, intensity)))
-    AddNeuron(genome, settings, rng);
-  if (rng.Bernoulli(ScaledProbability(settings.delete_neuron_probability, intensity)))
-    DeleteNeuron(cppn, rng);
+  if (rng.Bernoulli(ScaledProbability(settings.delete_connection_probability, intensity))) DeleteConnection(cppn, rng);
+  if (rng.Bernoulli(ScaledProbability(settings.add_neuron_probability, intensity))) AddNeuron(genome, settings, rng);
+  if (rng.Bernoulli(ScaledProbability(settings.delete_neuron_probability, intensity))) DeleteNeuron(cppn, rng);
 }
 
 }  // namespace evosig::evolution
-

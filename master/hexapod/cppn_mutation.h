@@ -17,13 +17,14 @@
 //      drawn activation and id next_neuron_id; skipped at the neuron or connection limit;
 //   6. delete neuron (once, p_delete_neuron): a uniformly drawn hidden neuron and all its edges.
 // With intensity k every probability is multiplied by k (capped at 1) and every polynomial delta
-// by k (then clipped), or eta_m is divided by k (intensity_reading). The result always passes ValidateGenome when the input did.
+// by k (then clipped), or eta_m is divided by k (intensity_reading). The result always passes ValidateGenome when the
+// input did.
 #pragma once
 
-#include "master/moea/polynomial_mutation.h"
 #include "common/genome/validate.h"
-#include "proto/genome.pb.h"
 #include "common/random/rng.h"
+#include "master/moea/polynomial_mutation.h"
+#include "proto/genome.pb.h"
 
 namespace evosig::evolution {
 

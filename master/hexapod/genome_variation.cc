@@ -10,8 +10,7 @@ namespace evosig::evolution {
 namespace {
 
 std::span<double> Genes(v1::Genome& genome) {
-  return {genome.mutable_direct_genes()->mutable_data(),
-          static_cast<std::size_t>(genome.direct_genes_size())};
+  return {genome.mutable_direct_genes()->mutable_data(), static_cast<std::size_t>(genome.direct_genes_size())};
 }
 
 }  // namespace
@@ -25,8 +24,7 @@ std::pair<v1::Genome, v1::Genome> CrossGenomes(const v1::Genome& a, const v1::Ge
   return children;
 }
 
-void MutateGenome(v1::Genome& genome, const GenomeVariationSettings& settings, double intensity,
-                  Rng& rng) {
+void MutateGenome(v1::Genome& genome, const GenomeVariationSettings& settings, double intensity, Rng& rng) {
   if (TraitsOf(genome.encoding()).uses_cppn)
     MutateCppn(genome, settings.cppn, intensity, rng);
   else
@@ -40,13 +38,10 @@ GenomeVariation::GenomeVariation(v1::Encoding encoding, GenomeVariationSettings 
 
 v1::Genome GenomeVariation::Random(Rng& rng) const { return RandomGenome(encoding_, rng); }
 
-std::pair<v1::Genome, v1::Genome> GenomeVariation::Cross(const v1::Genome& a, const v1::Genome& b,
-                                                         Rng& rng) const {
+std::pair<v1::Genome, v1::Genome> GenomeVariation::Cross(const v1::Genome& a, const v1::Genome& b, Rng& rng) const {
   return CrossGenomes(a, b, settings_, rng);
 }
 
-void GenomeVariation::Mutate(v1::Genome& genome, Rng& rng) const {
-  MutateGenome(genome, settings_, intensity_, rng);
-}
+void GenomeVariation::Mutate(v1::Genome& genome, Rng& rng) const { MutateGenome(genome, settings_, intensity_, rng); }
 
 }  // namespace evosig::evolution

@@ -7,7 +7,6 @@
 #include <stdexcept>
 #include <string>
 
-
 namespace evosig::evolution {
 
 bool IsAlive(const v1::EvaluationResult& result) {
@@ -63,8 +62,8 @@ std::vector<double> BehaviouralDiversity(std::span<const v1::EvaluationResult* c
   auto gait = [&](std::size_t i) { return reinterpret_cast<const unsigned char*>(population[i]->contacts().data()); };
   for (std::size_t i : living)
     if (population[i]->contacts().size() != bytes)
-      throw std::invalid_argument("behaviour vectors of different lengths: " + std::to_string(bytes) +
-                                  " and " + std::to_string(population[i]->contacts().size()) + " bytes");
+      throw std::invalid_argument("behaviour vectors of different lengths: " + std::to_string(bytes) + " and " +
+                                  std::to_string(population[i]->contacts().size()) + " bytes");
 
   // c_k, by byte lanes flushed before any lane can overflow.
   std::vector<std::int64_t> set_count(bytes * 8, 0);

@@ -21,7 +21,8 @@ v1::Nsga2StateMessage ToMessage(const HexapodNsga2::StateT& state) {
 }
 
 HexapodNsga2::StateT FromMessage(const v1::Nsga2StateMessage& m) {
-  if (m.rng_size() != 4) throw std::invalid_argument("NSGA-II state has " + std::to_string(m.rng_size()) + " RNG words, not 4");
+  if (m.rng_size() != 4)
+    throw std::invalid_argument("NSGA-II state has " + std::to_string(m.rng_size()) + " RNG words, not 4");
   HexapodNsga2::StateT state;
   state.generation = m.generation();
   for (const auto& i : m.parents()) {

@@ -2,13 +2,13 @@
 
 #include <fmt/format.h>
 
-#include "master/jobs/algorithm_state.h"
-#include "master/jobs/part_marks.h"
-#include "master/jobs/gait_job.h"
-#include "master/jobs/recovery_job.h"
-#include "master/jobs/signature_job.h"
 #include "common/genome/encoding.h"
 #include "common/util/proto_io.h"
+#include "master/jobs/algorithm_state.h"
+#include "master/jobs/gait_job.h"
+#include "master/jobs/part_marks.h"
+#include "master/jobs/recovery_job.h"
+#include "master/jobs/signature_job.h"
 
 namespace evosig {
 
@@ -87,7 +87,8 @@ std::vector<std::unique_ptr<Job>> EvolutionJob::FollowUps() {
   const auto& config = context_->config;
   next.push_back(std::make_unique<GaitJob>(context_, encoding_, replicate_, individual.genome));
   if (config.signature().enabled())
-    next.push_back(std::make_unique<SignatureJob>(context_, encoding_, replicate_, individual.genome, individual.outcome));
+    next.push_back(
+        std::make_unique<SignatureJob>(context_, encoding_, replicate_, individual.genome, individual.outcome));
   if (config.recovery().enabled())
     for (int s = 0; s < config.recovery().scenarios_size(); ++s)
       next.push_back(std::make_unique<RecoveryJob>(context_, encoding_, replicate_, s, individual.genome,

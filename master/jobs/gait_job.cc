@@ -1,12 +1,12 @@
 #include "master/jobs/gait_job.h"
 
-#include <algorithm>
-
 #include <fmt/format.h>
 
+#include <algorithm>
+
+#include "common/genome/encoding.h"
 #include "master/analysis/gait_frequency.h"
 #include "master/jobs/part_file.h"
-#include "common/genome/encoding.h"
 
 namespace evosig {
 
@@ -39,16 +39,24 @@ ServoFrequencies ComputeServoFrequencies(const v1::EvaluationResult& result, con
 
 GaitJob::GaitJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding, std::uint32_t replicate,
                  v1::Genome champion, bool done)
-    : context_(std::move(context)), encoding_(encoding), replicate_(replicate), champion_(std::move(champion)), done_(done) {}
+    : context_(std::move(context)),
+      encoding_(encoding),
+      replicate_(replicate),
+      champion_(std::move(champion)),
+      done_(done) {}
 
-std::string GaitJob::key() const { return fmt::format("gait/{}/{}", EncodingName(encoding_), ReplicateLabel(replicate_)); }
+std::string GaitJob::key() const {
+  return fmt::format("gait/{}/{}", EncodingName(encoding_), ReplicateLabel(replicate_));
+}
 
 void GaitJob::Complete(std::vector<v1::EvaluationResult> results) {
-  PartFile row(context_->parts_dir / fmt::format("gait_{}_{}.csv", EncodingName(encoding_), ReplicateLabel(replicate_)));
+  PartFile row(context_->parts_dir /
+               fmt::format("gait_{}_{}.csv", EncodingName(encoding_), ReplicateLabel(replicate_)));
   row.TruncateTo(0);
   // A dead or failed re-evaluation has no signal worth a frequency: 0 (the same champion passed before).
   const ServoFrequencies f = ComputeServoFrequencies(results.at(0), context_->config.simulation());
-  row.AppendLine(fmt::format("{},{},{},{},{}", EncodingName(encoding_), replicate_, f.count_mean, f.count_max, f.dft_mean));
+  row.AppendLine(
+      fmt::format("{},{},{},{},{}", EncodingName(encoding_), replicate_, f.count_mean, f.count_max, f.dft_mean));
   row.Sync();
   done_ = true;
 }

@@ -27,7 +27,8 @@ std::unique_ptr<Job> RestoreJob(std::shared_ptr<const ExperimentContext> context
     case v1::JobState::kGait:
       return std::make_unique<GaitJob>(std::move(context), state.encoding(), state.replicate(), state.gait().champion(),
                                        state.gait().done());
-    default: throw std::invalid_argument("checkpoint holds a job of unknown kind");
+    default:
+      throw std::invalid_argument("checkpoint holds a job of unknown kind");
   }
 }
 

@@ -34,8 +34,8 @@ void Nsga2Job::Complete(std::vector<v1::EvaluationResult> results) {
 HexapodNsga2 Nsga2Job::MakeAlgorithm(const ExperimentContext& context, v1::Encoding encoding, std::uint64_t seed,
                                      std::vector<v1::Genome> initial) {
   return HexapodNsga2(evolution::Nsga2Settings{context.config.evolution().population_size()},
-                      std::make_shared<evolution::GenomeVariation>(encoding, context.variation, 1.0), context.objectives,
-                      Rng(seed), std::move(initial));
+                      std::make_shared<evolution::GenomeVariation>(encoding, context.variation, 1.0),
+                      context.objectives, Rng(seed), std::move(initial));
 }
 
 HexapodNsga2 Nsga2Job::RestoreAlgorithm(const ExperimentContext& context, v1::Encoding encoding,

@@ -4,10 +4,10 @@
 
 #include <memory>
 
-#include "master/moea/nsga2.h"
 #include "master/config/context.h"
 #include "master/jobs/job.h"
 #include "master/jobs/part_file.h"
+#include "master/moea/nsga2.h"
 #include "proto/checkpoint.pb.h"
 
 namespace evosig {

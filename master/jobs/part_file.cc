@@ -15,8 +15,7 @@ PartFile::PartFile(std::filesystem::path path) : path_(std::move(path)) {
 
 PartFile::~PartFile() { Close(); }
 
-PartFile::PartFile(PartFile&& other) noexcept
-    : path_(std::move(other.path_)), file_(other.file_), size_(other.size_) {
+PartFile::PartFile(PartFile&& other) noexcept : path_(std::move(other.path_)), file_(other.file_), size_(other.size_) {
   other.file_ = nullptr;
 }
 

@@ -1,11 +1,11 @@
 #include "master/jobs/recovery_job.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
 
-#include "master/jobs/part_marks.h"
+#include <cmath>
+
 #include "common/genome/encoding.h"
+#include "master/jobs/part_marks.h"
 
 namespace evosig {
 
@@ -17,7 +17,8 @@ std::string Label(v1::Encoding encoding, std::uint32_t replicate, int scenario) 
 std::string Key(v1::Encoding encoding, std::uint32_t replicate, int scenario) {
   return fmt::format("recovery/{}/{}/s{}", EncodingName(encoding), ReplicateLabel(replicate), scenario + 1);
 }
-std::filesystem::path RowsPath(const ExperimentContext& c, v1::Encoding encoding, std::uint32_t replicate, int scenario) {
+std::filesystem::path RowsPath(const ExperimentContext& c, v1::Encoding encoding, std::uint32_t replicate,
+                               int scenario) {
   return c.parts_dir / fmt::format("recovery_{}.csv", Label(encoding, replicate, scenario));
 }
 std::vector<std::uint32_t> ScenarioLegs(const ExperimentContext& context, int scenario) {
@@ -60,7 +61,8 @@ RecoveryJob::RecoveryJob(std::shared_ptr<const ExperimentContext> context, const
                                            static_cast<int>(saved.recovery().scenario())))),
       scenario_(static_cast<int>(saved.recovery().scenario())),
       intact_displacement_(saved.recovery().intact_displacement()) {
-  for (int g = 0; g < saved.recovery().proportions_size(); ++g) proportions_.push_back({g, saved.recovery().proportions(g)});
+  for (int g = 0; g < saved.recovery().proportions_size(); ++g)
+    proportions_.push_back({g, saved.recovery().proportions(g)});
 }
 
 std::string RecoveryJob::key() const { return Key(encoding_, replicate_, scenario_); }
@@ -92,13 +94,14 @@ void RecoveryJob::RecordGeneration() {
                                ea_.generation(), best, proportion));
   if (!Finished()) return;
   rows_.Sync();
-  PartFile summary(context_->parts_dir / fmt::format("recovery_summary_{}.csv", Label(encoding_, replicate_, scenario_)));
+  PartFile summary(context_->parts_dir /
+                   fmt::format("recovery_summary_{}.csv", Label(encoding_, replicate_, scenario_)));
   summary.TruncateTo(0);
   const auto& recovery = context_->config.recovery();
-  summary.AppendLine(fmt::format("{},{},{},{},{}", EncodingName(encoding_), replicate_, scenario_ + 1,
-                                 analysis::GenerationsToThreshold(proportions_, recovery.threshold(),
-                                                                  static_cast<int>(recovery.generations())),
-                                 analysis::FinalProportion(proportions_)));
+  summary.AppendLine(fmt::format(
+      "{},{},{},{},{}", EncodingName(encoding_), replicate_, scenario_ + 1,
+      analysis::GenerationsToThreshold(proportions_, recovery.threshold(), static_cast<int>(recovery.generations())),
+      analysis::FinalProportion(proportions_)));
   summary.Sync();
 }
 

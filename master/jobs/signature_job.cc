@@ -2,10 +2,10 @@
 
 #include <fmt/format.h>
 
+#include "common/genome/encoding.h"
 #include "master/analysis/signature_metrics.h"
 #include "master/hexapod/hexapod_objectives.h"
 #include "master/jobs/part_file.h"
-#include "common/genome/encoding.h"
 
 namespace evosig {
 
@@ -65,8 +65,8 @@ void SignatureJob::Complete(std::vector<v1::EvaluationResult> results) {
     const bool dead = !evolution::IsAlive(r);
     // A dead mutant performs like the original code's dead individuals: lethal (f1 far below -1).
     const double performance = dead ? context_->config.objectives().dead_value() : r.forward_displacement();
-    rows.AppendLine(fmt::format("{},{},{},{},{},{},{},{},{},{},{}", EncodingName(encoding_), replicate_, intensities_[i],
-                                index++, parent, r.forward_displacement(),
+    rows.AppendLine(fmt::format("{},{},{},{},{},{},{},{},{},{},{}", EncodingName(encoding_), replicate_,
+                                intensities_[i], index++, parent, r.forward_displacement(),
                                 analysis::PerformanceChange(parent, performance),
                                 analysis::GaitDiversity(parent_.contacts(), r.contacts(), entries), dead ? 1 : 0,
                                 parent_gait, ToHex(r.contacts())));

@@ -33,8 +33,8 @@ class SignatureJob : public Job {
   std::uint32_t replicate_;
   v1::Genome champion_;
   v1::EvaluationResult parent_;
-  std::vector<v1::Genome> mutants_;     // intensity-major, in config order
-  std::vector<double> intensities_;     // of each mutant
+  std::vector<v1::Genome> mutants_;  // intensity-major, in config order
+  std::vector<double> intensities_;  // of each mutant
   bool done_ = false;
 };
 

@@ -37,8 +37,7 @@ std::vector<double> Dtlz2(std::span<const double> x) {
   for (std::size_t i = kObjectives - 1; i < x.size(); ++i) g += (x[i] - 0.5) * (x[i] - 0.5);
   const double half_pi = std::numbers::pi / 2.0;
   const double a = x[0] * half_pi, b = x[1] * half_pi;
-  return {(1.0 + g) * std::cos(a) * std::cos(b), (1.0 + g) * std::cos(a) * std::sin(b),
-          (1.0 + g) * std::sin(a)};
+  return {(1.0 + g) * std::cos(a) * std::cos(b), (1.0 + g) * std::cos(a) * std::sin(b), (1.0 + g) * std::sin(a)};
 }
 
 std::optional<BenchmarkProblem> FindBenchmarkProblem(std::string_view name) {
@@ -49,8 +48,7 @@ std::optional<BenchmarkProblem> FindBenchmarkProblem(std::string_view name) {
   return std::nullopt;
 }
 
-std::vector<Objectives> MinimisedObjectives::Compute(
-    std::span<const std::vector<double>* const> population) const {
+std::vector<Objectives> MinimisedObjectives::Compute(std::span<const std::vector<double>* const> population) const {
   std::vector<Objectives> objectives;
   objectives.reserve(population.size());
   for (const auto* values : population) {

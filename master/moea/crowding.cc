@@ -5,8 +5,7 @@
 
 namespace evosig::evolution {
 
-std::vector<double> CrowdingDistances(std::span<const Objectives> population,
-                                      std::span<const std::size_t> front) {
+std::vector<double> CrowdingDistances(std::span<const Objectives> population, std::span<const std::size_t> front) {
   const std::size_t size = front.size();
   std::vector<double> distance(size, 0.0);
   if (size <= 2) {
@@ -19,8 +18,7 @@ std::vector<double> CrowdingDistances(std::span<const Objectives> population,
   for (std::size_t m = 0; m < objective_count; ++m) {
     auto value = [&](std::size_t position) { return population[front[position]][m]; };
     std::iota(order.begin(), order.end(), std::size_t{0});
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return value(a) < value(b); });
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return value(a) < value(b); });
     boundary[order.front()] = true;
     boundary[order.back()] = true;
     const double range = value(order.back()) - value(order.front());

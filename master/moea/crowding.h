@@ -21,7 +21,6 @@ inline constexpr double kVeryLargeCrowding = 1e14;
 //   overwrote boundaries with 1e14 in single precision, where 1e14 + (a contribution <= M) is
 //   still 1e14, so this is what it computed; it also makes the value independent of the order of
 //   the objectives.
-std::vector<double> CrowdingDistances(std::span<const Objectives> population,
-                                      std::span<const std::size_t> front);
+std::vector<double> CrowdingDistances(std::span<const Objectives> population, std::span<const std::size_t> front);
 
 }  // namespace evosig::evolution

@@ -8,8 +8,10 @@ int DominanceFlag(const Objectives& a, const Objectives& b) {
   assert(a.size() == b.size());
   bool a_better = false, b_better = false;
   for (std::size_t k = 0; k < a.size(); ++k) {
-    if (a[k] > b[k]) a_better = true;
-    else if (b[k] > a[k]) b_better = true;
+    if (a[k] > b[k])
+      a_better = true;
+    else if (b[k] > a[k])
+      b_better = true;
     if (a_better && b_better) return 0;
   }
   if (a_better) return 1;

@@ -32,9 +32,8 @@ Ranking RankAndSelect(std::span<const Objectives> population, std::size_t keep) 
       continue;
     }
     std::vector<std::size_t> by_crowding(front.begin(), front.end());
-    std::stable_sort(by_crowding.begin(), by_crowding.end(), [&](std::size_t a, std::size_t b) {
-      return ranking.crowding[a] > ranking.crowding[b];
-    });
+    std::stable_sort(by_crowding.begin(), by_crowding.end(),
+                     [&](std::size_t a, std::size_t b) { return ranking.crowding[a] > ranking.crowding[b]; });
     ranking.survivors.insert(ranking.survivors.end(), by_crowding.begin(),
                              by_crowding.begin() + static_cast<std::ptrdiff_t>(room));
   }

@@ -11,9 +11,9 @@
 namespace evosig::evolution {
 
 struct Ranking {
-  std::vector<std::size_t> rank;      // per member: index of its front (0 = non-dominated)
-  std::vector<double> crowding;       // per member: crowding distance within its front
-  std::vector<std::size_t> survivors; // indices of the kept members, in the order they are kept
+  std::vector<std::size_t> rank;       // per member: index of its front (0 = non-dominated)
+  std::vector<double> crowding;        // per member: crowding distance within its front
+  std::vector<std::size_t> survivors;  // indices of the kept members, in the order they are kept
 };
 
 // Ranks every member and keeps `keep` of them (all when keep >= size). Survivors come front by

@@ -11,9 +11,8 @@ using Point = std::vector<double>;
 // Points sorted by their first coordinate ascending: each adds the strip between its second
 // coordinate and the lowest second coordinate seen so far.
 double Sweep2d(std::vector<const Point*> points, std::span<const double> reference) {
-  std::sort(points.begin(), points.end(), [](const Point* a, const Point* b) {
-    return (*a)[0] != (*b)[0] ? (*a)[0] < (*b)[0] : (*a)[1] < (*b)[1];
-  });
+  std::sort(points.begin(), points.end(),
+            [](const Point* a, const Point* b) { return (*a)[0] != (*b)[0] ? (*a)[0] < (*b)[0] : (*a)[1] < (*b)[1]; });
   double volume = 0.0, lowest = reference[1];
   for (const Point* p : points) {
     if ((*p)[1] >= lowest) continue;

@@ -16,7 +16,7 @@ std::vector<std::vector<std::size_t>> NonDominatedFronts(std::span<const Objecti
     if (population[p].size() != m) throw std::invalid_argument("objective vectors of different sizes");
     std::copy(population[p].begin(), population[p].end(), values.begin() + static_cast<std::ptrdiff_t>(p * m));
   }
-  std::vector<unsigned char> dominates(n * n, 0);  // dominates[p * n + q]: p dominates q
+  std::vector<unsigned char> dominates(n * n, 0);   // dominates[p * n + q]: p dominates q
   std::vector<std::size_t> domination_count(n, 0);  // how many dominate p
   for (std::size_t p = 0; p < n; ++p) {
     const double* a = &values[p * m];

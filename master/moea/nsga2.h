@@ -27,12 +27,12 @@
 #include <utility>
 #include <vector>
 
+#include "common/random/rng.h"
 #include "master/moea/environmental_selection.h"
 #include "master/moea/objective_function.h"
 #include "master/moea/objectives.h"
 #include "master/moea/tournament.h"
 #include "master/moea/variation.h"
-#include "common/random/rng.h"
 
 namespace evosig::evolution {
 
@@ -72,10 +72,12 @@ class Nsga2 {
   // least population_size of them, the best population_size survive), else population_size
   // genomes from variation->Random.
   Nsga2(Nsga2Settings settings, std::shared_ptr<const Variation<Genome>> variation,
-        std::shared_ptr<const ObjectiveFunction<Outcome>> objectives, Rng rng,
-        std::vector<Genome> initial = {})
-      : settings_(settings), variation_(std::move(variation)), objectives_(std::move(objectives)),
-        rng_(rng), initial_(std::move(initial)) {
+        std::shared_ptr<const ObjectiveFunction<Outcome>> objectives, Rng rng, std::vector<Genome> initial = {})
+      : settings_(settings),
+        variation_(std::move(variation)),
+        objectives_(std::move(objectives)),
+        rng_(rng),
+        initial_(std::move(initial)) {
     if (settings_.population_size == 0 || settings_.population_size % 4 != 0)
       throw std::invalid_argument("NSGA-II population size must be a positive multiple of 4, not " +
                                   std::to_string(settings_.population_size));
@@ -141,8 +143,8 @@ class Nsga2 {
   void Tell(std::vector<Outcome> outcomes) {
     if (pending_.empty()) throw std::logic_error("NSGA-II Tell without a pending Ask");
     if (outcomes.size() != pending_.size())
-      throw std::invalid_argument("NSGA-II Tell got " + std::to_string(outcomes.size()) +
-                                  " outcomes for a batch of " + std::to_string(pending_.size()));
+      throw std::invalid_argument("NSGA-II Tell got " + std::to_string(outcomes.size()) + " outcomes for a batch of " +
+                                  std::to_string(pending_.size()));
     const bool initial = parents_.empty();
     std::vector<const Outcome*> merged;
     merged.reserve(parents_.size() + outcomes.size());
@@ -157,9 +159,9 @@ class Nsga2 {
     const std::size_t parent_count = parents_.size();
     for (std::size_t i : ranking.survivors) {
       IndividualT individual =
-          i < parent_count ? std::move(parents_[i])
-                           : IndividualT{std::move(pending_[i - parent_count]),
-                                         std::move(outcomes[i - parent_count]), {}, 0, 0.0};
+          i < parent_count
+              ? std::move(parents_[i])
+              : IndividualT{std::move(pending_[i - parent_count]), std::move(outcomes[i - parent_count]), {}, 0, 0.0};
       individual.objectives = std::move(objectives[i]);
       individual.rank = ranking.rank[i];
       individual.crowding = ranking.crowding[i];
@@ -181,11 +183,10 @@ class Nsga2 {
  private:
   void CheckObjectives(const std::vector<Objectives>& objectives, std::size_t expected) const {
     if (objectives.size() != expected)
-      throw std::invalid_argument("objective function returned " + std::to_string(objectives.size()) +
-                                  " vectors for " + std::to_string(expected) + " individuals");
+      throw std::invalid_argument("objective function returned " + std::to_string(objectives.size()) + " vectors for " +
+                                  std::to_string(expected) + " individuals");
     for (const auto& o : objectives) {
-      if (o.size() != objectives_->ObjectiveCount())
-        throw std::invalid_argument("objective vector of the wrong size");
+      if (o.size() != objectives_->ObjectiveCount()) throw std::invalid_argument("objective vector of the wrong size");
       for (double v : o)
         if (!std::isfinite(v)) throw std::invalid_argument("non-finite objective");
     }

@@ -4,9 +4,9 @@
 
 #include <span>
 
+#include "common/random/rng.h"
 #include "master/moea/polynomial_mutation.h"
 #include "master/moea/sbx.h"
-#include "common/random/rng.h"
 
 namespace evosig::evolution {
 
@@ -32,10 +32,8 @@ struct RealVariationSettings {
 double ScaledProbability(double p, double intensity);
 
 // Turns a and b (copies of the parents, equal lengths) into the two children.
-void CrossRealGenes(std::span<double> a, std::span<double> b, const RealVariationSettings& settings,
-                    Rng& rng);
+void CrossRealGenes(std::span<double> a, std::span<double> b, const RealVariationSettings& settings, Rng& rng);
 
-void MutateRealGenes(std::span<double> genes, const RealVariationSettings& settings, double intensity,
-                     Rng& rng);
+void MutateRealGenes(std::span<double> genes, const RealVariationSettings& settings, double intensity, Rng& rng);
 
 }  // namespace evosig::evolution

@@ -8,8 +8,9 @@ std::vector<double> RealVectorVariation::Random(Rng& rng) const {
   return genes;
 }
 
-std::pair<std::vector<double>, std::vector<double>> RealVectorVariation::Cross(
-    const std::vector<double>& a, const std::vector<double>& b, Rng& rng) const {
+std::pair<std::vector<double>, std::vector<double>> RealVectorVariation::Cross(const std::vector<double>& a,
+                                                                               const std::vector<double>& b,
+                                                                               Rng& rng) const {
   std::pair<std::vector<double>, std::vector<double>> children{a, b};
   CrossRealGenes(children.first, children.second, settings_, rng);
   return children;

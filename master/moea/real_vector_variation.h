@@ -14,8 +14,7 @@ class RealVectorVariation final : public Variation<std::vector<double>> {
   RealVectorVariation(std::size_t genes, RealVariationSettings settings) : genes_(genes), settings_(settings) {}
   // Genes uniform in [lower, upper).
   std::vector<double> Random(Rng& rng) const override;
-  std::pair<std::vector<double>, std::vector<double>> Cross(const std::vector<double>& a,
-                                                            const std::vector<double>& b,
+  std::pair<std::vector<double>, std::vector<double>> Cross(const std::vector<double>& a, const std::vector<double>& b,
                                                             Rng& rng) const override;
   void Mutate(std::vector<double>& genome, Rng& rng) const override;
 

@@ -16,12 +16,13 @@ std::size_t TournamentWinner(std::size_t a, std::size_t b, std::span<const Objec
   return rng.Below(2) == 0 ? a : b;
 }
 
-std::vector<std::pair<std::size_t, std::size_t>> SelectMatingPairs(
-    std::span<const Objectives> objectives, std::span<const double> crowding, Rng& rng) {
+std::vector<std::pair<std::size_t, std::size_t>> SelectMatingPairs(std::span<const Objectives> objectives,
+                                                                   std::span<const double> crowding, Rng& rng) {
   const std::size_t n = objectives.size();
   if (n == 0 || n % 4 != 0 || crowding.size() != n)
-    throw std::invalid_argument("mating selection needs a population whose size is a positive "
-                                "multiple of 4, with one crowding distance per member");
+    throw std::invalid_argument(
+        "mating selection needs a population whose size is a positive "
+        "multiple of 4, with one crowding distance per member");
   const std::vector<std::size_t> a1 = rng.Permutation(n);
   const std::vector<std::size_t> a2 = rng.Permutation(n);
   auto t = [&](std::size_t x, std::size_t y) { return TournamentWinner(x, y, objectives, crowding, rng); };

@@ -6,8 +6,8 @@
 #include <utility>
 #include <vector>
 
-#include "master/moea/objectives.h"
 #include "common/random/rng.h"
+#include "master/moea/objectives.h"
 
 namespace evosig::evolution {
 
@@ -22,7 +22,7 @@ std::size_t TournamentWinner(std::size_t a, std::size_t b, std::span<const Objec
 //   pair 2i/4 + 1 = (T(a2[i], a2[i+1]), T(a2[i+2], a2[i+3]))  -> children i+2, i+3
 // with T = TournamentWinner, evaluated in that order. Every parent thus enters exactly two
 // tournaments. The population size must be a positive multiple of 4.
-std::vector<std::pair<std::size_t, std::size_t>> SelectMatingPairs(
-    std::span<const Objectives> objectives, std::span<const double> crowding, Rng& rng);
+std::vector<std::pair<std::size_t, std::size_t>> SelectMatingPairs(std::span<const Objectives> objectives,
+                                                                   std::span<const double> crowding, Rng& rng);
 
 }  // namespace evosig::evolution

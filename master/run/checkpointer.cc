@@ -1,13 +1,13 @@
 #include "master/run/checkpointer.h"
 
+#include <spdlog/spdlog.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <thread>
 
-#include <spdlog/spdlog.h>
-
-#include "master/checkpoint/checkpoint_file.h"
 #include "common/transport/protocol.h"
+#include "master/checkpoint/checkpoint_file.h"
 
 namespace evosig {
 

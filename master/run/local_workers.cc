@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <spdlog/spdlog.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -9,8 +10,6 @@
 #include <chrono>
 #include <stdexcept>
 #include <thread>
-
-#include <spdlog/spdlog.h>
 
 namespace evosig {
 
@@ -69,7 +68,8 @@ std::string DefaultWorkerBinary() {
   std::error_code ec;
   const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (!ec) {
-    for (const auto& candidate : {self.parent_path() / "evosig-worker", self.parent_path() / ".." / "worker" / "evosig-worker"})
+    for (const auto& candidate :
+         {self.parent_path() / "evosig-worker", self.parent_path() / ".." / "worker" / "evosig-worker"})
       if (std::filesystem::exists(candidate)) return std::filesystem::weakly_canonical(candidate).string();
   }
   return "evosig-worker";

@@ -1,18 +1,18 @@
 #include "master/run/results_merge.h"
 
+#include <fmt/format.h>
+
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
-#include <fmt/format.h>
-
+#include "common/genome/encoding.h"
+#include "common/util/atomic_file.h"
+#include "common/util/proto_io.h"
 #include "master/jobs/evolution_job.h"
 #include "master/jobs/gait_job.h"
 #include "master/jobs/recovery_job.h"
 #include "master/jobs/signature_job.h"
-#include "common/genome/encoding.h"
-#include "common/util/atomic_file.h"
-#include "common/util/proto_io.h"
 
 namespace evosig {
 
@@ -63,7 +63,8 @@ std::uint64_t PlannedEvaluations(const v1::ExperimentConfig& config) {
   if (config.signature().enabled())
     per_run += static_cast<std::uint64_t>(config.signature().mutants()) * config.signature().intensities_size();
   if (config.recovery().enabled())
-    per_run += static_cast<std::uint64_t>(config.recovery().scenarios_size()) * p * (config.recovery().generations() + 1ULL);
+    per_run +=
+        static_cast<std::uint64_t>(config.recovery().scenarios_size()) * p * (config.recovery().generations() + 1ULL);
   return per_run * config.replicates() * config.encodings_size();
 }
 

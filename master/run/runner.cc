@@ -1,32 +1,32 @@
 #include "master/run/runner.h"
 
-#include <csignal>
-#include <deque>
-#include <fstream>
-
 #include <fmt/format.h>
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <csignal>
+#include <deque>
+#include <fstream>
+
+#include "common/sim/settings.h"
+#include "common/transport/curve_keys.h"
+#include "common/transport/protocol.h"
+#include "common/util/atomic_file.h"
 #include "master/analysis/report_runner.h"
+#include "master/checkpoint/checkpoint_file.h"
 #include "master/cluster/bind_address.h"
 #include "master/cluster/broker.h"
 #include "master/cluster/zap_authenticator.h"
-#include "common/transport/curve_keys.h"
 #include "master/config/config.h"
-#include "master/config/context.h"
-#include "master/checkpoint/checkpoint_file.h"
-#include "master/run/checkpointer.h"
 #include "master/config/config_changes.h"
+#include "master/config/context.h"
 #include "master/jobs/evolution_job.h"
 #include "master/jobs/job_restore.h"
+#include "master/run/checkpointer.h"
 #include "master/run/local_workers.h"
 #include "master/run/results_merge.h"
 #include "master/run/scheduler.h"
-#include "common/sim/settings.h"
-#include "common/transport/protocol.h"
-#include "common/util/atomic_file.h"
 
 namespace evosig {
 namespace {
@@ -85,7 +85,8 @@ class ProgressLine {
       runs += fmt::format(" {} {}/{}", stage, s.finished, s.known);
       const bool generational = std::string(stage) == "evolution" || std::string(stage) == "recovery";
       if (generational && s.finished < s.known)
-        runs += s.lowest == s.highest ? fmt::format(" (gen {})", s.lowest) : fmt::format(" (gen {}-{})", s.lowest, s.highest);
+        runs += s.lowest == s.highest ? fmt::format(" (gen {})", s.lowest)
+                                      : fmt::format(" (gen {}-{})", s.lowest, s.highest);
     }
     spdlog::info("evals {}/{} ({:.1f}%) | {:.1f} evals/s | {} workers | runs done:{} | ETA {}", p.evaluations_done,
                  planned_, 100.0 * p.evaluations_done / std::max<std::uint64_t>(planned_, 1), rate,
@@ -107,16 +108,16 @@ int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& 
   LocalWorkers workers;
   std::vector<std::string> worker_keys;
   if (options.curve)
-    worker_keys = {"--master-key", (out / "keys" / "master.pub").string(), "--key", (out / "keys" / "local-worker.key").string()};
+    worker_keys = {"--master-key", (out / "keys" / "master.pub").string(), "--key",
+                   (out / "keys" / "local-worker.key").string()};
   workers.Start(options.worker_binary, broker.endpoint(), options.local_workers, out / "log", worker_keys);
 
   const auto started = std::chrono::steady_clock::now();
   const std::uint64_t done_before = scheduler.progress().evaluations_done;
   ProgressLine progress(PlannedEvaluations(config), broker, scheduler);
   checkpointer.Write(scheduler, scheduler.progress());  // resumable from the first second
-  const auto outcome = scheduler.Run(g_stop, std::ref(progress), [&](const SchedulerProgress& p) {
-    checkpointer.MaybeWrite(scheduler, p);
-  });
+  const auto outcome = scheduler.Run(g_stop, std::ref(progress),
+                                     [&](const SchedulerProgress& p) { checkpointer.MaybeWrite(scheduler, p); });
   checkpointer.Write(scheduler, scheduler.progress());
 
   if (outcome == Scheduler::Outcome::kStopped) {
@@ -128,9 +129,10 @@ int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& 
   MergeResults(*context);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const auto& p = scheduler.progress();
-  spdlog::info("all stages finished: {} evaluations ({} failed); this session {} in {:.2f} s ({:.1f} evals/s); results in {}",
-               p.evaluations_done, p.evaluations_failed, p.evaluations_done - done_before, seconds,
-               (p.evaluations_done - done_before) / std::max(seconds, 1e-9), (out / "results").string());
+  spdlog::info(
+      "all stages finished: {} evaluations ({} failed); this session {} in {:.2f} s ({:.1f} evals/s); results in {}",
+      p.evaluations_done, p.evaluations_failed, p.evaluations_done - done_before, seconds,
+      (p.evaluations_done - done_before) / std::max(seconds, 1e-9), (out / "results").string());
   broker.ShutdownWorkers("the experiment is finished");
   workers.Stop();
   if (!options.report) return 0;
@@ -161,7 +163,8 @@ struct Front {
 
 void CheckBindPolicy(const ServeOptions& options) {
   if (!options.curve && !options.insecure && !IsLoopbackEndpoint(options.bind))
-    throw InvalidConfig("refusing to bind " + options.bind + " without authentication: pass --curve (workers then need "
+    throw InvalidConfig("refusing to bind " + options.bind +
+                        " without authentication: pass --curve (workers then need "
                         "keys, see docs/deployment.md) or, on a trusted network only, --insecure");
 }
 
@@ -234,11 +237,13 @@ int ResumeExperiment(const ServeOptions& options, const std::string& config_file
   v1::ExperimentConfig config = checkpoint.config();
   if (!config_file.empty()) {
     const v1::ExperimentConfig wanted = LoadConfigFile(config_file);  // InvalidConfig reaches main
-    for (const auto& path : ResumeConfigChanges(checkpoint, wanted)) spdlog::warn("resume with a changed config: {}", path);
+    for (const auto& path : ResumeConfigChanges(checkpoint, wanted))
+      spdlog::warn("resume with a changed config: {}", path);
     config = wanted;
     WriteFileAtomically(out / "config.textproto", ConfigToText(config));
   }
-  spdlog::info("resuming from checkpoint {} ({} evaluations done)", checkpoint.sequence(), checkpoint.evaluations_done());
+  spdlog::info("resuming from checkpoint {} ({} evaluations done)", checkpoint.sequence(),
+               checkpoint.evaluations_done());
   auto context = std::make_shared<const ExperimentContext>(config, out);
   zmq::context_t zmq_context(1);
   auto front = StartFront(zmq_context, config, options);

@@ -13,13 +13,13 @@
 namespace evosig {
 
 struct ServeOptions {
-  std::filesystem::path out;            // the run directory
+  std::filesystem::path out;  // the run directory
   std::string bind = kLoopbackEphemeralBind;
   int local_workers = 0;
   std::string worker_binary;
-  bool curve = false;                   // CURVE encryption + authorized worker keys (DIR/keys)
-  bool insecure = false;                // allow a non-loopback bind without CURVE
-  bool report = true;                   // write the report at the end
+  bool curve = false;     // CURVE encryption + authorized worker keys (DIR/keys)
+  bool insecure = false;  // allow a non-loopback bind without CURVE
+  bool report = true;     // write the report at the end
   std::string python = analysis::kDefaultPython;
 };
 

@@ -1,8 +1,8 @@
 #include "master/run/scheduler.h"
 
-#include <random>
-
 #include <spdlog/spdlog.h>
+
+#include <random>
 
 #include "common/random/rng.h"
 #include "common/sim/settings.h"

@@ -1,8 +1,8 @@
 #include "master/analysis/beneficial.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace evosig::analysis {
 namespace {

@@ -1,9 +1,9 @@
 #include "master/analysis/csv_reader.h"
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
-
-#include <gtest/gtest.h>
 
 #include "tests/support/synthetic_run.h"
 
@@ -57,11 +57,9 @@ TEST(CsvReader, ErrorsNameFileAndLine) {
               while (r.Next()) r.Integer(0);
             }),
             file.string() + ":3: column 'n' is not an integer: '1.5x'");
-  EXPECT_EQ(ErrorOf([&] { CsvReader r(file, {"missing"}); }),
-            file.string() + ": no column 'missing' in the header");
+  EXPECT_EQ(ErrorOf([&] { CsvReader r(file, {"missing"}); }), file.string() + ": no column 'missing' in the header");
   WriteText(file, "");
-  EXPECT_EQ(ErrorOf([&] { CsvReader r(file, {}); }),
-            file.string() + ":1: empty file, expected a header line");
+  EXPECT_EQ(ErrorOf([&] { CsvReader r(file, {}); }), file.string() + ":1: empty file, expected a header line");
   EXPECT_EQ(ErrorOf([&] { CsvReader r(dir.path() / "absent.csv", {}); }),
             (dir.path() / "absent.csv").string() + ": cannot open");
 }

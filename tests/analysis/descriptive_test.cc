@@ -1,9 +1,9 @@
 #include "master/analysis/descriptive.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace evosig::analysis {
 namespace {

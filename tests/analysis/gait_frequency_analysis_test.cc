@@ -1,10 +1,10 @@
-#include "master/analysis/gait_frequency.h"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <vector>
 
-#include <gtest/gtest.h>
+#include "master/analysis/gait_frequency.h"
 
 namespace evosig::analysis {
 namespace {

@@ -1,10 +1,10 @@
 #include "master/analysis/kde.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace evosig::analysis {
 namespace {
@@ -89,8 +89,7 @@ TEST(GaussianKde2d, DegenerateDataFallsBackToGridStepKernel) {
 
 TEST(GaussianKde2d, RejectsEmptyOrNonFiniteData) {
   EXPECT_THROW(GaussianKde2d(std::vector<Eigen::Vector2d>{}, kGridStep), std::invalid_argument);
-  EXPECT_THROW(GaussianKde2d(std::vector<Eigen::Vector2d>{{0.1, NAN}, {0.2, 0.3}}, kGridStep),
-               std::invalid_argument);
+  EXPECT_THROW(GaussianKde2d(std::vector<Eigen::Vector2d>{{0.1, NAN}, {0.2, 0.3}}, kGridStep), std::invalid_argument);
 }
 
 }  // namespace

@@ -2,10 +2,10 @@
 // constant below was printed by the call in the comment next to it.
 #include "master/analysis/rank_tests.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace evosig::analysis {
 namespace {
@@ -41,12 +41,10 @@ TEST(MannWhitneyU, MatchesScipyWithoutContinuity) {
 }
 
 // Capped recovery times (10000 = never reached), 20 replicates each: heavy ties.
-const std::vector<double> kRecoveryA = {10000, 10000, 373,   512,   10000, 800,   10000,
-                                        10000, 1200,  10000, 950,   10000, 10000, 10000,
-                                        640,   10000, 10000, 2000,  10000, 10000};
-const std::vector<double> kRecoveryB = {10000, 10000, 10000, 10000, 10000, 10000, 10000,
-                                        10000, 10000, 10000, 10000, 10000, 10000, 10000,
-                                        5000,  7000,  9000,  3000,  8000,  6000};
+const std::vector<double> kRecoveryA = {10000, 10000, 373,   512,   10000, 800,   10000, 10000, 1200,  10000,
+                                        950,   10000, 10000, 10000, 640,   10000, 10000, 2000,  10000, 10000};
+const std::vector<double> kRecoveryB = {10000, 10000, 10000, 10000, 10000, 10000, 10000, 10000, 10000, 10000,
+                                        10000, 10000, 10000, 10000, 5000,  7000,  9000,  3000,  8000,  6000};
 
 TEST(MannWhitneyU, MatchesScipyOnHeavilyTiedRecoveryTimes) {
   // scipy.stats.mannwhitneyu(kRecoveryA, kRecoveryB, alternative='two-sided',
@@ -78,9 +76,8 @@ TEST(MannWhitneyU, DegenerateSamples) {
 TEST(KruskalWallis, MatchesScipyWithTiesAndUnequalSizes) {
   // scipy.stats.kruskal([0.31,0.45,0.45,0.52,0.60,0.71,0.33], [0.48,0.55,0.61,0.61,0.70],
   //                     [0.20,0.25,0.45,0.30]) -> (8.29428571428572, 0.015809522080692577)
-  const KruskalWallisResult r = KruskalWallis({{0.31, 0.45, 0.45, 0.52, 0.60, 0.71, 0.33},
-                                               {0.48, 0.55, 0.61, 0.61, 0.70},
-                                               {0.20, 0.25, 0.45, 0.30}});
+  const KruskalWallisResult r = KruskalWallis(
+      {{0.31, 0.45, 0.45, 0.52, 0.60, 0.71, 0.33}, {0.48, 0.55, 0.61, 0.61, 0.70}, {0.20, 0.25, 0.45, 0.30}});
   EXPECT_EQ(r.df, 2);
   EXPECT_NEAR(r.h, 8.29428571428572, 1e-12);
   EXPECT_NEAR(r.p_value, 0.015809522080692577, 1e-14);
@@ -89,8 +86,7 @@ TEST(KruskalWallis, MatchesScipyWithTiesAndUnequalSizes) {
 TEST(KruskalWallis, MatchesScipyOnCappedRecoveryTimes) {
   // scipy.stats.kruskal(kRecoveryA, kRecoveryB, [10000]*20)
   //   -> (8.818754680646194, 0.012162749226127827)
-  const KruskalWallisResult r =
-      KruskalWallis({kRecoveryA, kRecoveryB, std::vector<double>(20, 10000.0)});
+  const KruskalWallisResult r = KruskalWallis({kRecoveryA, kRecoveryB, std::vector<double>(20, 10000.0)});
   EXPECT_NEAR(r.h, 8.818754680646194, 1e-11);
   EXPECT_NEAR(r.p_value, 0.012162749226127827, 1e-13);
 }

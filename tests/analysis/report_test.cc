@@ -1,14 +1,12 @@
 // make_report.py run for real (a separate Python process) on synthetic run directories.
-#include "master/analysis/report_runner.h"
+#include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 
-#include <sys/wait.h>
-
-#include <gtest/gtest.h>
-
+#include "master/analysis/report_runner.h"
 #include "master/analysis/statistics_writer.h"
 #include "tests/support/synthetic_run.h"
 
@@ -18,11 +16,10 @@ namespace {
 namespace fs = std::filesystem;
 
 // Every figure of protocol §8, by the id make_report.py gives its <figure>.
-const char* const kFigureIds[] = {
-    "fig-performance-timeline", "fig-final-performance",   "fig-signature-density",
-    "fig-beneficial",           "fig-beneficial-strict",   "fig-signature-intensities",
-    "fig-recovery-timeline",    "fig-recovery-proportion", "fig-recovery-generations",
-    "fig-champion-gaits"};
+const char* const kFigureIds[] = {"fig-performance-timeline", "fig-final-performance",   "fig-signature-density",
+                                  "fig-beneficial",           "fig-beneficial-strict",   "fig-signature-intensities",
+                                  "fig-recovery-timeline",    "fig-recovery-proportion", "fig-recovery-generations",
+                                  "fig-champion-gaits"};
 
 std::size_t Count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
@@ -32,8 +29,8 @@ std::size_t Count(const std::string& text, const std::string& what) {
 
 // Runs the script directly (no RunReport) with extra interpreter flags; returns the exit status.
 int RunScript(const std::string& python_flags, const fs::path& run_dir) {
-  const std::string command = std::string(EVOSIG_TEST_PYTHON) + " " + python_flags + " " +
-                              EVOSIG_TEST_REPORT_SCRIPT + " " + run_dir.string() + " 2>/dev/null";
+  const std::string command = std::string(EVOSIG_TEST_PYTHON) + " " + python_flags + " " + EVOSIG_TEST_REPORT_SCRIPT +
+                              " " + run_dir.string() + " 2>/dev/null";
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -54,8 +51,7 @@ TEST_F(ReportTest, FullRunHasEveryFigureTableAndTheHeadlineComparison) {
   }
   EXPECT_EQ(Count(html, "<img "), std::size(kFigureIds));
   EXPECT_EQ(Count(html, "src=\"data:image/png;base64,"), std::size(kFigureIds));
-  for (const char* table : {"Table S1", "Table S2", "Table S3", "Table S4", "Table S5",
-                            "Kruskal", "Medians"})
+  for (const char* table : {"Table S1", "Table S2", "Table S3", "Table S4", "Table S5", "Kruskal", "Medians"})
     EXPECT_NE(html.find(table), std::string::npos) << table;
   // The config verbatim (escaped), the paper's numbers beside the run's.
   EXPECT_NE(html.find("name: &quot;synthetic &lt;test&gt; &amp; co&quot;"), std::string::npos);

@@ -2,11 +2,11 @@
 // (S - 1)/(2N) for an entropy and (S_a + S_b - S_joint - 1)/(2N) for a joint entropy.
 #include "master/analysis/signature_metrics.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace evosig::analysis {
 namespace {
@@ -18,7 +18,7 @@ const double kLn2 = std::log(2.0);
 TEST(PerformanceChange, RelativeChangeOfForwardDisplacement) {
   EXPECT_DOUBLE_EQ(PerformanceChange(1.5, 1.2), -0.2);
   EXPECT_DOUBLE_EQ(PerformanceChange(2.0, 3.0), 0.5);
-  EXPECT_DOUBLE_EQ(PerformanceChange(2.0, -2.0), -2.0);  // lethal: f1 < -1
+  EXPECT_DOUBLE_EQ(PerformanceChange(2.0, -2.0), -2.0);   // lethal: f1 < -1
   EXPECT_DOUBLE_EQ(PerformanceChange(-1.0, -2.0), -1.0);  // |P|: further backward is worse
 }
 
@@ -27,17 +27,14 @@ TEST(PerformanceChange, ZeroOrNonFiniteParentStaysFinite) {
   EXPECT_EQ(PerformanceChange(0.0, 0.3), kSaturatedPerformanceChange);
   EXPECT_EQ(PerformanceChange(0.0, -0.3), -kSaturatedPerformanceChange);
   EXPECT_EQ(PerformanceChange(1e-320, 1.0), kSaturatedPerformanceChange);
-  EXPECT_EQ(PerformanceChange(1.0, std::numeric_limits<double>::quiet_NaN()),
-            -kSaturatedPerformanceChange);
-  EXPECT_EQ(PerformanceChange(std::numeric_limits<double>::infinity(), 1.0),
-            -kSaturatedPerformanceChange);
+  EXPECT_EQ(PerformanceChange(1.0, std::numeric_limits<double>::quiet_NaN()), -kSaturatedPerformanceChange);
+  EXPECT_EQ(PerformanceChange(std::numeric_limits<double>::infinity(), 1.0), -kSaturatedPerformanceChange);
 }
 
 TEST(CorrectedEntropy, AddsRoulstonTerm) {
   // 0x01: one bit of 8 set. S = 2.
   const double p = 1.0 / 8.0;
-  EXPECT_NEAR(CorrectedEntropy(Byte(0x01), 8), -(p * std::log(p) + (1 - p) * std::log(1 - p)) + 1.0 / 16.0,
-              1e-15);
+  EXPECT_NEAR(CorrectedEntropy(Byte(0x01), 8), -(p * std::log(p) + (1 - p) * std::log(1 - p)) + 1.0 / 16.0, 1e-15);
   EXPECT_EQ(CorrectedEntropy(Byte(0x00), 8), 0.0);  // S = 1: no correction
   EXPECT_EQ(CorrectedEntropy(Byte(0xff), 8), 0.0);
 }
@@ -96,8 +93,7 @@ TEST(GaitDiversity, PartialDependenceLiesBetween) {
 
 TEST(GaitDiversity, RejectsShortVectors) {
   EXPECT_THROW(GaitDiversity(Byte(0x0f), Byte(0x0f), 9), std::invalid_argument);
-  EXPECT_THROW(GaitDiversity(std::string(250, '\0'), std::string(251, '\0'), 2004),
-               std::invalid_argument);
+  EXPECT_THROW(GaitDiversity(std::string(250, '\0'), std::string(251, '\0'), 2004), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,13 +1,13 @@
 #include "master/analysis/statistics_writer.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "master/analysis/csv_reader.h"
 #include "tests/support/synthetic_run.h"
@@ -46,10 +46,9 @@ TEST(WriteStatistics, WritesEveryTableAndIsByteIdenticalOnRerun) {
   for (const char* expected :
        {"beneficial.csv", "stats/s1_final_performance.csv", "stats/s2_beneficial_mutations.csv",
         "stats/s2_beneficial_mutations_strict.csv", "stats/s3_recovery_scenario1.csv",
-        "stats/s4_recovery_scenario2.csv", "stats/s5_recovery_scenario3.csv",
-        "stats/kruskal_wallis.csv", "stats/medians.csv", "stats/performance_timeline.csv",
-        "stats/recovery_timeline.csv", "stats/scale.csv", "kde/summary.csv",
-        "kde/signature_direct_k1.csv", "kde/signature_supg_k0.25.csv", "kde/signature_ann_k4.csv"})
+        "stats/s4_recovery_scenario2.csv", "stats/s5_recovery_scenario3.csv", "stats/kruskal_wallis.csv",
+        "stats/medians.csv", "stats/performance_timeline.csv", "stats/recovery_timeline.csv", "stats/scale.csv",
+        "kde/summary.csv", "kde/signature_direct_k1.csv", "kde/signature_supg_k0.25.csv", "kde/signature_ann_k4.csv"})
     EXPECT_TRUE(first.contains(expected)) << expected;
   for (const auto& [name, content] : first) EXPECT_FALSE(name.ends_with(".tmp")) << name;
 
@@ -75,9 +74,8 @@ TEST(WriteStatistics, WritesEveryTableAndIsByteIdenticalOnRerun) {
   const auto kw = Lines(first.at("stats/kruskal_wallis.csv"));
   EXPECT_EQ(kw[0], "quantity,H,df,p_value");
   EXPECT_TRUE(kw[1].starts_with("final_displacement,")) << kw[1];
-  EXPECT_TRUE(std::any_of(kw.begin(), kw.end(), [](const std::string& l) {
-    return l.starts_with("generations_to_85_scenario2,");
-  }));
+  EXPECT_TRUE(std::any_of(kw.begin(), kw.end(),
+                          [](const std::string& l) { return l.starts_with("generations_to_85_scenario2,"); }));
 
   WriteStatistics(dir.path(), SmallGrid());
   EXPECT_EQ(ReadTree(dir.path() / "results"), first);
@@ -88,18 +86,17 @@ TEST(WriteStatistics, BeneficialProportionsOfAHandMadeSignature) {
   WriteText(dir.path() / "results/signature.csv",
             "encoding,replicate,intensity,mutant,parent_displacement,mutant_displacement,f1,f2,"
             "mutant_dead,parent_gait,mutant_gait\n"
-            "supg,1,1,0,2,1.6,-0.2,0.7,0,00,00\n"     // beneficial and strictly
-            "supg,1,1,1,2,0.6,-0.7,0.6,0,00,00\n"     // beneficial only
-            "supg,1,1,2,2,-1,-1.5,0.9,0,00,00\n"      // lethal
-            "supg,1,1,3,2,1.8,-0.1,0.9,1,00,00\n"     // dead
-            "supg,1,1,4,2,2.2,0.1,0.4,0,00,00\n"      // similar gait
+            "supg,1,1,0,2,1.6,-0.2,0.7,0,00,00\n"  // beneficial and strictly
+            "supg,1,1,1,2,0.6,-0.7,0.6,0,00,00\n"  // beneficial only
+            "supg,1,1,2,2,-1,-1.5,0.9,0,00,00\n"   // lethal
+            "supg,1,1,3,2,1.8,-0.1,0.9,1,00,00\n"  // dead
+            "supg,1,1,4,2,2.2,0.1,0.4,0,00,00\n"   // similar gait
             "direct,0,1,0,2,2,0,0,0,00,00\n"
             "direct,0,0.25,0,2,2,0,0.8,0,00,00\n");
   WriteStatistics(dir.path(), SmallGrid());
   const auto lines = Lines(ReadText(dir.path() / "results/beneficial.csv"));
   ASSERT_EQ(lines.size(), 4u);
-  EXPECT_EQ(lines[0],
-            "encoding,replicate,intensity,proportion_beneficial,proportion_beneficial_strict,mutants,dead");
+  EXPECT_EQ(lines[0], "encoding,replicate,intensity,proportion_beneficial,proportion_beneficial_strict,mutants,dead");
   EXPECT_EQ(lines[1], "direct,0,0.25,1,1,1,0");
   EXPECT_EQ(lines[2], "direct,0,1,0,0,1,0");
   EXPECT_EQ(lines[3], "supg,1,1,0.40000000000000002,0.20000000000000001,5,1");
@@ -123,9 +120,8 @@ TEST(WriteStatistics, MalformedCsvNamesFileAndLineAndWritesNothing) {
     WriteStatistics(dir.path(), SmallGrid());
     FAIL() << "no error";
   } catch (const CsvError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              (dir.path() / "results/evolution.csv").string() + ":" + std::to_string(bad_line) +
-                  ": column 'champion_displacement' is not a number: 'not-a-number'");
+    EXPECT_EQ(std::string(e.what()), (dir.path() / "results/evolution.csv").string() + ":" + std::to_string(bad_line) +
+                                         ": column 'champion_displacement' is not a number: 'not-a-number'");
   }
   EXPECT_FALSE(fs::exists(dir.path() / "results/stats"));
   EXPECT_FALSE(fs::exists(dir.path() / "results/beneficial.csv"));

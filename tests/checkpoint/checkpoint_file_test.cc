@@ -1,8 +1,8 @@
 #include "master/checkpoint/checkpoint_file.h"
 
-#include <fstream>
-
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 #include "tests/support/process.h"
 
@@ -47,9 +47,12 @@ TEST(CheckpointFile, DetectsCorruptionTruncationAndForeignFiles) {
   std::string flipped = bytes;
   flipped[flipped.size() - 3] ^= 0x10;
   EXPECT_NE(ErrorOf([&] { DecodeCheckpoint(flipped, "f"); }).find("checksum"), std::string::npos);
-  EXPECT_NE(ErrorOf([&] { DecodeCheckpoint(bytes.substr(0, bytes.size() - 5), "t"); }).find("truncated"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { DecodeCheckpoint(bytes.substr(0, bytes.size() - 5), "t"); }).find("truncated"),
+            std::string::npos);
   EXPECT_NE(ErrorOf([&] { DecodeCheckpoint(bytes.substr(0, 10), "t"); }).find("truncated"), std::string::npos);
-  EXPECT_NE(ErrorOf([&] { DecodeCheckpoint("hello, this is not a checkpoint at all", "n"); }).find("not an evosig checkpoint"),
+  EXPECT_NE(ErrorOf([&] {
+              DecodeCheckpoint("hello, this is not a checkpoint at all", "n");
+            }).find("not an evosig checkpoint"),
             std::string::npos);
 }
 

@@ -64,27 +64,35 @@ recovery { scenarios { removed_legs: 2 } })",
 }
 
 TEST(Config, ErrorsNameTheFieldAndWhatIsWrong) {
-  EXPECT_NE(ErrorOf([] { ConfigFromText("evolution { population_size: 10 }", "f"); })
-                .find("'evolution.population_size' must be a positive multiple of 4"),
+  EXPECT_NE(ErrorOf([] {
+              ConfigFromText("evolution { population_size: 10 }", "f");
+            }).find("'evolution.population_size' must be a positive multiple of 4"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([] { ConfigFromText("direct_variation { mutation_probability: 1.5 }", "f"); })
-                .find("'direct_variation.mutation_probability' must be a probability"),
+  EXPECT_NE(ErrorOf([] {
+              ConfigFromText("direct_variation { mutation_probability: 1.5 }", "f");
+            }).find("'direct_variation.mutation_probability' must be a probability"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([] { ConfigFromText("recovery { scenarios { removed_legs: 7 } }", "f"); }).find("recovery.scenarios[0]"),
+  EXPECT_NE(
+      ErrorOf([] { ConfigFromText("recovery { scenarios { removed_legs: 7 } }", "f"); }).find("recovery.scenarios[0]"),
+      std::string::npos);
+  EXPECT_NE(ErrorOf([] { ConfigFromText("simulation { control_step: -1 }", "f"); }).find("control_step"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([] { ConfigFromText("simulation { control_step: -1 }", "f"); }).find("control_step"), std::string::npos);
   EXPECT_NE(ErrorOf([] { ConfigFromText("encodings: ENCODING_ANN encodings: ENCODING_ANN", "f"); }).find("twice"),
             std::string::npos);
   EXPECT_NE(ErrorOf([] { ConfigFromText("preset: \"huge\"", "f"); }).find("unknown preset 'huge'"), std::string::npos);
-  const std::string parse = ErrorOf([] { ConfigFromText("replicates: 3\nevolution { generations: -4 }", "my.textproto"); });
+  const std::string parse =
+      ErrorOf([] { ConfigFromText("replicates: 3\nevolution { generations: -4 }", "my.textproto"); });
   EXPECT_NE(parse.find("my.textproto"), std::string::npos) << parse;
   EXPECT_NE(parse.find("line 2"), std::string::npos) << parse;
-  EXPECT_NE(ErrorOf([] { LoadConfigFile("/nonexistent/x.textproto"); }).find("cannot read the config"), std::string::npos);
-  // The fidelity options: an explicit UNSPECIFIED names its field.
-  EXPECT_NE(ErrorOf([] { ConfigFromText("simulation { servo_angle: SERVO_ANGLE_UNSPECIFIED }", "f"); }).find("servo_angle"),
+  EXPECT_NE(ErrorOf([] { LoadConfigFile("/nonexistent/x.textproto"); }).find("cannot read the config"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([] { ConfigFromText("mutation_intensity { reading: INTENSITY_READING_UNSPECIFIED }", "f"); })
-                .find("mutation_intensity.reading"),
+  // The fidelity options: an explicit UNSPECIFIED names its field.
+  EXPECT_NE(
+      ErrorOf([] { ConfigFromText("simulation { servo_angle: SERVO_ANGLE_UNSPECIFIED }", "f"); }).find("servo_angle"),
+      std::string::npos);
+  EXPECT_NE(ErrorOf([] {
+              ConfigFromText("mutation_intensity { reading: INTENSITY_READING_UNSPECIFIED }", "f");
+            }).find("mutation_intensity.reading"),
             std::string::npos);
 }
 

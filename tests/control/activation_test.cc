@@ -1,8 +1,8 @@
 #include "common/control/activation.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace evosig {
 namespace {

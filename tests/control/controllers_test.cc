@@ -1,7 +1,7 @@
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 #include "common/control/ann_controller.h"
 #include "common/control/controller.h"
@@ -175,7 +175,7 @@ TEST(Controllers, SupgTimerRestartsOnTouchdownAndSaturatesAtOne) {
   for (int k = 0; k < 100; ++k, time += 0.015) supg.Step(time, none, t);
   // Each query first clamps the timer to 1, then it advances by one control step.
   EXPECT_NEAR(supg.timer(2), 1.015, 1e-9);
-  supg.Step(time + 0.015, leg2, t);         // touchdown of leg 2 only
+  supg.Step(time + 0.015, leg2, t);  // touchdown of leg 2 only
   EXPECT_NEAR(supg.timer(2), 0.015, 1e-12);
   EXPECT_NEAR(supg.timer(1), 1.015, 1e-9);
 }

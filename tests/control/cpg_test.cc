@@ -1,10 +1,9 @@
-#include "common/control/cpg_network.h"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include <gtest/gtest.h>
-
+#include "common/control/cpg_network.h"
 #include "common/random/rng.h"
 
 namespace evosig {

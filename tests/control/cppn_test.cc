@@ -1,8 +1,8 @@
 #include "common/control/cppn.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "common/genome/random_genome.h"
 #include "common/genome/validate.h"

@@ -1,9 +1,9 @@
 #include "common/genome/validate.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <functional>
-
-#include <gtest/gtest.h>
 
 #include "common/genome/encoding.h"
 #include "common/genome/random_genome.h"
@@ -92,7 +92,8 @@ TEST(ValidateGenome, RejectsStructuralNonsense) {
       {[](v1::Cppn& c) { c.set_next_neuron_id(3); }, "not below next_neuron_id"},
       {[](v1::Cppn& c) {
          for (int i = 0; i < kMaxCppnNeurons + 1; ++i) c.add_neurons()->set_id(100 + i);
-       }, "more than the limit"},
+       },
+       "more than the limit"},
   };
   for (const auto& k : cases) {
     v1::Genome g = Cppn();

@@ -15,8 +15,8 @@ namespace {
 
 CppnMutationSettings Only(double CppnMutationSettings::*field) {
   CppnMutationSettings s;
-  s.weight_probability = s.activation_probability = s.add_connection_probability =
-      s.delete_connection_probability = s.add_neuron_probability = s.delete_neuron_probability = 0.0;
+  s.weight_probability = s.activation_probability = s.add_connection_probability = s.delete_connection_probability =
+      s.add_neuron_probability = s.delete_neuron_probability = 0.0;
   s.*field = 1.0;
   return s;
 }
@@ -37,8 +37,7 @@ int HiddenCount(const v1::Cppn& cppn) {
 TEST(CppnMutation, HundredThousandMutationsStayValid) {
   Rng rng(2015);
   const CppnMutationSettings settings;
-  const v1::Encoding encodings[] = {v1::ENCODING_CPG, v1::ENCODING_CPG_FB, v1::ENCODING_ANN,
-                                    v1::ENCODING_SUPG};
+  const v1::Encoding encodings[] = {v1::ENCODING_CPG, v1::ENCODING_CPG_FB, v1::ENCODING_ANN, v1::ENCODING_SUPG};
   const double intensities[] = {0.25, 1.0, 4.0};
   int mutations = 0, max_hidden = 0;
   // 100 lineages of 1000 successive mutations, cycling encodings and intensities.
@@ -95,8 +94,7 @@ TEST(CppnMutation, AddNeuronSplitsAConnectionKeepingItsWeight) {
       EXPECT_EQ(c.weight(), in.weight());
     }
   EXPECT_TRUE(found);
-  for (const auto& c : cppn.connections())
-    EXPECT_FALSE(c.source() == in.source() && c.target() == out.target());
+  for (const auto& c : cppn.connections()) EXPECT_FALSE(c.source() == in.source() && c.target() == out.target());
   ValidateGenome(genome);
 }
 
@@ -130,8 +128,7 @@ TEST(CppnMutation, AddConnectionIsFeedForwardAndWithoutDuplicatesNew) {
   int added = 0;
   for (int trial = 0; trial < 300; ++trial) {
     v1::Genome genome = RandomGenome(v1::ENCODING_CPG, rng);
-    for (int i = 0; i < 4; ++i)
-      MutateCppn(genome, Only(&CppnMutationSettings::add_neuron_probability), 1.0, rng);
+    for (int i = 0; i < 4; ++i) MutateCppn(genome, Only(&CppnMutationSettings::add_neuron_probability), 1.0, rng);
     const int before = genome.cppn().connections_size();
     MutateCppn(genome, OnlyAddConnection(false), 1.0, rng);
     ASSERT_LE(genome.cppn().connections_size(), before + 1);

@@ -34,8 +34,8 @@ TEST(GenomeVariation, DirectCrossoverWithPairProbability) {
 
 TEST(GenomeVariation, MutationKeepsEveryEncodingValid) {
   Rng rng(3);
-  for (v1::Encoding e : {v1::ENCODING_DIRECT, v1::ENCODING_CPG, v1::ENCODING_CPG_FB, v1::ENCODING_ANN,
-                         v1::ENCODING_SUPG}) {
+  for (v1::Encoding e :
+       {v1::ENCODING_DIRECT, v1::ENCODING_CPG, v1::ENCODING_CPG_FB, v1::ENCODING_ANN, v1::ENCODING_SUPG}) {
     GenomeVariation variation(e, {}, 4.0);
     v1::Genome genome = variation.Random(rng);
     bool changed = false;

@@ -65,8 +65,7 @@ TEST(HexapodObjectives, DiversityOnTinyHandMadeGaits) {
 
 TEST(HexapodObjectives, DeadAndNonFiniteGetTheDeadValue) {
   std::vector<v1::EvaluationResult> pop = {Result(0, 1, 0, std::string(2, '\0'), true),
-                                           Result(std::numeric_limits<double>::quiet_NaN(), 1, 0),
-                                           Result(0, 2, 0)};
+                                           Result(std::numeric_limits<double>::quiet_NaN(), 1, 0), Result(0, 2, 0)};
   HexapodObjectiveSettings s;
   s.dead_value = -777;
   const auto objectives = HexapodObjectives(Pointers(pop), s);

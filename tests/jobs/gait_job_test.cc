@@ -1,10 +1,10 @@
 #include "master/jobs/gait_job.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 #include "common/eval/evaluate.h"
 #include "common/sim/settings.h"
@@ -55,7 +55,8 @@ TEST(GaitFrequency, CountOfAHandMadeSignal) {
     for (int servo = 0; servo < 18; ++servo) {
       const double time = std::max(call - 1, 0) * 0.015;
       double value = 0;
-      if (servo == 0) value = std::cos(2 * std::numbers::pi * 2.0 * time);  // starts at a maximum: 10 onsets with the repeat
+      if (servo == 0)
+        value = std::cos(2 * std::numbers::pi * 2.0 * time);  // starts at a maximum: 10 onsets with the repeat
       if (servo == 2) value = std::cos(2 * std::numbers::pi * 3.0 * time);  // an s3 signal, faster
       r.add_joint_targets(value);
     }

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "master/moea/dominance.h"
 #include "common/random/rng.h"
+#include "master/moea/dominance.h"
 
 namespace evosig::evolution {
 namespace {
@@ -44,8 +44,8 @@ TEST(NonDominatedSort, RandomSetsSatisfyTheDefinition) {
   Rng rng(7);
   for (int trial = 0; trial < 50; ++trial) {
     std::vector<Objectives> pop(60);
-    for (auto& o : pop) o = {static_cast<double>(rng.Below(6)), static_cast<double>(rng.Below(6)),
-                             static_cast<double>(rng.Below(6))};
+    for (auto& o : pop)
+      o = {static_cast<double>(rng.Below(6)), static_cast<double>(rng.Below(6)), static_cast<double>(rng.Below(6))};
     const Fronts fronts = NonDominatedFronts(pop);
     std::vector<int> rank(pop.size(), -1);
     std::size_t total = 0;

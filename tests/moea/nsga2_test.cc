@@ -7,13 +7,13 @@
 #include <memory>
 #include <numbers>
 
-#include "master/moea/benchmark_problems.h"
-#include "master/hexapod/genome_variation.h"
-#include "master/hexapod/hexapod_objectives.h"
-#include "master/moea/hypervolume.h"
-#include "master/moea/real_vector_variation.h"
 #include "common/genome/validate.h"
 #include "common/util/contact_bits.h"
+#include "master/hexapod/genome_variation.h"
+#include "master/hexapod/hexapod_objectives.h"
+#include "master/moea/benchmark_problems.h"
+#include "master/moea/hypervolume.h"
+#include "master/moea/real_vector_variation.h"
 
 namespace evosig::evolution {
 namespace {
@@ -156,9 +156,8 @@ TEST(Nsga2, RestoredStateContinuesIdentically) {
                                           std::make_shared<MinimisedObjectives>(2), original.State());
   // Also mid-generation: the outstanding batch survives the round trip.
   const auto batch = original.Ask();
-  RealNsga2 restored_mid = RealNsga2::Restore(
-      {100}, std::make_shared<RealVectorVariation>(30, DebSettings(30)), std::make_shared<MinimisedObjectives>(2),
-      original.State());
+  RealNsga2 restored_mid = RealNsga2::Restore({100}, std::make_shared<RealVectorVariation>(30, DebSettings(30)),
+                                              std::make_shared<MinimisedObjectives>(2), original.State());
   EXPECT_EQ(restored_mid.Ask(), batch);
   EXPECT_EQ(restored.Ask(), batch);
   for (int g = 0; g < 10; ++g) {

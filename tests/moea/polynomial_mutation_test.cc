@@ -46,8 +46,8 @@ TEST(PolynomialMutate, DividesEtaReadingUsesEtaOverKAndAnUnscaledDelta) {
     for (int i = 0; i < 1000; ++i) {
       const double x = rng.Uniform01();
       Rng copy = rng;
-      const double got = PolynomialMutate(x, 0.0, 1.0, 10.0, PolynomialForm::kSimple, k, rng,
-                                          IntensityReading::kDividesEta);
+      const double got =
+          PolynomialMutate(x, 0.0, 1.0, 10.0, PolynomialForm::kSimple, k, rng, IntensityReading::kDividesEta);
       const double want = std::clamp(x + PolynomialDelta(copy.Uniform01(), 10.0 / k), 0.0, 1.0);
       ASSERT_EQ(got, want);
     }

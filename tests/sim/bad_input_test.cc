@@ -1,14 +1,14 @@
+#include <gtest/gtest.h>
+#include <ode/ode.h>
+
 #include <cmath>
 #include <fstream>
 #include <functional>
 
-#include <gtest/gtest.h>
-#include <ode/ode.h>
-
 #include "common/genome/validate.h"
 #include "common/sim/ode_runtime.h"
-#include "tests/support/sim_fixtures.h"
 #include "tests/support/run_command.h"
+#include "tests/support/sim_fixtures.h"
 
 namespace evosig {
 namespace {
@@ -81,10 +81,12 @@ TEST(BadInput, OdeInternalAssertionsBecomeExceptionsNotAborts) {
   dWorldID world = dWorldCreate();
   dBodyID body = dBodyCreate(world);
   dMass mass;
-  ExpectThrowsWith<OdeError>([&] {
-    dMassSetSphereTotal(&mass, -1.0, 0.1);
-    dBodySetMass(body, &mass);
-  }, "dMassCheck");
+  ExpectThrowsWith<OdeError>(
+      [&] {
+        dMassSetSphereTotal(&mass, -1.0, 0.1);
+        dBodySetMass(body, &mass);
+      },
+      "dMassCheck");
   dWorldDestroy(world);
   // The process lives on and still simulates correctly.
   StartStateCache cache;
@@ -94,16 +96,12 @@ TEST(BadInput, OdeInternalAssertionsBecomeExceptionsNotAborts) {
 TEST(BadInput, WorkerCommandLineReportsBadFilesClearly) {
   const std::string bin = EVOSIG_WORKER_BIN;
   const std::string bad = ::testing::TempDir() + "/bad_genome.json";
-  {
-    std::ofstream(bad) << "{\"encoding\": \"ENCODING_DIRECT\", \"direct_genes\": [0.1, 0.2]}";
-  }
+  { std::ofstream(bad) << "{\"encoding\": \"ENCODING_DIRECT\", \"direct_genes\": [0.1, 0.2]}"; }
   auto r = testing::RunCommand(bin + " eval --genome " + bad);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("needs 23 genes, got 2"), std::string::npos) << r.output;
 
-  {
-    std::ofstream(bad) << "{\"encoding\": \"ENCODING_DIRECT\", \"direct_genes\": [0.1, ";
-  }
+  { std::ofstream(bad) << "{\"encoding\": \"ENCODING_DIRECT\", \"direct_genes\": [0.1, "; }
   r = testing::RunCommand(bin + " eval --genome " + bad);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("not a valid evosig.v1.Genome"), std::string::npos) << r.output;

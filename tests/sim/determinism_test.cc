@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "tests/support/sim_fixtures.h"
 #include "tests/support/run_command.h"
+#include "tests/support/sim_fixtures.h"
 
 namespace evosig {
 namespace {
@@ -28,7 +28,8 @@ TEST(Determinism, SameTaskGivesIdenticalResultAfterManyOtherEvaluations) {
   for (const auto& t : tasks) first.push_back(Bytes(Evaluate(t, cache)));
   // Many unrelated evaluations (other genomes, other damage, QuickStep) in between.
   for (int i = 0; i < 60; ++i) {
-    auto other = TaskFor(RandomGenome(AllEncodings()[i % 5], rng), i % 3 ? std::vector<std::uint32_t>{} : std::vector<std::uint32_t>{1, 3});
+    auto other = TaskFor(RandomGenome(AllEncodings()[i % 5], rng),
+                         i % 3 ? std::vector<std::uint32_t>{} : std::vector<std::uint32_t>{1, 3});
     if (i % 7 == 0) other.mutable_settings()->set_stepper(v1::STEPPER_QUICK_STEP);
     other.set_seed(i);
     Evaluate(other, cache);
@@ -61,8 +62,8 @@ TEST(Determinism, AnotherProcessGivesTheSameResult) {
     task.set_seed(5);
     StartStateCache cache;
     const auto local = Evaluate(task, cache);
-    const auto run = testing::RunCommand(std::string(EVOSIG_WORKER_BIN) + " eval --genome " + path +
-                                         " --damage 1 --seed 5");
+    const auto run =
+        testing::RunCommand(std::string(EVOSIG_WORKER_BIN) + " eval --genome " + path + " --damage 1 --seed 5");
     ASSERT_EQ(run.exit_code, 0) << run.output;
     v1::EvaluationResult remote;
     ParseJson(run.output, remote, "worker output");

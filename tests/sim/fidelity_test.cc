@@ -1,17 +1,17 @@
 // Each behaviour of the authors' evaluation that evosig reproduces by default, against its option
 // (docs/fidelity.md).
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 #include "common/control/controller.h"
 #include "common/sim/flip_check.h"
 #include "common/sim/hexapod_world.h"
 #include "common/sim/ode_runtime.h"
 #include "common/sim/start_state.h"
-#include "tests/support/sim_fixtures.h"
 #include "common/util/contact_bits.h"
+#include "tests/support/sim_fixtures.h"
 
 namespace evosig {
 namespace {

@@ -1,10 +1,10 @@
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
 
-#include <gtest/gtest.h>
-
-#include "tests/support/sim_fixtures.h"
 #include "common/util/contact_bits.h"
+#include "tests/support/sim_fixtures.h"
 
 namespace evosig {
 namespace {
@@ -102,7 +102,7 @@ TEST(Simulation, TraceHasOneSamplePerControlStepMatchingTheContacts) {
     // A sample holds the contacts after its step; the gait matrix records them one row later.
     if (t + 1 < 334)
       for (int leg = 0; leg < 6; ++leg) ASSERT_EQ(trace.samples[t].contacts[leg], Contact(r, t + 1, leg));
-    EXPECT_TRUE(std::isnan(trace.samples[t].angles[12]));  // leg 4, s1: removed
+    EXPECT_TRUE(std::isnan(trace.samples[t].angles[12]));                  // leg 4, s1: removed
     EXPECT_EQ(trace.samples[t].targets[2], -trace.samples[t].targets[1]);  // s3 = −s2
   }
 }

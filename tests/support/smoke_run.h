@@ -26,7 +26,8 @@ inline std::filesystem::path FreshRunDir(const std::string& name) {
 
 inline std::vector<std::string> MasterRun(const std::filesystem::path& dir, int local_workers,
                                           const std::string& preset = "smoke") {
-  return {kMaster, "run", "--preset", preset, "--out", dir.string(), "--local-workers", std::to_string(local_workers),
+  return {kMaster,      "run",        "--preset",        preset,
+          "--out",      dir.string(), "--local-workers", std::to_string(local_workers),
           "--no-report"};
 }
 
@@ -45,7 +46,8 @@ inline std::vector<std::pair<std::string, std::string>> RunSmoke(const std::stri
   const auto dir = FreshRunDir(name);
   std::filesystem::create_directories(dir);
   Process master(MasterRun(dir, workers), (dir.parent_path() / (dir.filename().string() + ".log")).string());
-  EXPECT_EQ(master.Wait(std::chrono::seconds(240)), 0) << "master log: " << (dir.parent_path() / (dir.filename().string() + ".log"));
+  EXPECT_EQ(master.Wait(std::chrono::seconds(240)), 0)
+      << "master log: " << (dir.parent_path() / (dir.filename().string() + ".log"));
   return TreeContents(dir / "results");
 }
 

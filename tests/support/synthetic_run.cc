@@ -1,5 +1,8 @@
 #include "tests/support/synthetic_run.h"
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <array>
 #include <cstdint>
 #include <fstream>
@@ -7,10 +10,6 @@
 #include <sstream>
 #include <stdexcept>
 #include <vector>
-
-#include <unistd.h>
-
-#include <fmt/format.h>
 
 #include "master/analysis/gait_hex.h"
 #include "master/analysis/recovery_metrics.h"
@@ -43,8 +42,7 @@ std::string Gait(int phase, int flips, std::mt19937_64& rng) {
 
 TempDir::TempDir() {
   static int counter = 0;
-  path_ = std::filesystem::temp_directory_path() /
-          fmt::format("evosig_analysis_test_{}_{}", ::getpid(), counter++);
+  path_ = std::filesystem::temp_directory_path() / fmt::format("evosig_analysis_test_{}_{}", ::getpid(), counter++);
   std::filesystem::remove_all(path_);
   std::filesystem::create_directories(path_);
 }
@@ -77,9 +75,12 @@ void WriteSyntheticRun(const std::filesystem::path& run_dir, const SyntheticRunS
             "# synthetic test run\npreset: \"smoke\"\nname: \"synthetic <test> & co\"\nreplicates: " +
                 std::to_string(shape.replicates) + "\n");
 
-  std::string evolution = "encoding,replicate,generation,champion_displacement,champion_angle,best_obj0,mean_obj2,evaluations\n";
+  std::string evolution =
+      "encoding,replicate,generation,champion_displacement,champion_angle,best_obj0,mean_obj2,evaluations\n";
   std::string champions = "encoding,replicate,displacement,angle,gait\n";
-  std::string signature = "encoding,replicate,intensity,mutant,parent_displacement,mutant_displacement,f1,f2,mutant_dead,parent_gait,mutant_gait\n";
+  std::string signature =
+      "encoding,replicate,intensity,mutant,parent_displacement,mutant_displacement,f1,f2,mutant_dead,parent_gait,"
+      "mutant_gait\n";
   std::string recovery = "encoding,replicate,scenario,generation,best_displacement,proportion\n";
   std::string summary = "encoding,replicate,scenario,generations_to_85,final_proportion\n";
   for (std::size_t e = 0; e < kEncodings.size(); ++e) {
@@ -88,12 +89,11 @@ void WriteSyntheticRun(const std::filesystem::path& run_dir, const SyntheticRunS
       const double final_displacement = 1.5 + 0.3 * static_cast<double>(e) + 0.2 * unit(rng);
       for (int g = 0; g <= shape.generations; ++g) {
         const double d = final_displacement * (g + 1.0) / (shape.generations + 1.0);
-        evolution += fmt::format("{},{},{},{:.6f},{:.3f},{:.2f},{:.3f},{}\n", encoding, r, g, d,
-                                 0.5 * unit(rng), -(25 - d), 300 + 10 * unit(rng), 100 * (g + 1));
+        evolution += fmt::format("{},{},{},{:.6f},{:.3f},{:.2f},{:.3f},{}\n", encoding, r, g, d, 0.5 * unit(rng),
+                                 -(25 - d), 300 + 10 * unit(rng), 100 * (g + 1));
       }
       const std::string parent_gait = Gait(r, 0, rng);
-      champions += fmt::format("{},{},{:.6f},0.2,{}\n", encoding, r, final_displacement,
-                               HexFromPacked(parent_gait));
+      champions += fmt::format("{},{},{:.6f},0.2,{}\n", encoding, r, final_displacement, HexFromPacked(parent_gait));
       for (double k : {0.25, 1.0, 4.0}) {
         for (int m = 0; m < shape.mutants; ++m) {
           // Generative encodings (larger e) change the gait more, as in the paper.
@@ -101,12 +101,11 @@ void WriteSyntheticRun(const std::filesystem::path& run_dir, const SyntheticRunS
           const std::string mutant_gait = Gait(r + (unit(rng) < 0.1 * e ? 3 : 0), flips, rng);
           const bool dead = unit(rng) < 0.05;
           const double mutant_displacement = final_displacement * (1.2 - 2.5 * k * unit(rng) * unit(rng));
-          signature += fmt::format(
-              "{},{},{},{},{:.6f},{:.6f},{:.17g},{:.17g},{},{},{}\n", encoding, r, k, m,
-              final_displacement, mutant_displacement,
-              PerformanceChange(final_displacement, mutant_displacement),
-              GaitDiversity(parent_gait, mutant_gait, kEntries), dead ? 1 : 0,
-              HexFromPacked(parent_gait), HexFromPacked(mutant_gait));
+          signature +=
+              fmt::format("{},{},{},{},{:.6f},{:.6f},{:.17g},{:.17g},{},{},{}\n", encoding, r, k, m, final_displacement,
+                          mutant_displacement, PerformanceChange(final_displacement, mutant_displacement),
+                          GaitDiversity(parent_gait, mutant_gait, kEntries), dead ? 1 : 0, HexFromPacked(parent_gait),
+                          HexFromPacked(mutant_gait));
         }
       }
       for (int s = 1; s <= 3; ++s) {
@@ -115,12 +114,12 @@ void WriteSyntheticRun(const std::filesystem::path& run_dir, const SyntheticRunS
         for (int g = 0; g <= shape.recovery_generations; ++g) {
           const double proportion = std::min(1.1, 0.4 + speed * g * (1 + e));
           series.push_back({g, proportion});
-          recovery += fmt::format("{},{},{},{},{:.6f},{:.17g}\n", encoding, r, s, g,
-                                  proportion * final_displacement, proportion);
+          recovery += fmt::format("{},{},{},{},{:.6f},{:.17g}\n", encoding, r, s, g, proportion * final_displacement,
+                                  proportion);
         }
-        summary += fmt::format("{},{},{},{},{:.17g}\n", encoding, r, s,
-                               GenerationsToThreshold(series, 0.85, shape.recovery_generations),
-                               FinalProportion(series));
+        summary +=
+            fmt::format("{},{},{},{},{:.17g}\n", encoding, r, s,
+                        GenerationsToThreshold(series, 0.85, shape.recovery_generations), FinalProportion(series));
       }
     }
   }

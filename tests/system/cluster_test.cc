@@ -1,12 +1,12 @@
 // The evolution and analysis stages over real processes on loopback: a master, workers, faults.
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 #include <zmq.hpp>
 
-#include "tests/support/smoke_run.h"
-#include "proto/wire.pb.h"
 #include "common/transport/protocol.h"
+#include "proto/wire.pb.h"
+#include "tests/support/smoke_run.h"
 
 namespace evosig {
 namespace {
@@ -116,8 +116,8 @@ TEST_F(Cluster, MalformedMessagesAreDroppedAndChangeNothing) {
   rogue.SendRaw(whole.substr(0, whole.size() / 2));  // truncated protobuf
   auto wrong = result;
   wrong.set_protocol_version(kProtocolVersion + 7);
-  rogue.Send(wrong);  // a result from another protocol version
-  rogue.Send(MakeEnvelope());  // no body
+  rogue.Send(wrong);                             // a result from another protocol version
+  rogue.Send(MakeEnvelope());                    // no body
   for (std::uint64_t id = 0; id < 2000; ++id) {  // guessing live task ids: never accepted from a stranger
     auto guess = result;
     guess.mutable_outcome()->mutable_result()->set_task_id(id);
@@ -144,7 +144,8 @@ TEST_F(Cluster, WorkerOfAnotherProtocolVersionIsRefusedWithTheReason) {
   const auto reply = old_worker.Receive(std::chrono::seconds(10));
   ASSERT_TRUE(reply.has_value());
   ASSERT_TRUE(reply->has_refuse());
-  EXPECT_NE(reply->refuse().reason().find("protocol version " + std::to_string(kProtocolVersion + 1)), std::string::npos)
+  EXPECT_NE(reply->refuse().reason().find("protocol version " + std::to_string(kProtocolVersion + 1)),
+            std::string::npos)
       << reply->refuse().reason();
   // A build mismatch is refused too, and says so.
   RogueClient other_build(endpoint);
@@ -237,8 +238,9 @@ TEST_F(Cluster, ReportOfTheSmokeExperimentHoldsEveryFigureAndTable) {
   }
   for (const char* table : {"Table S1", "Table S2", "Table S3", "Table S4", "Table S5", "Kruskal"})
     EXPECT_NE(html.find(table), std::string::npos) << table;
-  for (const char* stats : {"s1_final_performance.csv", "s2_beneficial_mutations.csv", "s3_recovery_scenario1.csv",
-                            "s4_recovery_scenario2.csv", "s5_recovery_scenario3.csv", "kruskal_wallis.csv", "medians.csv"})
+  for (const char* stats :
+       {"s1_final_performance.csv", "s2_beneficial_mutations.csv", "s3_recovery_scenario1.csv",
+        "s4_recovery_scenario2.csv", "s5_recovery_scenario3.csv", "kruskal_wallis.csv", "medians.csv"})
     EXPECT_TRUE(std::filesystem::exists(dir / "results" / "stats" / stats)) << stats;
   EXPECT_TRUE(std::filesystem::exists(dir / "results" / "beneficial.csv"));
 }

@@ -1,14 +1,14 @@
 // Bit-exact resume through the real binaries: SIGKILL at random moments, SIGTERM with another
 // worker count, SIGKILL in the middle of a checkpoint write, corrupt and foreign checkpoints.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <random>
 
-#include <gtest/gtest.h>
-
+#include "common/util/proto_io.h"
 #include "master/checkpoint/checkpoint_file.h"
 #include "tests/support/smoke_run.h"
-#include "common/util/proto_io.h"
 
 namespace evosig {
 namespace {
@@ -153,9 +153,11 @@ TEST_F(ResumeTest, CorruptNewestCheckpointIsReportedAndThePreviousUsed) {
 
 TEST_F(ResumeTest, ForeignInputsGiveClearErrors) {
   // A missing directory.
-  Process missing(Resume(FreshRunDir("nowhere"), 1), (std::filesystem::path(::testing::TempDir()) / "nowhere.out").string());
+  Process missing(Resume(FreshRunDir("nowhere"), 1),
+                  (std::filesystem::path(::testing::TempDir()) / "nowhere.out").string());
   EXPECT_EQ(missing.Wait(std::chrono::seconds(20)), 2);
-  EXPECT_NE(ReadFile(std::filesystem::path(::testing::TempDir()) / "nowhere.out").find("no run directory"), std::string::npos);
+  EXPECT_NE(ReadFile(std::filesystem::path(::testing::TempDir()) / "nowhere.out").find("no run directory"),
+            std::string::npos);
 
   // A checkpoint written by a newer format.
   const auto dir = FreshRunDir("newer");
@@ -175,7 +177,8 @@ TEST_F(ResumeTest, ForeignInputsGiveClearErrors) {
   std::ofstream(newest, std::ios::binary | std::ios::trunc) << bytes;
   Process refused(Resume(dir, 1), (dir / "refused.out").string());
   EXPECT_EQ(refused.Wait(std::chrono::seconds(20)), 2);
-  EXPECT_NE(ReadFile(dir / "refused.out").find("newer than this evosig"), std::string::npos) << ReadFile(dir / "refused.out");
+  EXPECT_NE(ReadFile(dir / "refused.out").find("newer than this evosig"), std::string::npos)
+      << ReadFile(dir / "refused.out");
 
   // `run` on a directory that holds a run.
   Process again(MasterRun(dir, 1), (dir / "again.out").string());
