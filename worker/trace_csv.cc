@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "common/util/shortest_number.h"
+
 namespace evosig {
 
 CsvTraceWriter::CsvTraceWriter(const std::string& path) : out_(path) {
@@ -20,10 +22,10 @@ CsvTraceWriter::CsvTraceWriter(const std::string& path) : out_(path) {
 
 void CsvTraceWriter::OnControlStep(const TraceSample& s) {
   out_ << fmt::format("{:.3f}", s.time);
-  for (double v : s.targets) out_ << fmt::format(",{:.17g}", v);
-  for (double v : s.angles) out_ << fmt::format(",{:.17g}", v);
-  for (double v : s.torso_position) out_ << fmt::format(",{:.17g}", v);
-  for (double v : s.torso_quaternion) out_ << fmt::format(",{:.17g}", v);
+  for (double v : s.targets) out_ << ',' << ShortestNumber(v);
+  for (double v : s.angles) out_ << ',' << ShortestNumber(v);
+  for (double v : s.torso_position) out_ << ',' << ShortestNumber(v);
+  for (double v : s.torso_quaternion) out_ << ',' << ShortestNumber(v);
   for (bool c : s.contacts) out_ << ',' << (c ? 1 : 0);
   out_ << '\n';
 }

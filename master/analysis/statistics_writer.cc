@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/util/atomic_file.h"
+#include "common/util/shortest_number.h"
 #include "master/analysis/descriptive.h"
 #include "master/analysis/kde.h"
 #include "master/analysis/rank_tests.h"
@@ -26,7 +27,7 @@ namespace fs = std::filesystem;
 using Outputs = std::map<fs::path, std::string>;
 
 // Round-trip precision, locale-free: identical inputs give identical bytes.
-std::string Num(double v) { return fmt::format("{:.17g}", v); }
+std::string Num(double v) { return ShortestNumber(v); }
 std::string IntensityLabel(double k) { return fmt::format("{:g}", k); }
 
 // One reported quantity: a sample per encoding.

@@ -19,7 +19,7 @@ class EvolutionJob : public Nsga2Job {
                const v1::JobState* saved = nullptr);
 
   std::string key() const override;
-  std::string stage() const override { return "evolution"; }
+  Stage stage() const override { return Stage::kEvolution; }
   std::vector<std::unique_ptr<Job>> FollowUps() override;
   void Save(v1::JobState& state) override;
 

@@ -21,7 +21,7 @@ class GaitJob : public Job {
           v1::Genome champion, bool done = false);
 
   std::string key() const override;
-  std::string stage() const override { return "gait"; }
+  Stage stage() const override { return Stage::kGait; }
   bool Finished() const override { return done_; }
   std::vector<TaskSpec> Batch() override { return {{champion_, {}, true}}; }
   std::uint64_t batch_number() const override { return 0; }

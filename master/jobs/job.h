@@ -15,6 +15,25 @@
 
 namespace evosig {
 
+// The stages of an experiment (protocol §6), in the order the progress line lists them.
+enum class Stage { kEvolution, kGait, kSignature, kRecovery };
+inline constexpr Stage kStages[] = {Stage::kEvolution, Stage::kGait, Stage::kSignature, Stage::kRecovery};
+inline const char* StageName(Stage stage) {
+  switch (stage) {
+    case Stage::kEvolution:
+      return "evolution";
+    case Stage::kGait:
+      return "gait";
+    case Stage::kSignature:
+      return "signature";
+    case Stage::kRecovery:
+      return "recovery";
+  }
+  return "unknown";
+}
+// Stages that run NSGA-II generation after generation.
+inline bool IsGenerational(Stage stage) { return stage == Stage::kEvolution || stage == Stage::kRecovery; }
+
 struct TaskSpec {
   v1::Genome genome;
   std::vector<std::uint32_t> removed_legs;
@@ -26,7 +45,7 @@ class Job {
   virtual ~Job() = default;
   // A stable name, e.g. "evolution/supg/r03"; also the key of the job's random streams.
   virtual std::string key() const = 0;
-  virtual std::string stage() const = 0;  // "evolution", "signature", "gait" or "recovery"
+  virtual Stage stage() const = 0;
   virtual bool Finished() const = 0;
   // The batch to evaluate now; the same batch until Complete. Its number (e.g. the generation)
   // keys the tasks' ODE seeds.

@@ -21,7 +21,7 @@ class RecoveryJob : public Nsga2Job {
   RecoveryJob(std::shared_ptr<const ExperimentContext> context, const v1::JobState& saved);
 
   std::string key() const override;
-  std::string stage() const override { return "recovery"; }
+  Stage stage() const override { return Stage::kRecovery; }
   void Save(v1::JobState& state) override;
 
  private:

@@ -19,7 +19,7 @@ class SignatureJob : public Job {
                v1::Genome champion, v1::EvaluationResult champion_result, bool done = false);
 
   std::string key() const override;
-  std::string stage() const override { return "signature"; }
+  Stage stage() const override { return Stage::kSignature; }
   bool Finished() const override { return done_; }
   std::vector<TaskSpec> Batch() override;
   std::uint64_t batch_number() const override { return 0; }

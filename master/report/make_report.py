@@ -515,7 +515,9 @@ def kruskal_section(run):
 
 # The paper's gait frequencies (median ± IQR over 20 replicates, each averaged over 18 servos);
 # the CPG-based encodings oscillate at their fixed 1 Hz.
-PAPER_GAIT_FREQUENCY = {"direct": "1 (fixed)", "cpg": "1 (fixed)", "cpg-fb": "1 (fixed)",
+# The paper calls the CPG's frequency fixed at 1 Hz; the authors' code integrates 0.02 s per 15 ms call.
+PAPER_GAIT_FREQUENCY = {"direct": "1 (fixed; 4/3 in the authors' code)", "cpg": "1 (fixed; 4/3 in the authors' code)",
+                        "cpg-fb": "1 (fixed; 4/3 in the authors' code)",
                         "ann": "2.44 ± 1.95", "supg": "3.81 ± 0.73"}
 
 

@@ -67,7 +67,7 @@ class ProgressLine {
       int finished = 0, known = 0;
       std::uint64_t lowest = UINT64_MAX, highest = 0;  // generations being made by unfinished runs
     };
-    std::map<std::string, StageCount> stages;
+    std::map<Stage, StageCount> stages;
     for (const auto& job : scheduler_.jobs()) {
       auto& s = stages[job->stage()];
       s.known++;
@@ -79,12 +79,11 @@ class ProgressLine {
       s.highest = std::max(s.highest, job->batch_number());
     }
     std::string runs;
-    for (const char* stage : {"evolution", "gait", "signature", "recovery"}) {
+    for (const Stage stage : kStages) {
       if (!stages.count(stage)) continue;
       const StageCount& s = stages[stage];
-      runs += fmt::format(" {} {}/{}", stage, s.finished, s.known);
-      const bool generational = std::string(stage) == "evolution" || std::string(stage) == "recovery";
-      if (generational && s.finished < s.known)
+      runs += fmt::format(" {} {}/{}", StageName(stage), s.finished, s.known);
+      if (IsGenerational(stage) && s.finished < s.known)
         runs += s.lowest == s.highest ? fmt::format(" (gen {})", s.lowest)
                                       : fmt::format(" (gen {}-{})", s.lowest, s.highest);
     }

@@ -99,14 +99,14 @@ TEST(WriteStatistics, BeneficialProportionsOfAHandMadeSignature) {
   EXPECT_EQ(lines[0], "encoding,replicate,intensity,proportion_beneficial,proportion_beneficial_strict,mutants,dead");
   EXPECT_EQ(lines[1], "direct,0,0.25,1,1,1,0");
   EXPECT_EQ(lines[2], "direct,0,1,0,0,1,0");
-  EXPECT_EQ(lines[3], "supg,1,1,0.40000000000000002,0.20000000000000001,5,1");
+  EXPECT_EQ(lines[3], "supg,1,1,0.4,0.2,5,1");
   // One point per KDE for direct: degenerate, written anyway.
   EXPECT_TRUE(fs::exists(dir.path() / "results/kde/signature_direct_k0.25.csv"));
   // No evolution or recovery CSVs: their tables are skipped, not failed.
   EXPECT_FALSE(fs::exists(dir.path() / "results/stats/s1_final_performance.csv"));
   EXPECT_FALSE(fs::exists(dir.path() / "results/stats/s3_recovery_scenario1.csv"));
   const std::string medians = ReadText(dir.path() / "results/stats/medians.csv");
-  EXPECT_NE(medians.find("beneficial_k1,supg,1,0.40000000000000002,"), std::string::npos) << medians;
+  EXPECT_NE(medians.find("beneficial_k1,supg,1,0.4,"), std::string::npos) << medians;
 }
 
 TEST(WriteStatistics, MalformedCsvNamesFileAndLineAndWritesNothing) {

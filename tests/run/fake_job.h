@@ -21,7 +21,7 @@ class FakeJob : public Job {
   }
 
   std::string key() const override { return "fake/j" + std::to_string(id_); }
-  std::string stage() const override { return "evolution"; }
+  Stage stage() const override { return Stage::kEvolution; }
   bool Finished() const override { return completed.size() == batches_; }
   std::vector<TaskSpec> Batch() override {
     std::vector<TaskSpec> batch(size_);
