@@ -14,7 +14,7 @@ endfunction()
 evosig_unit_tests(random evosig_random)
 evosig_unit_tests(genome evosig_genome)
 evosig_unit_tests(control evosig_control evosig_settings evosig_util)
-evosig_unit_tests(sim evosig_eval evosig_util)
+evosig_unit_tests(sim evosig_eval evosig_util evosig_hexapod)
 target_compile_definitions(sim_tests PRIVATE EVOSIG_WORKER_BIN="$<TARGET_FILE:evosig-worker>")
 add_dependencies(sim_tests evosig-worker)
 # nsga2_test also runs the algorithm on the hexapod problem (with a fake evaluator).

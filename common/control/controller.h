@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "common/control/layout.h"
+#include "common/genome/encoding.h"
 #include "proto/evaluation.pb.h"
 #include "proto/genome.pb.h"
 
@@ -22,6 +23,14 @@ class Controller {
 
 // Develops a genome that passed ValidateGenome; `settings` must be complete.
 std::unique_ptr<Controller> Develop(const v1::Genome& genome, const v1::SimulationSettings& settings);
+
+// A new encoding is one controller (a class implementing Controller and a factory that develops a
+// genome into it) plus this one call: its traits (name, genome kind, CPPN ports and activation
+// functions; common/genome/encoding.h) and its factory. Genome validation, random genomes, variation
+// and evaluation then handle it. Call before any evaluation starts (not thread-safe); throws if the
+// number or name is taken. The five built-in encodings sit in the tables of encoding.cc and develop.cc.
+using ControllerFactory = std::unique_ptr<Controller> (*)(const v1::Genome&, const v1::SimulationSettings&);
+void RegisterEncoding(const EncodingTraits& traits, ControllerFactory develop);
 
 // Tracks touchdown edges (no contact -> contact) of the six feet. The first observation only sets
 // the baseline, so feet already down in the start pose do not count as touching down.

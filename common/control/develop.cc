@@ -1,5 +1,7 @@
-// Genome -> controller for each of the five encodings.
+// Genome -> controller: the five built-in encodings' factories, and any registered beside them.
+#include <map>
 #include <stdexcept>
+#include <string>
 
 #include "common/control/ann_controller.h"
 #include "common/control/controller.h"
@@ -7,28 +9,52 @@
 #include "common/control/supg_controller.h"
 
 namespace evosig {
+namespace {
+
+double CpgStep(const v1::SimulationSettings& s) {
+  return s.cpg_timing() == v1::CPG_TIMING_ORIGINAL_CODE ? s.cpg_original_dt() : s.control_step();
+}
+
+std::unique_ptr<Controller> DevelopDirect(const v1::Genome& genome, const v1::SimulationSettings& s) {
+  return std::make_unique<CpgController>(CpgParametersFromGenes(genome, s), PhaseReset::kNone, CpgStep(s));
+}
+std::unique_ptr<Controller> DevelopCpg(const v1::Genome& genome, const v1::SimulationSettings& s) {
+  return std::make_unique<CpgController>(CpgParametersFromCppn(Cppn(genome.cppn()), s), PhaseReset::kNone, CpgStep(s));
+}
+std::unique_ptr<Controller> DevelopCpgFeedback(const v1::Genome& genome, const v1::SimulationSettings& s) {
+  const PhaseReset order = s.cpg_reset_order() == v1::CPG_RESET_BEFORE_INTEGRATION ? PhaseReset::kBeforeIntegration
+                                                                                   : PhaseReset::kAfterIntegration;
+  return std::make_unique<CpgController>(CpgParametersFromCppn(Cppn(genome.cppn()), s), order, CpgStep(s));
+}
+std::unique_ptr<Controller> DevelopAnn(const v1::Genome& genome, const v1::SimulationSettings& s) {
+  return std::make_unique<AnnController>(Cppn(genome.cppn()), s);
+}
+std::unique_ptr<Controller> DevelopSupg(const v1::Genome& genome, const v1::SimulationSettings& s) {
+  return std::make_unique<SupgController>(Cppn(genome.cppn()), s);
+}
+
+std::map<int, ControllerFactory>& Factories() {
+  static std::map<int, ControllerFactory> factories = {
+      {v1::ENCODING_DIRECT, &DevelopDirect},      {v1::ENCODING_CPG, &DevelopCpg},
+      {v1::ENCODING_CPG_FB, &DevelopCpgFeedback}, {v1::ENCODING_ANN, &DevelopAnn},
+      {v1::ENCODING_SUPG, &DevelopSupg},
+  };
+  return factories;
+}
+
+}  // namespace
+
+void RegisterEncoding(const EncodingTraits& traits, ControllerFactory develop) {
+  if (develop == nullptr) throw std::invalid_argument("RegisterEncoding: no controller factory");
+  RegisterEncodingTraits(traits);
+  Factories()[traits.encoding] = develop;
+}
 
 std::unique_ptr<Controller> Develop(const v1::Genome& genome, const v1::SimulationSettings& settings) {
-  const double cpg_dt =
-      settings.cpg_timing() == v1::CPG_TIMING_ORIGINAL_CODE ? settings.cpg_original_dt() : settings.control_step();
-  const PhaseReset feedback = settings.cpg_reset_order() == v1::CPG_RESET_BEFORE_INTEGRATION
-                                  ? PhaseReset::kBeforeIntegration
-                                  : PhaseReset::kAfterIntegration;
-  switch (genome.encoding()) {
-    case v1::ENCODING_DIRECT:
-      return std::make_unique<CpgController>(CpgParametersFromGenes(genome, settings), PhaseReset::kNone, cpg_dt);
-    case v1::ENCODING_CPG:
-      return std::make_unique<CpgController>(CpgParametersFromCppn(Cppn(genome.cppn()), settings), PhaseReset::kNone,
-                                             cpg_dt);
-    case v1::ENCODING_CPG_FB:
-      return std::make_unique<CpgController>(CpgParametersFromCppn(Cppn(genome.cppn()), settings), feedback, cpg_dt);
-    case v1::ENCODING_ANN:
-      return std::make_unique<AnnController>(Cppn(genome.cppn()), settings);
-    case v1::ENCODING_SUPG:
-      return std::make_unique<SupgController>(Cppn(genome.cppn()), settings);
-    default:
-      throw std::invalid_argument("Develop: unknown encoding");
-  }
+  const auto it = Factories().find(genome.encoding());
+  if (it == Factories().end())
+    throw std::invalid_argument("Develop: unknown encoding " + std::to_string(static_cast<int>(genome.encoding())));
+  return it->second(genome, settings);
 }
 
 }  // namespace evosig

@@ -1,6 +1,7 @@
 #include "common/genome/encoding.h"
 
 #include <array>
+#include <deque>
 #include <stdexcept>
 
 namespace evosig {
@@ -14,7 +15,7 @@ constexpr std::array<Activation, 5> kFiveFunctions = {Activation::ACTIVATION_SIN
                                                       Activation::ACTIVATION_TANH_SINE};
 
 // CPG, CPG-f/b and ANN query (x1, y1, x2, y2, bias); SUPG queries (x, y, timer, bias).
-const std::array<EncodingTraits, 5> kTraits = {{
+const std::array<EncodingTraits, 5> kBuiltIn = {{
     {v1::ENCODING_DIRECT, "direct", false, 0, 0, {}},
     {v1::ENCODING_CPG, "cpg", true, 5, 2, kFourFunctions},
     {v1::ENCODING_CPG_FB, "cpg-fb", true, 5, 2, kFourFunctions},
@@ -24,22 +25,36 @@ const std::array<EncodingTraits, 5> kTraits = {{
 constexpr std::array<v1::Encoding, 5> kAll = {v1::ENCODING_DIRECT, v1::ENCODING_CPG, v1::ENCODING_CPG_FB,
                                               v1::ENCODING_ANN, v1::ENCODING_SUPG};
 
+// The built-in five, then whatever was registered (a deque keeps references stable).
+std::deque<EncodingTraits>& Registry() {
+  static std::deque<EncodingTraits> registry(kBuiltIn.begin(), kBuiltIn.end());
+  return registry;
+}
+
 }  // namespace
 
+void RegisterEncodingTraits(const EncodingTraits& traits) {
+  for (const auto& t : Registry())
+    if (t.encoding == traits.encoding || t.name == traits.name)
+      throw std::invalid_argument("encoding " + std::string(traits.name) + " (" +
+                                  std::to_string(static_cast<int>(traits.encoding)) + ") is already registered");
+  Registry().push_back(traits);
+}
+
 const EncodingTraits& TraitsOf(v1::Encoding encoding) {
-  for (const auto& t : kTraits)
+  for (const auto& t : Registry())
     if (t.encoding == encoding) return t;
   throw std::invalid_argument("unknown encoding " + std::to_string(static_cast<int>(encoding)));
 }
 
 std::optional<v1::Encoding> EncodingFromName(std::string_view name) {
-  for (const auto& t : kTraits)
+  for (const auto& t : Registry())
     if (t.name == name) return t.encoding;
   return std::nullopt;
 }
 
 std::string_view EncodingName(v1::Encoding encoding) {
-  for (const auto& t : kTraits)
+  for (const auto& t : Registry())
     if (t.encoding == encoding) return t.name;
   return "unknown";
 }

@@ -27,7 +27,12 @@ struct EncodingTraits {
 
 const EncodingTraits& TraitsOf(v1::Encoding encoding);  // throws std::invalid_argument if unknown
 std::optional<v1::Encoding> EncodingFromName(std::string_view name);
-std::string_view EncodingName(v1::Encoding encoding);  // "unknown" if not one of the five
-std::span<const v1::Encoding> AllEncodings();
+std::string_view EncodingName(v1::Encoding encoding);  // "unknown" if not registered
+std::span<const v1::Encoding> AllEncodings();          // the paper's five, in its order
+
+// Adds an encoding to the five built in (its `activations` must outlive the program). Use
+// RegisterEncoding (common/control/controller.h), which also registers how it develops. Call it
+// before any evaluation starts; throws std::invalid_argument if the number or name is taken.
+void RegisterEncodingTraits(const EncodingTraits& traits);
 
 }  // namespace evosig
