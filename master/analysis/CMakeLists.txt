@@ -12,6 +12,7 @@ add_library(evosig_analysis STATIC
   recovery_metrics.cc
   result_tables.cc
   report_runner.cc
+  result_schema.cc
   signature_metrics.cc
   statistics_writer.cc)
 target_compile_features(evosig_analysis PUBLIC cxx_std_20)  # its headers use std::span

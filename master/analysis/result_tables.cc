@@ -5,8 +5,11 @@
 #include <array>
 
 #include "master/analysis/csv_reader.h"
+#include "master/analysis/result_schema.h"
 
 namespace evosig::analysis {
+
+namespace column = schema::column;
 namespace {
 
 constexpr std::array<std::string_view, 5> kPaperOrder = {"direct", "cpg", "cpg-fb", "ann", "supg"};
@@ -26,10 +29,12 @@ EncodingKey::EncodingKey(std::string_view encoding_name) : rank(5), name(encodin
 }
 
 EvolutionTable ReadEvolution(const std::filesystem::path& csv) {
-  CsvReader reader(csv, {"encoding", "replicate", "generation", "champion_displacement", "evaluations"});
-  const std::size_t encoding = reader.Column("encoding"), replicate = reader.Column("replicate"),
-                    generation = reader.Column("generation"), displacement = reader.Column("champion_displacement"),
-                    evaluations = reader.Column("evaluations");
+  CsvReader reader(csv, {column::kEncoding, column::kReplicate, column::kGeneration, column::kChampionDisplacement,
+                         column::kEvaluations});
+  const std::size_t encoding = reader.Column(column::kEncoding), replicate = reader.Column(column::kReplicate),
+                    generation = reader.Column(column::kGeneration),
+                    displacement = reader.Column(column::kChampionDisplacement),
+                    evaluations = reader.Column(column::kEvaluations);
   EvolutionTable table;
   while (reader.Next()) {
     const EncodingKey key(reader.Text(encoding));
@@ -44,10 +49,11 @@ EvolutionTable ReadEvolution(const std::filesystem::path& csv) {
 }
 
 SignatureTable ReadSignature(const std::filesystem::path& csv) {
-  CsvReader reader(csv, {"encoding", "replicate", "intensity", "f1", "f2", "mutant_dead"});
-  const std::size_t encoding = reader.Column("encoding"), replicate = reader.Column("replicate"),
-                    intensity = reader.Column("intensity"), f1 = reader.Column("f1"), f2 = reader.Column("f2"),
-                    dead = reader.Column("mutant_dead");
+  CsvReader reader(
+      csv, {column::kEncoding, column::kReplicate, column::kIntensity, column::kF1, column::kF2, column::kMutantDead});
+  const std::size_t encoding = reader.Column(column::kEncoding), replicate = reader.Column(column::kReplicate),
+                    intensity = reader.Column(column::kIntensity), f1 = reader.Column(column::kF1),
+                    f2 = reader.Column(column::kF2), dead = reader.Column(column::kMutantDead);
   SignatureTable table;
   while (reader.Next()) {
     ReplicateSignature& s =
@@ -61,10 +67,11 @@ SignatureTable ReadSignature(const std::filesystem::path& csv) {
 }
 
 RecoveryTable ReadRecovery(const std::filesystem::path& csv) {
-  CsvReader reader(csv, {"encoding", "replicate", "scenario", "generation", "proportion"});
-  const std::size_t encoding = reader.Column("encoding"), scenario = reader.Column("scenario"),
-                    generation = reader.Column("generation"), proportion = reader.Column("proportion");
-  reader.Column("replicate");
+  CsvReader reader(
+      csv, {column::kEncoding, column::kReplicate, column::kScenario, column::kGeneration, column::kProportion});
+  const std::size_t encoding = reader.Column(column::kEncoding), scenario = reader.Column(column::kScenario),
+                    generation = reader.Column(column::kGeneration), proportion = reader.Column(column::kProportion);
+  reader.Column(column::kReplicate);
   RecoveryTable table;
   while (reader.Next())
     table
@@ -75,10 +82,11 @@ RecoveryTable ReadRecovery(const std::filesystem::path& csv) {
 }
 
 RecoverySummaryTable ReadRecoverySummary(const std::filesystem::path& csv) {
-  CsvReader reader(csv, {"encoding", "replicate", "scenario", "generations_to_85", "final_proportion"});
-  const std::size_t encoding = reader.Column("encoding"), replicate = reader.Column("replicate"),
-                    scenario = reader.Column("scenario"), generations = reader.Column("generations_to_85"),
-                    final_proportion = reader.Column("final_proportion");
+  CsvReader reader(csv, {column::kEncoding, column::kReplicate, column::kScenario, column::kGenerationsTo85,
+                         column::kFinalProportion});
+  const std::size_t encoding = reader.Column(column::kEncoding), replicate = reader.Column(column::kReplicate),
+                    scenario = reader.Column(column::kScenario), generations = reader.Column(column::kGenerationsTo85),
+                    final_proportion = reader.Column(column::kFinalProportion);
   RecoverySummaryTable table;
   while (reader.Next())
     table.by_run[{EncodingKey(reader.Text(encoding)), reader.Integer(scenario), reader.Integer(replicate)}] =
@@ -87,11 +95,12 @@ RecoverySummaryTable ReadRecoverySummary(const std::filesystem::path& csv) {
 }
 
 GaitFrequencyTable ReadGaitFrequency(const std::filesystem::path& csv) {
-  CsvReader reader(csv,
-                   {"encoding", "replicate", "gait_frequency_hz", "gait_frequency_max_hz", "gait_frequency_dft_hz"});
-  const std::size_t encoding = reader.Column("encoding"), replicate = reader.Column("replicate"),
-                    count_mean = reader.Column("gait_frequency_hz"), count_max = reader.Column("gait_frequency_max_hz"),
-                    dft_mean = reader.Column("gait_frequency_dft_hz");
+  CsvReader reader(csv, {column::kEncoding, column::kReplicate, column::kGaitFrequency, column::kGaitFrequencyMax,
+                         column::kGaitFrequencyDft});
+  const std::size_t encoding = reader.Column(column::kEncoding), replicate = reader.Column(column::kReplicate),
+                    count_mean = reader.Column(column::kGaitFrequency),
+                    count_max = reader.Column(column::kGaitFrequencyMax),
+                    dft_mean = reader.Column(column::kGaitFrequencyDft);
   GaitFrequencyTable table;
   while (reader.Next())
     table.by_run[{EncodingKey(reader.Text(encoding)), reader.Integer(replicate)}] =

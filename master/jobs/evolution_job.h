@@ -8,9 +8,6 @@
 namespace evosig {
 
 // The row format of results/evolution.csv and results/champions.csv.
-inline constexpr const char* kEvolutionHeader =
-    "encoding,replicate,generation,champion_displacement,champion_angle,best_obj0,mean_obj2,evaluations";
-inline constexpr const char* kChampionsHeader = "encoding,replicate,displacement,angle,gait";
 
 class EvolutionJob : public Nsga2Job {
  public:

@@ -12,9 +12,6 @@
 
 namespace evosig {
 
-inline constexpr const char* kGaitFrequencyHeader =
-    "encoding,replicate,gait_frequency_hz,gait_frequency_max_hz,gait_frequency_dft_hz";
-
 class GaitJob : public Job {
  public:
   GaitJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding, std::uint32_t replicate,

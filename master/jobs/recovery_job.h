@@ -9,9 +9,6 @@
 
 namespace evosig {
 
-inline constexpr const char* kRecoveryHeader = "encoding,replicate,scenario,generation,best_displacement,proportion";
-inline constexpr const char* kRecoverySummaryHeader = "encoding,replicate,scenario,generations_to_85,final_proportion";
-
 class RecoveryJob : public Nsga2Job {
  public:
   // `scenario` indexes config.recovery.scenarios; it is written 1-based as in the paper.

@@ -9,10 +9,6 @@
 
 namespace evosig {
 
-inline constexpr const char* kSignatureHeader =
-    "encoding,replicate,intensity,mutant,parent_displacement,mutant_displacement,f1,f2,mutant_dead,parent_gait,"
-    "mutant_gait";
-
 class SignatureJob : public Job {
  public:
   SignatureJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding, std::uint32_t replicate,

@@ -14,6 +14,7 @@ Exit status: 0 report complete, 3 report without figures, 2 bad usage.
 
 import base64
 import csv
+import json
 import html
 import io
 import math
@@ -66,6 +67,28 @@ def read_csv(path):
         return list(csv.DictReader(f))
 
 
+def read_result_table(results, name, uses):
+    """Rows of results/NAME as dicts, or None if absent. The columns come from results/schema.json,
+    the one declaration the C++ writes beside the tables: the file's header must be the schema's,
+    and every column this script uses (`uses`) must be in it, or the report stops saying which."""
+    rows = read_csv(os.path.join(results, name))
+    schema_path = os.path.join(results, "schema.json")
+    if rows is None or not os.path.exists(schema_path):
+        return rows
+    with open(schema_path) as f:
+        declared = json.load(f).get(name)
+    if declared is None:
+        raise ValueError(f"results/schema.json does not declare {name}")
+    with open(os.path.join(results, name), newline="") as f:
+        header = next(csv.reader(f), [])
+    if header != declared:
+        raise ValueError(f"{name}: header {header} differs from results/schema.json {declared}")
+    missing = [c for c in uses if c not in declared]
+    if missing:
+        raise ValueError(f"{name}: the report uses columns {missing} that results/schema.json does not declare")
+    return rows
+
+
 def num(text):
     try:
         return float(text)
@@ -99,7 +122,7 @@ class Run:
         self.samples_rows = read_csv(os.path.join(stats, "samples.csv"))
         self.beneficial = read_csv(os.path.join(results, "beneficial.csv"))
         self.kde_summary = read_csv(os.path.join(results, "kde", "summary.csv"))
-        self.champions = read_csv(os.path.join(results, "champions.csv"))
+        self.champions = read_result_table(results, "champions.csv", ["encoding", "replicate", "gait"])
         self.pairwise = {}
         for name in ["s1_final_performance", "s2_beneficial_mutations",
                      "s2_beneficial_mutations_strict", "s3_recovery_scenario1",

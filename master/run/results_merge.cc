@@ -9,6 +9,7 @@
 #include "common/genome/encoding.h"
 #include "common/util/atomic_file.h"
 #include "common/util/proto_io.h"
+#include "master/analysis/result_schema.h"
 #include "master/jobs/evolution_job.h"
 #include "master/jobs/gait_job.h"
 #include "master/jobs/recovery_job.h"
@@ -18,9 +19,8 @@ namespace evosig {
 
 namespace {
 
-void Merge(const ExperimentContext& c, const std::string& table, const char* header,
-           const std::vector<std::string>& part_names) {
-  std::string out = std::string(header) + "\n";
+void Merge(const ExperimentContext& c, const schema::Table& table, const std::vector<std::string>& part_names) {
+  std::string out = schema::HeaderLine(table) + "\n";
   bool any = false;
   for (const auto& name : part_names) {
     const auto path = c.parts_dir / name;
@@ -28,7 +28,7 @@ void Merge(const ExperimentContext& c, const std::string& table, const char* hea
     out += ReadWholeFile(path.string());
     any = true;
   }
-  if (any) WriteFileAtomically(c.results_dir / table, out);
+  if (any) WriteFileAtomically(c.results_dir / table.file, out);
 }
 
 }  // namespace
@@ -49,12 +49,14 @@ void MergeResults(const ExperimentContext& c) {
       }
     }
   }
-  Merge(c, "evolution.csv", kEvolutionHeader, evolution);
-  Merge(c, "champions.csv", kChampionsHeader, champions);
-  Merge(c, "gait_frequency.csv", kGaitFrequencyHeader, gait);
-  Merge(c, "signature.csv", kSignatureHeader, signature);
-  Merge(c, "recovery.csv", kRecoveryHeader, recovery);
-  Merge(c, "recovery_summary.csv", kRecoverySummaryHeader, summary);
+  Merge(c, schema::kEvolution, evolution);
+  Merge(c, schema::kChampions, champions);
+  Merge(c, schema::kGaitFrequencies, gait);
+  Merge(c, schema::kSignature, signature);
+  Merge(c, schema::kRecovery, recovery);
+  Merge(c, schema::kRecoverySummary, summary);
+  // The one declaration of the tables, for the report script and any other reader.
+  WriteFileAtomically(c.results_dir / "schema.json", schema::SchemaJson());
 }
 
 std::uint64_t PlannedEvaluations(const v1::ExperimentConfig& config) {

@@ -8,7 +8,10 @@
 
 #include <algorithm>
 #include <fstream>
+#include <set>
+#include <string_view>
 
+#include "master/analysis/result_schema.h"
 #include "master/config/config.h"
 #include "master/jobs/evolution_job.h"
 #include "master/jobs/recovery_job.h"
@@ -62,7 +65,7 @@ TEST(MergeResults, PartsFollowTheHeaderInTheConfigsOrder) {
        {"evolution_direct_r01.csv", "evolution_supg_r01.csv", "evolution_direct_r00.csv", "evolution_supg_r00.csv"})
     WritePart(c, name);
   MergeResults(c);
-  std::string expected = std::string(kEvolutionHeader) + "\n";
+  std::string expected = schema::HeaderLine(schema::kEvolution) + "\n";
   for (const char* name :
        {"evolution_supg_r00.csv", "evolution_supg_r01.csv", "evolution_direct_r00.csv", "evolution_direct_r01.csv"})
     expected += std::string(name) + ",row 1\n" + name + ",row 2\n";
@@ -82,11 +85,11 @@ TEST(MergeResults, TablesAreByteIdenticalWhateverOrderThePartsWereWrittenIn) {
   std::filesystem::remove_all(forward.parts_dir);
   std::filesystem::remove_all(backward.parts_dir);
   const auto tables = TreeContents(forward.results_dir);
-  EXPECT_EQ(tables.size(), 3u);  // evolution, signature, recovery
+  EXPECT_EQ(tables.size(), 4u);  // evolution, signature, recovery, and schema.json
   EXPECT_EQ(tables, TreeContents(backward.results_dir));
   // Recovery parts: scenario varies fastest, inside replicate, inside encoding.
   const std::string recovery = ReadFile(forward.results_dir / "recovery.csv");
-  EXPECT_EQ(recovery.rfind(kRecoveryHeader, 0), 0u);
+  EXPECT_EQ(recovery.rfind(schema::HeaderLine(schema::kRecovery), 0), 0u);
   EXPECT_LT(recovery.find("recovery_supg_r00_s3"), recovery.find("recovery_supg_r01_s1"));
   EXPECT_LT(recovery.find("recovery_supg_r01_s3"), recovery.find("recovery_direct_r00_s1"));
   std::filesystem::remove_all(forward_dir);
@@ -100,7 +103,7 @@ TEST(MergeResults, AMissingPartIsSkippedAndATableWithNoPartsIsNotWritten) {
   WritePart(c, "signature_supg_r01.csv");
   MergeResults(c);
   EXPECT_EQ(ReadFile(c.results_dir / "signature.csv"),
-            std::string(kSignatureHeader) +
+            schema::HeaderLine(schema::kSignature) +
                 "\nsignature_supg_r01.csv,row 1\nsignature_supg_r01.csv,row 2\n"
                 "signature_direct_r00.csv,row 1\nsignature_direct_r00.csv,row 2\n");
   for (const char* table :
@@ -109,6 +112,21 @@ TEST(MergeResults, AMissingPartIsSkippedAndATableWithNoPartsIsNotWritten) {
   for (const auto& e : std::filesystem::directory_iterator(c.results_dir))
     EXPECT_NE(e.path().extension(), ".tmp") << e.path();
   std::filesystem::remove_all(dir);
+}
+
+TEST(ResultSchema, DeclaresEveryTableOnceAndWritesItsHeaderAndJson) {
+  std::set<std::string_view> files;
+  for (const schema::Table* t : schema::kTables) {
+    EXPECT_TRUE(files.insert(t->file).second) << t->file;
+    std::set<std::string_view> columns(t->columns.begin(), t->columns.end());
+    EXPECT_EQ(columns.size(), t->columns.size()) << t->file << " names a column twice";
+  }
+  EXPECT_EQ(schema::HeaderLine(schema::kChampions), "encoding,replicate,displacement,angle,gait");
+  const std::string json = schema::SchemaJson();
+  EXPECT_NE(json.find("\"champions.csv\": [\"encoding\", \"replicate\", \"displacement\", \"angle\", \"gait\"]"),
+            std::string::npos)
+      << json;
+  EXPECT_EQ(json.front(), '{');
 }
 
 }  // namespace
