@@ -34,6 +34,8 @@ evosig_unit_tests(checkpoint evosig_checkpoint)
 evosig_unit_tests(cluster evosig_cluster)
 evosig_unit_tests(run evosig_run)
 evosig_unit_tests(util evosig_util evosig_random)
+evosig_unit_tests(transport evosig_transport)
+evosig_unit_tests(worker evosig_worker_lib)
 
 # End-to-end suites in tests/system: one binary that starts the real master and worker binaries over
 # real sockets (SIGKILL, SIGSTOP, malformed peers, resume). Each suite is one CTest entry, since a

@@ -1,7 +1,8 @@
-// The result tables of a run (results/*.csv), each declared once: its file and its columns. The jobs
-// write their headers from here, the readers (result_tables.h) name their columns from here, and
-// MergeResults writes results/schema.json from here, against which the report script checks every
-// column it reads.
+// The result tables of a run (results/*.csv and the statistics beside them), each declared once: its
+// file (or a pattern, for tables written once per quantity) and its columns. The jobs and the
+// statistics writer write their headers from here, the readers (result_tables.h) name their columns
+// from here, and WriteStatistics writes results/schema.json from here, against which the report
+// script checks every table it reads.
 #pragma once
 
 #include <span>
@@ -11,7 +12,7 @@
 namespace evosig::schema {
 
 struct Table {
-  std::string_view file;  // under results/
+  std::string_view file;  // under results/; '*' and '?' as in a shell pattern
   std::span<const std::string_view> columns;
 };
 
@@ -35,6 +36,18 @@ inline constexpr std::string_view kIntensity = "intensity", kMutant = "mutant",
 // recovery.csv and recovery_summary.csv (protocol §6.4, §7)
 inline constexpr std::string_view kBestDisplacement = "best_displacement", kProportion = "proportion",
                                   kGenerationsTo85 = "generations_to_85", kFinalProportion = "final_proportion";
+// The statistics (protocol §8).
+inline constexpr std::string_view kEncodingA = "encoding_a", kEncodingB = "encoding_b", kNA = "n_a", kNB = "n_b",
+                                  kU = "U", kPValue = "p_value", kEffectSize = "effect_size", kQuantity = "quantity",
+                                  kN = "n", kMedian = "median", kQ1 = "q1", kQ3 = "q3", kIqr = "iqr", kValue = "value",
+                                  kH = "H", kDf = "df", kReplicates = "replicates",
+                                  kLastGenerationMin = "last_generation_min",
+                                  kLastGenerationMax = "last_generation_max",
+                                  kProportionBeneficial = "proportion_beneficial",
+                                  kProportionBeneficialStrict = "proportion_beneficial_strict", kMutants = "mutants",
+                                  kDead = "dead", kPoints = "points", kSkippedNonFinite = "skipped_non_finite",
+                                  kRegularised = "regularised", kCovF2F2 = "cov_f2_f2", kCovF2F1 = "cov_f2_f1",
+                                  kCovF1F1 = "cov_f1_f1", kDensity = "density";
 }  // namespace column
 
 namespace detail {
@@ -51,6 +64,19 @@ inline constexpr std::string_view kRecovery[] = {kEncoding,   kReplicate,       
                                                  kGeneration, kBestDisplacement, kProportion};
 inline constexpr std::string_view kRecoverySummary[] = {kEncoding, kReplicate, kScenario, kGenerationsTo85,
                                                         kFinalProportion};
+inline constexpr std::string_view kPairwise[] = {kEncodingA, kEncodingB, kNA, kNB, kU, kPValue, kEffectSize};
+inline constexpr std::string_view kMedians[] = {kQuantity, kEncoding, kN, kMedian, kQ1, kQ3, kIqr};
+inline constexpr std::string_view kSamples[] = {kQuantity, kEncoding, kValue};
+inline constexpr std::string_view kKruskalWallis[] = {kQuantity, kH, kDf, kPValue};
+inline constexpr std::string_view kPerformanceTimeline[] = {kEncoding, kGeneration, kN, kMedian, kQ1, kQ3};
+inline constexpr std::string_view kScale[] = {kEncoding, kReplicates, kLastGenerationMin, kLastGenerationMax,
+                                              kEvaluations};
+inline constexpr std::string_view kBeneficial[] = {
+    kEncoding, kReplicate, kIntensity, kProportionBeneficial, kProportionBeneficialStrict, kMutants, kDead};
+inline constexpr std::string_view kKdeSummary[] = {kEncoding,    kIntensity, kPoints,  kSkippedNonFinite,
+                                                   kRegularised, kCovF2F2,   kCovF2F1, kCovF1F1};
+inline constexpr std::string_view kKdeGrid[] = {kF2, kF1, kDensity};
+inline constexpr std::string_view kRecoveryTimeline[] = {kEncoding, kScenario, kGeneration, kN, kMedian, kQ1, kQ3};
 }  // namespace detail
 
 inline constexpr Table kEvolution{"evolution.csv", detail::kEvolution};
@@ -59,8 +85,39 @@ inline constexpr Table kGaitFrequencies{"gait_frequency.csv", detail::kGaitFrequ
 inline constexpr Table kSignature{"signature.csv", detail::kSignature};
 inline constexpr Table kRecovery{"recovery.csv", detail::kRecovery};
 inline constexpr Table kRecoverySummary{"recovery_summary.csv", detail::kRecoverySummary};
-inline constexpr const Table* kTables[] = {&kEvolution, &kChampions, &kGaitFrequencies,
-                                           &kSignature, &kRecovery,  &kRecoverySummary};
+// Statistics: pairwise Mann-Whitney tables (S1-S5 and the recovered proportions), medians, the
+// samples behind the tests, Kruskal-Wallis, timelines, the run's scale, beneficial mutations, KDEs.
+inline constexpr Table kSupplementPairwise{"stats/s?_*.csv", detail::kPairwise};
+inline constexpr Table kRecoveryPairwise{"stats/recovery_scenario*.csv", detail::kPairwise};
+inline constexpr Table kRecoveredProportionPairwise{"stats/recovery_final_proportion_scenario*.csv", detail::kPairwise};
+inline constexpr Table kMedians{"stats/medians.csv", detail::kMedians};
+inline constexpr Table kSamples{"stats/samples.csv", detail::kSamples};
+inline constexpr Table kKruskalWallis{"stats/kruskal_wallis.csv", detail::kKruskalWallis};
+inline constexpr Table kPerformanceTimeline{"stats/performance_timeline.csv", detail::kPerformanceTimeline};
+inline constexpr Table kRecoveryTimeline{"stats/recovery_timeline.csv", detail::kRecoveryTimeline};
+inline constexpr Table kScale{"stats/scale.csv", detail::kScale};
+inline constexpr Table kBeneficial{"beneficial.csv", detail::kBeneficial};
+inline constexpr Table kKdeSummary{"kde/summary.csv", detail::kKdeSummary};
+inline constexpr Table kKdeGrid{"kde/signature_*.csv", detail::kKdeGrid};
+
+inline constexpr const Table* kTables[] = {&kEvolution,
+                                           &kChampions,
+                                           &kGaitFrequencies,
+                                           &kSignature,
+                                           &kRecovery,
+                                           &kRecoverySummary,
+                                           &kSupplementPairwise,
+                                           &kRecoveryPairwise,
+                                           &kRecoveredProportionPairwise,
+                                           &kMedians,
+                                           &kSamples,
+                                           &kKruskalWallis,
+                                           &kPerformanceTimeline,
+                                           &kRecoveryTimeline,
+                                           &kScale,
+                                           &kBeneficial,
+                                           &kKdeSummary,
+                                           &kKdeGrid};
 
 // "encoding,replicate,...": the CSV header line, without the newline.
 std::string HeaderLine(const Table& table);

@@ -15,6 +15,7 @@
 #include "master/analysis/descriptive.h"
 #include "master/analysis/kde.h"
 #include "master/analysis/rank_tests.h"
+#include "master/analysis/result_schema.h"
 #include "master/analysis/result_tables.h"
 
 namespace evosig::analysis {
@@ -28,6 +29,7 @@ using Outputs = std::map<fs::path, std::string>;
 
 // Round-trip precision, locale-free: identical inputs give identical bytes.
 std::string Num(double v) { return ShortestNumber(v); }
+std::string Header(const schema::Table& table) { return schema::HeaderLine(table) + "\n"; }
 std::string IntensityLabel(double k) { return fmt::format("{:g}", k); }
 
 // One reported quantity: a sample per encoding.
@@ -38,7 +40,7 @@ struct Quantity {
 };
 
 std::string PairwiseTable(const Quantity& q) {
-  std::string out = "encoding_a,encoding_b,n_a,n_b,U,p_value,effect_size\n";
+  std::string out = Header(schema::kSupplementPairwise);
   for (auto a = q.by_encoding.begin(); a != q.by_encoding.end(); ++a)
     for (auto b = std::next(a); b != q.by_encoding.end(); ++b) {
       const MannWhitneyResult r = MannWhitneyU(a->second, b->second);
@@ -49,7 +51,7 @@ std::string PairwiseTable(const Quantity& q) {
 }
 
 std::string MediansTable(const std::vector<Quantity>& quantities) {
-  std::string out = "quantity,encoding,n,median,q1,q3,iqr\n";
+  std::string out = Header(schema::kMedians);
   for (const Quantity& q : quantities)
     for (const auto& [encoding, values] : q.by_encoding) {
       const Summary s = Summarize(values);
@@ -61,7 +63,7 @@ std::string MediansTable(const std::vector<Quantity>& quantities) {
 
 // The replicate-level samples behind the tests, for the report's box plots.
 std::string SamplesTable(const std::vector<Quantity>& quantities) {
-  std::string out = "quantity,encoding,value\n";
+  std::string out = Header(schema::kSamples);
   for (const Quantity& q : quantities) {
     if (!q.tested) continue;
     for (const auto& [encoding, values] : q.by_encoding)
@@ -71,7 +73,7 @@ std::string SamplesTable(const std::vector<Quantity>& quantities) {
 }
 
 std::string KruskalWallisTable(const std::vector<Quantity>& quantities) {
-  std::string out = "quantity,H,df,p_value\n";
+  std::string out = Header(schema::kKruskalWallis);
   for (const Quantity& q : quantities) {
     if (!q.tested) continue;
     std::vector<std::vector<double>> groups;
@@ -90,7 +92,7 @@ void AddEvolution(const EvolutionTable& t, Outputs& out, std::vector<Quantity>& 
   out["stats/s1_final_performance.csv"] = PairwiseTable(final_displacement);
   quantities.push_back(std::move(final_displacement));
 
-  std::string timeline = "encoding,generation,n,median,q1,q3\n";
+  std::string timeline = Header(schema::kPerformanceTimeline);
   for (const auto& [key, values] : t.displacement_by_generation) {
     const Summary s = Summarize(values);
     timeline +=
@@ -111,7 +113,7 @@ void AddEvolution(const EvolutionTable& t, Outputs& out, std::vector<Quantity>& 
     s.evaluations += last.evaluations;
     ++s.runs;
   }
-  std::string scale_csv = "encoding,replicates,last_generation_min,last_generation_max,evaluations\n";
+  std::string scale_csv = Header(schema::kScale);
   for (const auto& [encoding, s] : scale)
     scale_csv +=
         fmt::format("{},{},{},{},{}\n", encoding.name, s.runs, s.min_generation, s.max_generation, Num(s.evaluations));
@@ -127,8 +129,7 @@ void AddSignature(const SignatureTable& t, const StatisticsOptions& options, Out
   // beneficial.csv in (encoding, replicate, intensity) order.
   std::map<std::tuple<EncodingKey, long long, double>, const ReplicateSignature*> by_run;
   for (const auto& [key, s] : t.by_replicate) by_run[{std::get<0>(key), std::get<2>(key), std::get<1>(key)}] = &s;
-  std::string beneficial =
-      "encoding,replicate,intensity,proportion_beneficial,proportion_beneficial_strict,mutants,dead\n";
+  std::string beneficial = Header(schema::kBeneficial);
   for (const auto& [key, s] : by_run)
     beneficial +=
         fmt::format("{},{},{},{},{},{},{}\n", std::get<0>(key).name, std::get<1>(key), Num(std::get<2>(key)),
@@ -139,7 +140,7 @@ void AddSignature(const SignatureTable& t, const StatisticsOptions& options, Out
   const GridAxis y_axis{options.signature_f1_lo, options.signature_f1_hi, options.grid_points};
   const double steps = static_cast<double>(std::max<std::size_t>(options.grid_points, 2) - 1);
   const Eigen::Vector2d one_grid_step((x_axis.hi - x_axis.lo) / steps, (y_axis.hi - y_axis.lo) / steps);
-  std::string kde_summary = "encoding,intensity,points,skipped_non_finite,regularised,cov_f2_f2,cov_f2_f1,cov_f1_f1\n";
+  std::string kde_summary = Header(schema::kKdeSummary);
 
   for (double k : intensities) {
     const std::string label = IntensityLabel(k);
@@ -180,7 +181,7 @@ void AddSignature(const SignatureTable& t, const StatisticsOptions& options, Out
       if (p.empty()) continue;
       const GaussianKde2d kde(p, one_grid_step);
       const std::vector<double> density = EvaluateOnGrid(kde, x_axis, y_axis);
-      std::string grid = "f2,f1,density\n";
+      std::string grid = Header(schema::kKdeGrid);
       grid.reserve(grid.size() + density.size() * 64);
       for (std::size_t iy = 0; iy < y_axis.points; ++iy)
         for (std::size_t ix = 0; ix < x_axis.points; ++ix)
@@ -206,7 +207,7 @@ void AddSignature(const SignatureTable& t, const StatisticsOptions& options, Out
 
 // ---- recovery.csv: the recovery timeline.
 void AddRecoveryTimeline(const RecoveryTable& t, Outputs& out) {
-  std::string timeline = "encoding,scenario,generation,n,median,q1,q3\n";
+  std::string timeline = Header(schema::kRecoveryTimeline);
   for (const auto& [key, values] : t.proportion_by_generation) {
     const Summary s = Summarize(values);
     timeline += fmt::format("{},{},{},{},{},{},{}\n", std::get<0>(key).name, std::get<1>(key), std::get<2>(key), s.n,
@@ -309,6 +310,9 @@ void WriteStatistics(const fs::path& run_dir, const StatisticsOptions& options) 
   }
   for (const auto& [relative, content] : out) WriteFileAtomically(results / relative, content);
   RemoveStaleOutputs(results, out);
+  // The one declaration of every table, beside them, for the report script and any other reader.
+  std::error_code error;
+  if (fs::is_directory(results, error)) WriteFileAtomically(results / "schema.json", schema::SchemaJson());
   spdlog::info("statistics: wrote {} files under {}", out.size(), results.string());
 }
 

@@ -14,6 +14,7 @@ Exit status: 0 report complete, 3 report without figures, 2 bad usage.
 
 import base64
 import csv
+import fnmatch
 import json
 import html
 import io
@@ -67,19 +68,28 @@ def read_csv(path):
         return list(csv.DictReader(f))
 
 
-def read_result_table(results, name, uses):
-    """Rows of results/NAME as dicts, or None if absent. The columns come from results/schema.json,
-    the one declaration the C++ writes beside the tables: the file's header must be the schema's,
-    and every column this script uses (`uses`) must be in it, or the report stops saying which."""
-    rows = read_csv(os.path.join(results, name))
-    schema_path = os.path.join(results, "schema.json")
-    if rows is None or not os.path.exists(schema_path):
+def load_schema(results):
+    """results/schema.json: the one declaration of every table (file or pattern -> columns), which the
+    C++ writes beside them; None for a run directory written before it existed."""
+    path = os.path.join(results, "schema.json")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return json.load(f)
+
+
+def read_result_table(results, schema, name, uses=()):
+    """Rows of results/NAME as dicts, or None if absent. The file's header must be the one the schema
+    declares for it, and every column this script uses (`uses`) must be declared, or the report stops
+    saying which: a renamed column fails here, not as a KeyError deep in a figure."""
+    path = os.path.join(results, name)
+    rows = read_csv(path)
+    if rows is None or schema is None:
         return rows
-    with open(schema_path) as f:
-        declared = json.load(f).get(name)
+    declared = next((cols for pattern, cols in schema.items() if fnmatch.fnmatchcase(name, pattern)), None)
     if declared is None:
-        raise ValueError(f"results/schema.json does not declare {name}")
-    with open(os.path.join(results, name), newline="") as f:
+        raise ValueError(f"results/schema.json declares no table {name}")
+    with open(path, newline="") as f:
         header = next(csv.reader(f), [])
     if header != declared:
         raise ValueError(f"{name}: header {header} differs from results/schema.json {declared}")
@@ -114,20 +124,26 @@ class Run:
         self.results = results
         config_path = os.path.join(run_dir, "config.textproto")
         self.config = open(config_path).read() if os.path.exists(config_path) else None
-        self.scale = read_csv(os.path.join(stats, "scale.csv"))
-        self.timeline = read_csv(os.path.join(stats, "performance_timeline.csv"))
-        self.recovery_timeline = read_csv(os.path.join(stats, "recovery_timeline.csv"))
-        self.medians = read_csv(os.path.join(stats, "medians.csv"))
-        self.kruskal = read_csv(os.path.join(stats, "kruskal_wallis.csv"))
-        self.samples_rows = read_csv(os.path.join(stats, "samples.csv"))
-        self.beneficial = read_csv(os.path.join(results, "beneficial.csv"))
-        self.kde_summary = read_csv(os.path.join(results, "kde", "summary.csv"))
-        self.champions = read_result_table(results, "champions.csv", ["encoding", "replicate", "gait"])
+        # Every table through the schema the C++ wrote beside them (results/schema.json).
+        schema = load_schema(results)
+
+        def table(name, uses=()):
+            return read_result_table(results, schema, name, uses)
+
+        self.scale = table("stats/scale.csv")
+        self.timeline = table("stats/performance_timeline.csv")
+        self.recovery_timeline = table("stats/recovery_timeline.csv")
+        self.medians = table("stats/medians.csv")
+        self.kruskal = table("stats/kruskal_wallis.csv")
+        self.samples_rows = table("stats/samples.csv")
+        self.beneficial = table("beneficial.csv")
+        self.kde_summary = table("kde/summary.csv")
+        self.champions = table("champions.csv", ["encoding", "replicate", "gait"])
         self.pairwise = {}
         for name in ["s1_final_performance", "s2_beneficial_mutations",
                      "s2_beneficial_mutations_strict", "s3_recovery_scenario1",
                      "s4_recovery_scenario2", "s5_recovery_scenario3"]:
-            self.pairwise[name] = read_csv(os.path.join(stats, name + ".csv"))
+            self.pairwise[name] = table(f"stats/{name}.csv")
         self.samples = {}  # quantity -> encoding -> [values]
         for row in self.samples_rows or []:
             self.samples.setdefault(row["quantity"], {}).setdefault(row["encoding"], []).append(
@@ -263,11 +279,18 @@ def draw_samples_box(run, quantity, ylabel, what):
 
 
 def read_kde(path):
-    """The density grid as (f2 values, f1 values, density[f1 index, f2 index])."""
+    """The density grid as (f2 values, f1 values, density[f1 index, f2 index]); the columns are found
+    by name in the header (declared in results/schema.json as kde/signature_*.csv)."""
+    with open(path, newline="") as f:
+        header = next(csv.reader(f), [])
+    missing = [c for c in ("f2", "f1", "density") if c not in header]
+    if missing:
+        raise ValueError(f"{path}: no column {missing} in its header {header}")
     data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    xs = np.unique(data[:, 0])
-    ys = np.unique(data[:, 1])
-    return xs, ys, data[:, 2].reshape(len(ys), len(xs))
+    f2, f1, density = (data[:, header.index(c)] for c in ("f2", "f1", "density"))
+    xs = np.unique(f2)
+    ys = np.unique(f1)
+    return xs, ys, density.reshape(len(ys), len(xs))
 
 
 def contour_level(xs, ys, density):

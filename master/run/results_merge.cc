@@ -55,8 +55,6 @@ void MergeResults(const ExperimentContext& c) {
   Merge(c, schema::kSignature, signature);
   Merge(c, schema::kRecovery, recovery);
   Merge(c, schema::kRecoverySummary, summary);
-  // The one declaration of the tables, for the report script and any other reader.
-  WriteFileAtomically(c.results_dir / "schema.json", schema::SchemaJson());
 }
 
 std::uint64_t PlannedEvaluations(const v1::ExperimentConfig& config) {

@@ -85,7 +85,7 @@ TEST(MergeResults, TablesAreByteIdenticalWhateverOrderThePartsWereWrittenIn) {
   std::filesystem::remove_all(forward.parts_dir);
   std::filesystem::remove_all(backward.parts_dir);
   const auto tables = TreeContents(forward.results_dir);
-  EXPECT_EQ(tables.size(), 4u);  // evolution, signature, recovery, and schema.json
+  EXPECT_EQ(tables.size(), 3u);  // evolution, signature, recovery
   EXPECT_EQ(tables, TreeContents(backward.results_dir));
   // Recovery parts: scenario varies fastest, inside replicate, inside encoding.
   const std::string recovery = ReadFile(forward.results_dir / "recovery.csv");
