@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <numbers>
+#include <stdexcept>
 
 #include "common/util/fnv1a.h"
 
@@ -177,7 +178,9 @@ std::uint64_t SimulationSettingsHash(const v1::SimulationSettings& s) {
         break;
       }
       default:
-        break;
+        // A field of another type would silently drop out of the hash, and a master and a worker that
+        // differ in it would shake hands: make adding one fail at once.
+        throw std::logic_error("SimulationSettingsHash: field " + field->name() + " has a type it does not hash");
     }
   }
   return h;

@@ -33,6 +33,8 @@ T Get(const std::string& in, std::size_t offset) {
   return value;
 }
 
+}  // namespace
+
 std::vector<std::pair<std::uint64_t, std::filesystem::path>> CheckpointFiles(const std::filesystem::path& dir) {
   std::vector<std::pair<std::uint64_t, std::filesystem::path>> files;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
@@ -46,8 +48,6 @@ std::vector<std::pair<std::uint64_t, std::filesystem::path>> CheckpointFiles(con
   std::sort(files.begin(), files.end());
   return files;
 }
-
-}  // namespace
 
 std::string EncodeCheckpoint(const v1::Checkpoint& checkpoint) {
   std::string payload;

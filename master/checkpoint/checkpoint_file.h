@@ -9,6 +9,8 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "proto/checkpoint.pb.h"
 
@@ -33,5 +35,8 @@ std::filesystem::path WriteCheckpoint(const std::filesystem::path& dir, const v1
 // The newest valid checkpoint. Corrupt or truncated ones are reported (log) and skipped; a
 // checkpoint of a newer format version is an error, as is a missing directory or no valid file.
 v1::Checkpoint LoadNewestCheckpoint(const std::filesystem::path& dir);
+
+// The checkpoint files ckpt-N.pb in DIR with their sequence numbers N, oldest first.
+std::vector<std::pair<std::uint64_t, std::filesystem::path>> CheckpointFiles(const std::filesystem::path& dir);
 
 }  // namespace evosig

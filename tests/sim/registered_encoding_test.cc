@@ -93,9 +93,9 @@ TEST(RegisteredEncoding, EvaluatesAndHoldsItsPose) {
   StartStateCache cache;
   const auto r = Evaluate(task, cache);
   ASSERT_EQ(r.joint_targets_size(), 335 * 18);
-  const StaticPoseController expected(Cppn(task.genome().cppn()), task.settings());
+  StaticPoseController expected(Cppn(task.genome().cppn()), task.settings());
   JointTargets pose{};
-  StaticPoseController(expected).Step(0, {}, pose);
+  expected.Step(0, {}, pose);
   for (int call = 0; call < 335; ++call)
     for (int leg = 0; leg < kLegs; ++leg) {
       ASSERT_EQ(r.joint_targets(call * 18 + 3 * leg), pose[leg][0]);

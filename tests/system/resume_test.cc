@@ -38,14 +38,9 @@ Tree* ResumeTest::reference_ = nullptr;
 
 // The sequence number of the newest checkpoint file in DIR/checkpoint (-1 when there is none).
 long long NewestCheckpoint(const std::filesystem::path& dir) {
-  long long newest = -1;
-  std::error_code error;
-  for (const auto& entry : std::filesystem::directory_iterator(dir / "checkpoint", error)) {
-    const std::string name = entry.path().filename().string();
-    if (name.size() < 9 || name.rfind("ckpt-", 0) != 0 || name.substr(name.size() - 3) != ".pb") continue;
-    newest = std::max(newest, std::stoll(name.substr(5, name.size() - 8)));
-  }
-  return newest;
+  if (!std::filesystem::is_directory(dir / "checkpoint")) return -1;
+  const auto files = CheckpointFiles(dir / "checkpoint");
+  return files.empty() ? -1 : static_cast<long long>(files.back().first);
 }
 
 TEST_F(ResumeTest, RepeatedSigkillAtRandomMomentsGivesIdenticalResults) {
