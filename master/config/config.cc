@@ -71,6 +71,7 @@ v1::ExperimentConfig PaperPreset() {
   k->set_liveness(broker.liveness);
   k->set_task_timeout_seconds(broker.task_timeout_seconds);
   k->set_max_attempts(broker.max_attempts);
+  k->set_reuse_evaluations(true);
   c.mutable_checkpoint()->set_interval_seconds(600);
   c.mutable_checkpoint()->set_keep(3);
   return c;

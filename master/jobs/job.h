@@ -40,6 +40,16 @@ struct TaskSpec {
   bool record_joint_targets = false;
 };
 
+// A result the job already holds for a task it may hand out again (a parent's outcome, the
+// champion's): the scheduler reuses it instead of evaluating (master/run/evaluation_reuse.h).
+// The pointers stay valid until the job's next Complete.
+struct KnownResult {
+  const v1::Genome* genome = nullptr;
+  std::vector<std::uint32_t> removed_legs;
+  bool record_joint_targets = false;
+  const v1::EvaluationResult* result = nullptr;
+};
+
 class Job {
  public:
   virtual ~Job() = default;
@@ -52,6 +62,8 @@ class Job {
   virtual std::vector<TaskSpec> Batch() = 0;
   virtual std::uint64_t batch_number() const = 0;
   virtual void Complete(std::vector<v1::EvaluationResult> results) = 0;
+  // Results of tasks this job may ask for again, each exactly as a worker returned it.
+  virtual std::vector<KnownResult> KnownResults() const { return {}; }
   // Jobs that start once this one has finished (the signature and recoveries of a champion).
   virtual std::vector<std::unique_ptr<Job>> FollowUps() { return {}; }
   virtual std::uint64_t evaluations_done() const = 0;

@@ -31,6 +31,12 @@ void Nsga2Job::Complete(std::vector<v1::EvaluationResult> results) {
   RecordGeneration();
 }
 
+std::vector<KnownResult> Nsga2Job::KnownResults() const {
+  std::vector<KnownResult> known;
+  for (const auto& parent : ea_.population()) known.push_back({&parent.genome, removed_legs_, false, &parent.outcome});
+  return known;
+}
+
 HexapodNsga2 Nsga2Job::MakeAlgorithm(const ExperimentContext& context, v1::Encoding encoding, std::uint64_t seed,
                                      std::vector<v1::Genome> initial) {
   return HexapodNsga2(evolution::Nsga2Settings{context.config.evolution().population_size()},

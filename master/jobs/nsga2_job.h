@@ -27,6 +27,8 @@ class Nsga2Job : public Job {
   // 0 for the initial population, then the generation being made.
   std::uint64_t batch_number() const override { return progress_.told_initial ? ea_.generation() + 1 : 0; }
   void Complete(std::vector<v1::EvaluationResult> results) override;
+  // The parents' outcomes: a child no variation changed is its parent again.
+  std::vector<KnownResult> KnownResults() const override;
   std::uint64_t evaluations_done() const override { return progress_.evaluations; }
   const HexapodNsga2& algorithm() const { return ea_; }
 

@@ -20,6 +20,8 @@ class SignatureJob : public Job {
   std::vector<TaskSpec> Batch() override;
   std::uint64_t batch_number() const override { return 0; }
   void Complete(std::vector<v1::EvaluationResult> results) override;
+  // The champion's outcome (intact robot): a mutant no mutation changed is the champion again.
+  std::vector<KnownResult> KnownResults() const override { return {{&champion_, {}, false, &parent_}}; }
   std::uint64_t evaluations_done() const override { return done_ ? mutants_.size() : 0; }
   void Save(v1::JobState& state) override;
 

@@ -57,6 +57,7 @@ void Checkpointer::Write(Scheduler& scheduler, const SchedulerProgress& progress
   for (auto& state : scheduler.Snapshot()) *checkpoint.add_jobs() = std::move(state);
   checkpoint.set_evaluations_done(progress.evaluations_done);
   checkpoint.set_evaluations_failed(progress.evaluations_failed);
+  checkpoint.set_evaluations_reused(progress.evaluations_reused);
   checkpoint.set_elapsed_seconds(elapsed_seconds());
   const auto path = WriteCheckpoint(dir_, checkpoint, config_.checkpoint().keep(), PauseHook(dir_));
   last_ = std::chrono::steady_clock::now();

@@ -87,8 +87,9 @@ class ProgressLine {
         runs += s.lowest == s.highest ? fmt::format(" (gen {})", s.lowest)
                                       : fmt::format(" (gen {}-{})", s.lowest, s.highest);
     }
-    spdlog::info("evals {}/{} ({:.1f}%) | {:.1f} evals/s | {} workers | runs done:{} | ETA {}", p.evaluations_done,
-                 planned_, 100.0 * p.evaluations_done / std::max<std::uint64_t>(planned_, 1), rate,
+    spdlog::info("evals {}/{} ({:.1f}%, {:.1f}% reused) | {:.1f} evals/s | {} workers | runs done:{} | ETA {}",
+                 p.evaluations_done, planned_, 100.0 * p.evaluations_done / std::max<std::uint64_t>(planned_, 1),
+                 100.0 * p.evaluations_reused / std::max<std::uint64_t>(p.evaluations_done, 1), rate,
                  broker_.worker_count(), runs, rate > 0 ? Duration((planned_ - p.evaluations_done) / rate) : "?");
   }
 
@@ -115,6 +116,10 @@ int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& 
   const std::uint64_t done_before = scheduler.progress().evaluations_done;
   ProgressLine progress(PlannedEvaluations(config), broker, scheduler);
   checkpointer.Write(scheduler, scheduler.progress());  // resumable from the first second
+  if (scheduler.reusing())
+    spdlog::info("reusing known results of identical tasks (cluster.reuse_evaluations, exact under dWorldStep)");
+  else if (config.cluster().reuse_evaluations())
+    spdlog::info("not reusing results: the stepper draws random numbers, so only dWorldStep's are exact");
   const auto outcome = scheduler.Run(g_stop, std::ref(progress),
                                      [&](const SchedulerProgress& p) { checkpointer.MaybeWrite(scheduler, p); });
   checkpointer.Write(scheduler, scheduler.progress());
@@ -129,8 +134,9 @@ int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const auto& p = scheduler.progress();
   spdlog::info(
-      "all stages finished: {} evaluations ({} failed); this session {} in {:.2f} s ({:.1f} evals/s); results in {}",
-      p.evaluations_done, p.evaluations_failed, p.evaluations_done - done_before, seconds,
+      "all stages finished: {} evaluations ({} reused, {} failed); this session {} in {:.2f} s ({:.1f} evals/s); "
+      "results in {}",
+      p.evaluations_done, p.evaluations_reused, p.evaluations_failed, p.evaluations_done - done_before, seconds,
       (p.evaluations_done - done_before) / std::max(seconds, 1e-9), (out / "results").string());
   broker.ShutdownWorkers("the experiment is finished");
   workers.Stop();
@@ -258,6 +264,7 @@ int ResumeExperiment(const ServeOptions& options, const std::string& config_file
   SchedulerProgress progress;
   progress.evaluations_done = checkpoint.evaluations_done();
   progress.evaluations_failed = checkpoint.evaluations_failed();
+  progress.evaluations_reused = checkpoint.evaluations_reused();
   scheduler.set_progress(progress);
   Checkpointer checkpointer(out, context->config, &checkpoint);
   return Serve(context, options, broker, scheduler, checkpointer);

@@ -8,6 +8,7 @@
 #include "common/sim/settings.h"
 #include "common/util/contact_bits.h"
 #include "common/util/fnv1a.h"
+#include "master/run/evaluation_reuse.h"
 
 namespace evosig {
 
@@ -25,7 +26,10 @@ v1::EvaluationResult FailedEvaluation(const v1::EvaluationTask& task, const std:
 }
 
 Scheduler::Scheduler(Broker& broker, const v1::ExperimentConfig& config, std::uint64_t seed)
-    : broker_(broker), config_(config), seed_(seed) {
+    : broker_(broker),
+      config_(config),
+      seed_(seed),
+      reuse_(config.cluster().reuse_evaluations() && ReuseIsExact(config.simulation())) {
   // Task ids only need to be unique among what any worker may still answer, across restarts of
   // the master too, so each incarnation gets its own random prefix. They never reach a result.
   std::random_device entropy;
@@ -37,11 +41,23 @@ void Scheduler::Add(std::unique_ptr<Job> job, std::vector<v1::PartialResult> par
   if (!partial.empty()) restored_partial_[jobs_.size() - 1] = std::move(partial);
 }
 
-void Scheduler::StartBatch(std::size_t index, std::vector<v1::PartialResult> partial) {
+void Scheduler::Launch(std::size_t index, std::vector<v1::PartialResult> partial) {
+  std::vector<std::size_t> ready;
+  if (StartBatch(index, std::move(partial))) ready.push_back(index);
+  while (!ready.empty()) {
+    const std::size_t done = ready.back();
+    ready.pop_back();
+    for (std::size_t next : FinishBatch(done))
+      if (StartBatch(next, {})) ready.push_back(next);
+  }
+}
+
+bool Scheduler::StartBatch(std::size_t index, std::vector<v1::PartialResult> partial) {
   Job& job = *jobs_[index];
   std::vector<TaskSpec> batch = job.Batch();
   Running& running = running_[index];
   running.results.assign(batch.size(), std::nullopt);
+  running.copy_of.assign(batch.size(), std::nullopt);
   running.missing = batch.size();
   for (auto& p : partial) {
     if (p.position() >= batch.size() || running.results[p.position()]) continue;
@@ -49,10 +65,26 @@ void Scheduler::StartBatch(std::size_t index, std::vector<v1::PartialResult> par
     --running.missing;
   }
   ++progress_.jobs_running;
-  if (running.missing == 0) return FinishBatch(index);
+  if (reuse_ && running.missing > 0) {
+    std::vector<bool> have(batch.size());
+    for (std::size_t i = 0; i < batch.size(); ++i) have[i] = running.results[i].has_value();
+    ReusePlan plan = PlanReuse(batch, job.KnownResults(), have);
+    if (plan.collisions > 0)
+      spdlog::warn("{}: {} evaluation-identity hash collisions (evaluated)", job.key(), plan.collisions);
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      if (plan.known[i]) {
+        running.results[i] = std::move(plan.known[i]);
+        running.results[i]->clear_task_id();
+      }
+      running.copy_of[i] = plan.copy_of[i];
+    }
+    running.missing -= plan.reused;
+    running.reused = plan.reused;
+  }
+  if (running.missing == 0) return true;
   const std::uint64_t job_hash = Fnv1a(job.key());
   for (std::size_t i = 0; i < batch.size(); ++i) {
-    if (running.results[i]) continue;
+    if (running.results[i] || running.copy_of[i]) continue;
     v1::EvaluationTask task;
     const std::uint64_t id = id_prefix_ | (next_id_++ & 0xffffffffffffULL);
     task.set_task_id(id);
@@ -65,6 +97,7 @@ void Scheduler::StartBatch(std::size_t index, std::vector<v1::PartialResult> par
     owners_[id] = {index, i};
     broker_.Submit(std::move(task));
   }
+  return false;
 }
 
 void Scheduler::Accept(const CompletedTask& completed) {
@@ -86,28 +119,33 @@ void Scheduler::Accept(const CompletedTask& completed) {
   }
   ++progress_.evaluations_done;
   if (--running.missing > 0) return;
-  FinishBatch(index);
+  for (std::size_t next : FinishBatch(index)) Launch(next);
 }
 
-void Scheduler::FinishBatch(std::size_t index) {
+std::vector<std::size_t> Scheduler::FinishBatch(std::size_t index) {
   Running& running = running_[index];
+  // A copy's source is never a copy itself, so one pass fills them all.
+  for (std::size_t i = 0; i < running.copy_of.size(); ++i)
+    if (running.copy_of[i]) running.results[i] = running.results[*running.copy_of[i]];
   std::vector<v1::EvaluationResult> results;
   results.reserve(running.results.size());
   for (auto& r : running.results) results.push_back(std::move(*r));
+  // Counted when the batch is told, so a batch cut by a checkpoint is counted once, on resume.
+  progress_.evaluations_done += running.reused;
+  progress_.evaluations_reused += running.reused;
   running_.erase(index);
   --progress_.jobs_running;
   ++progress_.batches_done;
   Job& job = *jobs_[index];
   job.Complete(std::move(results));
-  if (!job.Finished()) {
-    StartBatch(index);
-    return;
-  }
+  if (!job.Finished()) return {index};
   ++progress_.jobs_finished;
+  std::vector<std::size_t> next;
   for (auto& follow_up : job.FollowUps()) {
     jobs_.push_back(std::move(follow_up));
-    if (!jobs_.back()->Finished()) StartBatch(jobs_.size() - 1);
+    if (!jobs_.back()->Finished()) next.push_back(jobs_.size() - 1);
   }
+  return next;
 }
 
 Scheduler::Outcome Scheduler::Run(const std::atomic<bool>& stop,
@@ -118,7 +156,7 @@ Scheduler::Outcome Scheduler::Run(const std::atomic<bool>& stop,
     if (jobs_[i]->Finished() || running_.count(i)) continue;
     auto partial = std::move(restored_partial_[i]);
     restored_partial_.erase(i);
-    StartBatch(i, std::move(partial));
+    Launch(i, std::move(partial));
   }
   auto last_tick = std::chrono::steady_clock::now();
   while (!running_.empty()) {

@@ -21,6 +21,8 @@ struct SchedulerProgress {
   std::uint64_t batches_done = 0;  // completed batches (generations) of all jobs, this incarnation
   std::uint64_t evaluations_done = 0;
   std::uint64_t evaluations_failed = 0;  // tasks given up on after max_attempts
+  // Of evaluations_done, those whose result was known and reused, not evaluated (evaluation_reuse.h).
+  std::uint64_t evaluations_reused = 0;
   std::size_t jobs_running = 0;
   std::size_t jobs_finished = 0;
 };
@@ -30,6 +32,9 @@ class Scheduler {
   enum class Outcome { kFinished, kStopped };
 
   Scheduler(Broker& broker, const v1::ExperimentConfig& config, std::uint64_t seed);
+
+  // Whether known results are reused: cluster.reuse_evaluations and an exact stepper.
+  bool reusing() const { return reuse_; }
 
   // `partial`: results of the job's current batch already in (from a checkpoint); not sent again.
   void Add(std::unique_ptr<Job> job, std::vector<v1::PartialResult> partial = {});
@@ -49,15 +54,23 @@ class Scheduler {
  private:
   struct Running {
     std::vector<std::optional<v1::EvaluationResult>> results;
-    std::size_t missing = 0;
+    std::vector<std::optional<std::size_t>> copy_of;  // positions that take another's result
+    std::size_t missing = 0;                          // results still expected from workers
+    std::uint64_t reused = 0;
   };
-  void StartBatch(std::size_t job_index, std::vector<v1::PartialResult> partial = {});
-  void FinishBatch(std::size_t job_index);
+  // Starts the job's batch and every batch that completes without a worker (all results known),
+  // and the follow-ups of jobs that finish so, without recursion.
+  void Launch(std::size_t job_index, std::vector<v1::PartialResult> partial = {});
+  // True when the batch has every result already.
+  bool StartBatch(std::size_t job_index, std::vector<v1::PartialResult> partial);
+  // Tells the job its batch; returns the jobs whose next batch is to start (itself or follow-ups).
+  std::vector<std::size_t> FinishBatch(std::size_t job_index);
   void Accept(const CompletedTask& completed);
 
   Broker& broker_;
   const v1::ExperimentConfig& config_;
   std::uint64_t seed_;
+  bool reuse_;
   std::uint64_t id_prefix_;
   std::uint64_t next_id_ = 0;
   std::vector<std::unique_ptr<Job>> jobs_;

@@ -327,5 +327,115 @@ TEST(Scheduler, ResultsRestoredFromACheckpointAreNotSentAgain) {
   EXPECT_EQ(raw->completed[0][2].x(), FakeJob::Tag(0, 0, 2));
 }
 
+// Batches of `size` whose genomes repeat with period 3 (tags 100 b + i % 3), and which claims to
+// know the result of tag 100 b (x = -5, which no worker would answer) for the batch b it is on.
+class RepeatingJob : public FakeJob {
+ public:
+  RepeatingJob(std::size_t size, std::uint64_t batches) : FakeJob(0, size, batches), size_(size) {}
+  std::vector<TaskSpec> Batch() override {
+    std::vector<TaskSpec> batch(size_);
+    for (std::size_t i = 0; i < size_; ++i) batch[i].genome.add_direct_genes(100.0 * batch_number() + i % 3);
+    known_genome_.clear_direct_genes();
+    known_genome_.add_direct_genes(100.0 * batch_number());
+    known_result_.set_x(-5);
+    return batch;
+  }
+  std::vector<KnownResult> KnownResults() const override { return {{&known_genome_, {}, false, &known_result_}}; }
+
+ private:
+  std::size_t size_;
+  v1::Genome known_genome_;
+  v1::EvaluationResult known_result_;
+};
+
+TEST(Scheduler, ReuseSendsEachDistinctUnknownTaskOnceAndGivesEveryPositionItsResult) {
+  Rig rig(AnswerAll());
+  rig.config.mutable_cluster()->set_reuse_evaluations(true);
+  Scheduler scheduler(rig.broker, rig.config, 1);
+  ASSERT_TRUE(scheduler.reusing());
+  auto job = std::make_unique<RepeatingJob>(8, 3);
+  RepeatingJob* raw = job.get();
+  scheduler.Add(std::move(job));
+  ASSERT_EQ(RunBounded(scheduler), Scheduler::Outcome::kFinished);
+  EXPECT_EQ(rig.worker.received(), 2u * 3u) << "tags 100 b + 1 and + 2, once per batch";
+  ASSERT_EQ(raw->completed.size(), 3u);
+  for (std::uint64_t b = 0; b < 3; ++b)
+    for (std::size_t i = 0; i < 8; ++i)
+      EXPECT_EQ(raw->completed[b][i].x(), i % 3 == 0 ? -5.0 : 100.0 * b + i % 3) << "batch " << b << " position " << i;
+  EXPECT_EQ(scheduler.progress().evaluations_done, 24u);
+  EXPECT_EQ(scheduler.progress().evaluations_reused, 18u);
+}
+
+TEST(Scheduler, WithoutReuseEveryTaskIsEvaluated) {
+  Rig rig(AnswerAll());
+  Scheduler scheduler(rig.broker, rig.config, 1);  // cluster.reuse_evaluations unset: off
+  EXPECT_FALSE(scheduler.reusing());
+  auto job = std::make_unique<RepeatingJob>(8, 2);
+  RepeatingJob* raw = job.get();
+  scheduler.Add(std::move(job));
+  ASSERT_EQ(RunBounded(scheduler), Scheduler::Outcome::kFinished);
+  EXPECT_EQ(rig.worker.received(), 16u);
+  EXPECT_EQ(raw->completed[1][3].x(), 100.0);
+  EXPECT_EQ(scheduler.progress().evaluations_reused, 0u);
+}
+
+TEST(Scheduler, QuickStepNeverReuses) {
+  Rig rig(AnswerAll());
+  rig.config.mutable_cluster()->set_reuse_evaluations(true);
+  rig.config.mutable_simulation()->set_stepper(v1::STEPPER_QUICK_STEP);
+  Scheduler scheduler(rig.broker, rig.config, 1);
+  EXPECT_FALSE(scheduler.reusing()) << "QuickStep's results depend on the task seed";
+}
+
+TEST(Scheduler, ACopyTakesItsSourceRestoredFromACheckpoint) {
+  Rig rig(AnswerAll());
+  rig.config.mutable_cluster()->set_reuse_evaluations(true);
+  Scheduler scheduler(rig.broker, rig.config, 1);
+  auto job = std::make_unique<RepeatingJob>(6, 1);
+  RepeatingJob* raw = job.get();
+  v1::PartialResult restored;
+  restored.set_position(1);
+  restored.mutable_result()->set_x(42);
+  scheduler.Add(std::move(job), {restored});
+  ASSERT_EQ(RunBounded(scheduler), Scheduler::Outcome::kFinished);
+  EXPECT_EQ(rig.worker.received(), 1u) << "only tag 2";
+  ASSERT_EQ(raw->completed.size(), 1u);
+  EXPECT_EQ(raw->completed[0][1].x(), 42);
+  EXPECT_EQ(raw->completed[0][4].x(), 42) << "position 4 repeats position 1";
+  EXPECT_EQ(raw->completed[0][5].x(), 2);
+  EXPECT_EQ(scheduler.progress().evaluations_reused, 4u) << "positions 0, 3 (known), 4 and 5 (copies)";
+}
+
+// A job whose every task is known: its batches complete without any worker, one after another,
+// and the scheduler neither recurses per batch nor waits for a result that is never sent.
+class AllKnownJob : public FakeJob {
+ public:
+  explicit AllKnownJob(std::uint64_t batches) : FakeJob(0, 4, batches) { known_result_.set_x(7); }
+  std::vector<TaskSpec> Batch() override {
+    std::vector<TaskSpec> batch(4);
+    for (auto& task : batch) task.genome.add_direct_genes(1.0);
+    genome_ = batch[0].genome;
+    return batch;
+  }
+  std::vector<KnownResult> KnownResults() const override { return {{&genome_, {}, false, &known_result_}}; }
+
+ private:
+  v1::Genome genome_;
+  v1::EvaluationResult known_result_;
+};
+
+TEST(Scheduler, BatchesWhoseResultsAreAllKnownCompleteWithoutWorkers) {
+  Rig rig(AnswerAll());
+  rig.config.mutable_cluster()->set_reuse_evaluations(true);
+  Scheduler scheduler(rig.broker, rig.config, 1);
+  auto job = std::make_unique<AllKnownJob>(100000);
+  AllKnownJob* raw = job.get();
+  scheduler.Add(std::move(job));
+  ASSERT_EQ(RunBounded(scheduler), Scheduler::Outcome::kFinished);
+  EXPECT_EQ(raw->completed.size(), 100000u);
+  EXPECT_EQ(raw->completed.back()[3].x(), 7);
+  EXPECT_EQ(rig.worker.received(), 0u);
+}
+
 }  // namespace
 }  // namespace evosig

@@ -41,6 +41,25 @@ TEST(Determinism, SameTaskGivesIdenticalResultAfterManyOtherEvaluations) {
   }
 }
 
+// What makes evaluation reuse exact (master/run/evaluation_reuse.h): under dWorldStep the task
+// seed reaches nothing, so two tasks that differ only in their seed have the same result.
+TEST(Determinism, UnderWorldStepTheSeedChangesNothing) {
+  Rng rng(33);
+  std::vector<v1::EvaluationTask> tasks;
+  for (auto e : AllEncodings()) tasks.push_back(TaskFor(RandomGenome(e, rng)));
+  tasks.push_back(TaskFor(testing::TripodGenome()));
+  tasks.push_back(TaskFor(testing::TripodGenome(), {1, 4}));
+  StartStateCache cache;
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    ASSERT_EQ(tasks[i].settings().stepper(), v1::STEPPER_WORLD_STEP);
+    const std::string first = Bytes(Evaluate(tasks[i], cache));
+    for (std::uint64_t seed : {2ULL, 987654321ULL, 0xfedcba9876543210ULL}) {
+      tasks[i].set_seed(seed);
+      EXPECT_EQ(Bytes(Evaluate(tasks[i], cache)), first) << "task " << i << " with seed " << seed;
+    }
+  }
+}
+
 TEST(Determinism, QuickStepIsReproducibleBecauseOdeIsSeededPerTask) {
   Rng rng(32);
   auto task = TaskFor(RandomGenome(v1::ENCODING_SUPG, rng));

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "tests/support/process.h"
@@ -42,10 +43,19 @@ inline std::vector<std::string> WorkerFor(const std::filesystem::path& dir) {
 }
 
 // The smoke experiment with local workers, run to completion; returns its results tree.
-inline std::vector<std::pair<std::string, std::string>> RunSmoke(const std::string& name, int workers) {
+// `config_text`, when given, is a config (protobuf text) run instead of the plain smoke preset.
+inline std::vector<std::pair<std::string, std::string>> RunSmoke(const std::string& name, int workers,
+                                                                 const std::string& config_text = "") {
   const auto dir = FreshRunDir(name);
   std::filesystem::create_directories(dir);
-  Process master(MasterRun(dir, workers), (dir.parent_path() / (dir.filename().string() + ".log")).string());
+  std::vector<std::string> command = MasterRun(dir, workers);
+  if (!config_text.empty()) {
+    const auto config = dir.parent_path() / (dir.filename().string() + ".textproto");
+    std::ofstream(config) << config_text;
+    command[2] = "--config";
+    command[3] = config.string();
+  }
+  Process master(command, (dir.parent_path() / (dir.filename().string() + ".log")).string());
   EXPECT_EQ(master.Wait(std::chrono::seconds(240)), 0)
       << "master log: " << (dir.parent_path() / (dir.filename().string() + ".log"));
   return TreeContents(dir / "results");

@@ -47,6 +47,22 @@ TEST_F(Cluster, ReferenceRunWroteEveryTable) {
 
 TEST_F(Cluster, OneWorkerGivesByteIdenticalResults) { ExpectSameResults(RunSmoke("one_worker", 1)); }
 
+// The number the master's last line gives as "(N reused, ...".
+std::uint64_t ReusedEvaluations(const std::string& log) {
+  const auto at = log.find(" reused, ");
+  if (at == std::string::npos) return 0;
+  const auto start = log.rfind('(', at);
+  return std::stoull(log.substr(start + 1, at - start - 1));
+}
+
+TEST_F(Cluster, ReusingKnownResultsChangesNoByteOfTheResults) {
+  const std::uint64_t reused = ReusedEvaluations(ReadFile(RunDirFor("reference_2workers") / "log" / "master.log"));
+  EXPECT_GT(reused, 0u) << "the reference run (reuse on by default) reused nothing";
+  const auto dir = RunDirFor("no_reuse");
+  ExpectSameResults(RunSmoke("no_reuse", 2, "preset: \"smoke\"\ncluster { reuse_evaluations: false }\n"));
+  EXPECT_EQ(ReusedEvaluations(ReadFile(dir / "log" / "master.log")), 0u);
+}
+
 TEST_F(Cluster, KilledAndFrozenWorkersDoNotChangeTheResults) {
   const auto dir = FreshRunDir("faults");
   std::filesystem::create_directories(dir);
