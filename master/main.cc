@@ -2,6 +2,7 @@
 //   run     start an experiment from a preset or a config file
 //   resume  continue one from its newest valid checkpoint
 //   report  rebuild the statistics and the HTML report of a run directory
+//   plan    the cost of an experiment before it runs: evaluations, core-hours, wall time, disk, memory
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -9,6 +10,7 @@
 
 #include "master/analysis/report_runner.h"
 #include "master/config/config.h"
+#include "master/plan/plan_command.h"
 #include "master/run/local_workers.h"
 #include "master/run/runner.h"
 
@@ -86,6 +88,37 @@ int main(int argc, char** argv) {
   report_cmd->add_option("dir", report_dir, "Run directory")->required()->check(CLI::ExistingDirectory);
   report_cmd->add_option("--python", python, "Interpreter with matplotlib")->capture_default_str();
   report_cmd->callback([&] { exit_code = Guarded([&] { return analysis::RunReport(report_dir, python); }); });
+
+  std::string plan_preset, plan_config;
+  PlanOptions plan;
+  CLI::App* plan_cmd = app.add_subcommand(
+      "plan", "The bill of an experiment: evaluations per stage, core-hours, wall time, disk, memory, Slurm array");
+  auto* plan_preset_opt =
+      plan_cmd->add_option("--preset", plan_preset, "smoke, demo or paper")->check(CLI::IsMember(PresetNames()));
+  auto* plan_config_opt = plan_cmd->add_option("--config", plan_config, "ExperimentConfig in protobuf text format")
+                              ->check(CLI::ExistingFile);
+  plan_preset_opt->excludes(plan_config_opt);
+  auto* cores_opt = plan_cmd->add_option("--cores", plan.request.cores, "Wall time on this many cores")
+                        ->check(CLI::Range(1u, 10000000u));
+  auto* hours_opt = plan_cmd->add_option("--hours", plan.request.hours, "The cores needed to finish in this time")
+                        ->check(CLI::PositiveNumber);
+  cores_opt->excludes(hours_opt);
+  plan_cmd->add_option("--calibrate", plan.calibrate_seconds, "Seconds of calibration on one core")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 3600.0));
+  plan_cmd
+      ->add_option("--run", plan.run,
+                   "A finished run whose reuse share, steps per evaluation, champions and sizes to measure")
+      ->check(CLI::ExistingDirectory);
+  plan_cmd->add_flag("--json", plan.json, "Print the plan as JSON (proto/usage.proto CostPlan)");
+  plan_cmd->callback([&] {
+    exit_code = Guarded([&] {
+      if (plan_preset.empty() && plan_config.empty()) throw InvalidConfig("give --preset NAME or --config FILE");
+      v1::ExperimentConfig config = plan_config.empty() ? Preset(plan_preset) : LoadConfigFile(plan_config);
+      ValidateConfig(config);
+      return RunPlan(config, plan);
+    });
+  });
 
   CLI11_PARSE(app, argc, argv);
   return exit_code;

@@ -19,6 +19,7 @@ class GaitJob : public Job {
 
   std::string key() const override;
   Stage stage() const override { return Stage::kGait; }
+  v1::Encoding encoding() const override { return encoding_; }
   bool Finished() const override { return done_; }
   std::vector<TaskSpec> Batch() override { return {{champion_, {}, true}}; }
   std::uint64_t batch_number() const override { return 0; }

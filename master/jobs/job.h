@@ -31,6 +31,14 @@ inline const char* StageName(Stage stage) {
   }
   return "unknown";
 }
+inline bool StageFromName(const std::string& name, Stage& stage) {
+  for (const Stage s : kStages)
+    if (name == StageName(s)) {
+      stage = s;
+      return true;
+    }
+  return false;
+}
 // Stages that run NSGA-II generation after generation.
 inline bool IsGenerational(Stage stage) { return stage == Stage::kEvolution || stage == Stage::kRecovery; }
 
@@ -56,6 +64,8 @@ class Job {
   // A stable name, e.g. "evolution/supg/r03"; also the key of the job's random streams.
   virtual std::string key() const = 0;
   virtual Stage stage() const = 0;
+  // The encoding evolved or analysed (for the evaluation tallies); none for jobs of tests.
+  virtual v1::Encoding encoding() const { return v1::ENCODING_UNSPECIFIED; }
   virtual bool Finished() const = 0;
   // The batch to evaluate now; the same batch until Complete. Its number (e.g. the generation)
   // keys the tasks' ODE seeds.

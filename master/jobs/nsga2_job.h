@@ -30,6 +30,7 @@ class Nsga2Job : public Job {
   // The parents' outcomes: a child no variation changed is its parent again.
   std::vector<KnownResult> KnownResults() const override;
   std::uint64_t evaluations_done() const override { return progress_.evaluations; }
+  v1::Encoding encoding() const override { return encoding_; }
   const HexapodNsga2& algorithm() const { return ea_; }
 
  protected:

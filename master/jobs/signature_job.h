@@ -16,6 +16,7 @@ class SignatureJob : public Job {
 
   std::string key() const override;
   Stage stage() const override { return Stage::kSignature; }
+  v1::Encoding encoding() const override { return encoding_; }
   bool Finished() const override { return done_; }
   std::vector<TaskSpec> Batch() override;
   std::uint64_t batch_number() const override { return 0; }

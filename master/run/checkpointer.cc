@@ -58,9 +58,11 @@ void Checkpointer::Write(Scheduler& scheduler, const SchedulerProgress& progress
   checkpoint.set_evaluations_done(progress.evaluations_done);
   checkpoint.set_evaluations_failed(progress.evaluations_failed);
   checkpoint.set_evaluations_reused(progress.evaluations_reused);
+  SaveTallies(progress.tallies, checkpoint.mutable_tallies());
   checkpoint.set_elapsed_seconds(elapsed_seconds());
   const auto path = WriteCheckpoint(dir_, checkpoint, config_.checkpoint().keep(), PauseHook(dir_));
   last_ = std::chrono::steady_clock::now();
+  last_bytes_ = std::filesystem::file_size(path);
   batches_at_last_ = progress.batches_done;
   spdlog::debug("checkpoint {} written in {:.3f} s", path.filename().string(),
                 std::chrono::duration<double>(last_ - t0).count());

@@ -19,6 +19,7 @@ class Checkpointer {
   void MaybeWrite(Scheduler& scheduler, const SchedulerProgress& progress);
   void Write(Scheduler& scheduler, const SchedulerProgress& progress);
   double elapsed_seconds() const;
+  std::uint64_t last_bytes() const { return last_bytes_; }  // of the newest checkpoint written
 
  private:
   std::filesystem::path dir_;
@@ -26,6 +27,7 @@ class Checkpointer {
   std::uint64_t sequence_ = 0;
   double elapsed_before_ = 0;
   std::uint64_t batches_at_last_ = 0;
+  std::uint64_t last_bytes_ = 0;
   std::chrono::steady_clock::time_point started_, last_;
 };
 

@@ -57,15 +57,4 @@ void MergeResults(const ExperimentContext& c) {
   Merge(c, schema::kRecoverySummary, summary);
 }
 
-std::uint64_t PlannedEvaluations(const v1::ExperimentConfig& config) {
-  const std::uint64_t p = config.evolution().population_size();
-  std::uint64_t per_run = p * (config.evolution().generations() + 1ULL) + 1;  // + the gait evaluation
-  if (config.signature().enabled())
-    per_run += static_cast<std::uint64_t>(config.signature().mutants()) * config.signature().intensities_size();
-  if (config.recovery().enabled())
-    per_run +=
-        static_cast<std::uint64_t>(config.recovery().scenarios_size()) * p * (config.recovery().generations() + 1ULL);
-  return per_run * config.replicates() * config.encodings_size();
-}
-
 }  // namespace evosig

@@ -10,7 +10,4 @@ namespace evosig {
 // a temporary file renamed into place). Tables whose stage did not run are not written.
 void MergeResults(const ExperimentContext& context);
 
-// Total evaluations the config asks for, every stage included (for progress and ETA).
-std::uint64_t PlannedEvaluations(const v1::ExperimentConfig& config);
-
 }  // namespace evosig

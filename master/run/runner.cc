@@ -25,8 +25,10 @@
 #include "master/jobs/job_restore.h"
 #include "master/run/checkpointer.h"
 #include "master/run/local_workers.h"
+#include "master/run/planned_tasks.h"
 #include "master/run/results_merge.h"
 #include "master/run/scheduler.h"
+#include "master/run/usage_file.h"
 
 namespace evosig {
 namespace {
@@ -100,6 +102,26 @@ class ProgressLine {
   std::deque<std::pair<std::chrono::steady_clock::time_point, std::uint64_t>> samples_;
 };
 
+// What this incarnation consumed, once its local workers are reaped (their CPU time is then known).
+void RecordUsage(const ServeOptions& options, const SchedulerProgress& before, const SchedulerProgress& p,
+                 bool finished, double incarnation_seconds, const Checkpointer& checkpointer) {
+  v1::RunUsage usage;
+  usage.set_finished(finished);
+  usage.set_evaluations_done(p.evaluations_done);
+  usage.set_evaluations_reused(p.evaluations_reused);
+  usage.set_evaluations_failed(p.evaluations_failed);
+  SaveTallies(p.tallies, usage.mutable_tallies());
+  usage.set_elapsed_seconds(checkpointer.elapsed_seconds());
+  usage.set_local_workers(static_cast<std::uint32_t>(options.local_workers));
+  usage.set_local_worker_cpu_seconds(ReapedChildrenCpuSeconds());
+  usage.set_incarnation_evaluated((p.evaluations_done - before.evaluations_done) -
+                                  (p.evaluations_reused - before.evaluations_reused));
+  usage.set_incarnation_seconds(incarnation_seconds);
+  usage.set_checkpoint_bytes(checkpointer.last_bytes());
+  usage.set_master_peak_rss_bytes(PeakResidentBytes());
+  WriteUsage(options.out, usage);
+}
+
 // Serves one incarnation of the master: from the jobs in `scheduler` to the end or to a signal.
 int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& options, Broker& broker,
           Scheduler& scheduler, Checkpointer& checkpointer) {
@@ -113,7 +135,8 @@ int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& 
   workers.Start(options.worker_binary, broker.endpoint(), options.local_workers, out / "log", worker_keys);
 
   const auto started = std::chrono::steady_clock::now();
-  const std::uint64_t done_before = scheduler.progress().evaluations_done;
+  const SchedulerProgress before = scheduler.progress();
+  const std::uint64_t done_before = before.evaluations_done;
   ProgressLine progress(PlannedEvaluations(config), broker, scheduler);
   checkpointer.Write(scheduler, scheduler.progress());  // resumable from the first second
   if (scheduler.reusing())
@@ -128,6 +151,8 @@ int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& 
     // Remote workers are not told to stop: to them the master's absence is a pause.
     spdlog::warn("stopped by a signal after a checkpoint; continue with `evosig-master resume {}`", out.string());
     workers.Stop();
+    RecordUsage(options, before, scheduler.progress(), false,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), checkpointer);
     return 0;
   }
   MergeResults(*context);
@@ -140,6 +165,7 @@ int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& 
       (p.evaluations_done - done_before) / std::max(seconds, 1e-9), (out / "results").string());
   broker.ShutdownWorkers("the experiment is finished");
   workers.Stop();
+  RecordUsage(options, before, p, true, seconds, checkpointer);
   if (!options.report) return 0;
   const int report = analysis::RunReport(out, options.python);
   if (report == 0) spdlog::info("report: {}", (out / "report" / "index.html").string());
@@ -265,6 +291,12 @@ int ResumeExperiment(const ServeOptions& options, const std::string& config_file
   progress.evaluations_done = checkpoint.evaluations_done();
   progress.evaluations_failed = checkpoint.evaluations_failed();
   progress.evaluations_reused = checkpoint.evaluations_reused();
+  try {
+    progress.tallies = LoadTallies(checkpoint.tallies());
+  } catch (const std::exception& e) {
+    spdlog::error("cannot resume {}: {}", out.string(), e.what());
+    return 2;
+  }
   scheduler.set_progress(progress);
   Checkpointer checkpointer(out, context->config, &checkpoint);
   return Serve(context, options, broker, scheduler, checkpointer);

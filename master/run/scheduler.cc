@@ -58,6 +58,7 @@ bool Scheduler::StartBatch(std::size_t index, std::vector<v1::PartialResult> par
   Running& running = running_[index];
   running.results.assign(batch.size(), std::nullopt);
   running.copy_of.assign(batch.size(), std::nullopt);
+  running.reused_at.assign(batch.size(), false);
   running.missing = batch.size();
   for (auto& p : partial) {
     if (p.position() >= batch.size() || running.results[p.position()]) continue;
@@ -72,6 +73,7 @@ bool Scheduler::StartBatch(std::size_t index, std::vector<v1::PartialResult> par
     if (plan.collisions > 0)
       spdlog::warn("{}: {} evaluation-identity hash collisions (evaluated)", job.key(), plan.collisions);
     for (std::size_t i = 0; i < batch.size(); ++i) {
+      running.reused_at[i] = plan.known[i].has_value() || plan.copy_of[i].has_value();
       if (plan.known[i]) {
         running.results[i] = std::move(plan.known[i]);
         running.results[i]->clear_task_id();
@@ -127,16 +129,27 @@ std::vector<std::size_t> Scheduler::FinishBatch(std::size_t index) {
   // A copy's source is never a copy itself, so one pass fills them all.
   for (std::size_t i = 0; i < running.copy_of.size(); ++i)
     if (running.copy_of[i]) running.results[i] = running.results[*running.copy_of[i]];
+  Job& job = *jobs_[index];
+  EvaluationTally& tally = progress_.tallies[{job.stage(), job.encoding()}];
+  tally.tasks += running.results.size();
+  tally.reused += running.reused;
   std::vector<v1::EvaluationResult> results;
   results.reserve(running.results.size());
-  for (auto& r : running.results) results.push_back(std::move(*r));
+  for (std::size_t i = 0; i < running.results.size(); ++i) {
+    auto& r = *running.results[i];
+    if (!running.reused_at[i] && r.death_reason() != v1::DEATH_REASON_EVALUATION_FAILED) {
+      tally.physics_steps += r.physics_steps();
+      tally.rows_planned += r.contact_rows();
+      tally.rows_simulated += r.contact_rows_recorded();
+    }
+    results.push_back(std::move(r));
+  }
   // Counted when the batch is told, so a batch cut by a checkpoint is counted once, on resume.
   progress_.evaluations_done += running.reused;
   progress_.evaluations_reused += running.reused;
   running_.erase(index);
   --progress_.jobs_running;
   ++progress_.batches_done;
-  Job& job = *jobs_[index];
   job.Complete(std::move(results));
   if (!job.Finished()) return {index};
   ++progress_.jobs_finished;

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <unordered_map>
@@ -13,6 +14,7 @@
 
 #include "master/cluster/broker.h"
 #include "master/jobs/job.h"
+#include "master/run/evaluation_tally.h"
 #include "proto/experiment.pb.h"
 
 namespace evosig {
@@ -23,6 +25,7 @@ struct SchedulerProgress {
   std::uint64_t evaluations_failed = 0;  // tasks given up on after max_attempts
   // Of evaluations_done, those whose result was known and reused, not evaluated (evaluation_reuse.h).
   std::uint64_t evaluations_reused = 0;
+  EvaluationTallies tallies;  // over the whole experiment (restored from the checkpoint)
   std::size_t jobs_running = 0;
   std::size_t jobs_finished = 0;
 };
@@ -55,6 +58,7 @@ class Scheduler {
   struct Running {
     std::vector<std::optional<v1::EvaluationResult>> results;
     std::vector<std::optional<std::size_t>> copy_of;  // positions that take another's result
+    std::vector<bool> reused_at;                      // positions filled without an evaluation
     std::size_t missing = 0;                          // results still expected from workers
     std::uint64_t reused = 0;
   };

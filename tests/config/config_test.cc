@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "master/run/results_merge.h"
+#include "master/run/planned_tasks.h"
 
 namespace evosig {
 namespace {
@@ -40,6 +40,7 @@ TEST(Config, EveryPresetIsValidAndThePaperPresetHasTheSpecNumbers) {
     EXPECT_TRUE(c.cppn_variation().add_connection_duplicates()) << name;
     EXPECT_EQ(c.direct_variation().sbx_equal_genes(), v1::SBX_EQUAL_GENES_ZERO) << name;
     EXPECT_EQ(c.mutation_intensity().reading(), v1::INTENSITY_SCALES_STEP) << name;
+    EXPECT_TRUE(c.cluster().reuse_evaluations()) << name;
   }
   // protocol §9: 5 x 20 x (8000 + 3 x 10000) x 100 ≈ 3.8e8 evaluations.
   EXPECT_NEAR(static_cast<double>(PlannedEvaluations(paper)), 3.8e8, 0.02e8);

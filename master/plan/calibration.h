@@ -1,0 +1,24 @@
+// The cost of one evaluation on this machine, per encoding: CPU time on one core and physics steps,
+// measured on random genomes and, when given, on evolved champions (evolved gaits live longer than
+// random ones, so they cost more). CPU time, not wall time, so a busy machine changes it little.
+#pragma once
+
+#include <map>
+#include <vector>
+
+#include "proto/evaluation.pb.h"
+#include "proto/genome.pb.h"
+#include "proto/usage.pb.h"
+
+namespace evosig {
+
+// Spends about `seconds` in all, shared equally among the encodings (and, within one, between
+// random genomes and its champions); at least 2 evaluations of each kind.
+std::vector<v1::EncodingCalibration> Calibrate(const v1::SimulationSettings& settings,
+                                               const std::vector<v1::Encoding>& encodings, double seconds,
+                                               const std::map<v1::Encoding, std::vector<v1::Genome>>& champions);
+
+// CPU milliseconds per physics step: on champions when there are, else on random genomes.
+double MillisecondsPerStep(const v1::EncodingCalibration& calibration);
+
+}  // namespace evosig

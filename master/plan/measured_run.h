@@ -1,0 +1,32 @@
+// What a finished (or stopped) run measured that a cost plan can scale up: its evaluation tallies
+// (reuse share and physics steps per stage and encoding), bytes per row of each result table, the
+// checkpoint's bytes per individual, the master's peak memory, and its champions (to calibrate on
+// evolved gaits).
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "master/run/evaluation_tally.h"
+#include "proto/genome.pb.h"
+#include "proto/usage.pb.h"
+
+namespace evosig {
+
+struct MeasuredRun {
+  std::filesystem::path dir;
+  v1::RunUsage usage;
+  EvaluationTallies tallies;
+  std::map<std::string, double> bytes_per_row;  // by results/ table file, header excluded
+  std::uint64_t other_results_bytes = 0;        // statistics, densities, schema: not one per row
+  std::uint64_t bytes_per_champion = 0;         // results/champions/*.json of one champion
+  double checkpoint_bytes_per_individual = 0;   // newest checkpoint / individuals it holds
+  std::map<v1::Encoding, std::vector<v1::Genome>> champions;
+};
+
+// Throws std::runtime_error naming what is missing (usage.textproto, results, checkpoint).
+MeasuredRun MeasureRun(const std::filesystem::path& dir);
+
+}  // namespace evosig

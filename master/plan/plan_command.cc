@@ -1,0 +1,49 @@
+#include "master/plan/plan_command.h"
+
+#include <google/protobuf/util/json_util.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+#include <optional>
+
+#include "master/plan/calibration.h"
+
+namespace evosig {
+
+int RunPlan(const v1::ExperimentConfig& config, const PlanOptions& options) {
+  spdlog::set_default_logger(spdlog::stderr_color_mt("plan"));  // stdout carries the plan alone
+  std::optional<MeasuredRun> run;
+  if (!options.run.empty()) {
+    try {
+      run = MeasureRun(options.run);
+    } catch (const std::exception& e) {
+      spdlog::error("cannot measure the run {}: {}", options.run.string(), e.what());
+      return 2;
+    }
+    if (!run->usage.finished())
+      spdlog::warn("the run {} has not finished: its rates cover the stages it reached", options.run.string());
+  }
+  std::vector<v1::Encoding> encodings;
+  for (int e : config.encodings()) encodings.push_back(static_cast<v1::Encoding>(e));
+  spdlog::info("calibrating for {:.0f} s on one core ({} encodings{})", options.calibrate_seconds, encodings.size(),
+               run ? ", random genomes and the run's champions" : ", random genomes");
+  const auto calibration = Calibrate(config.simulation(), encodings, options.calibrate_seconds,
+                                     run ? run->champions : std::map<v1::Encoding, std::vector<v1::Genome>>{});
+  v1::CostPlan plan = ProjectCost(config, calibration, run ? &*run : nullptr, options.request);
+  plan.set_calibration_seconds(options.calibrate_seconds);
+  if (options.json) {
+    std::string json;
+    google::protobuf::util::JsonPrintOptions print;
+    print.add_whitespace = true;
+    print.preserve_proto_field_names = true;
+    print.always_print_primitive_fields = true;
+    (void)google::protobuf::util::MessageToJsonString(plan, &json, print);
+    std::cout << json;
+  } else {
+    std::cout << FormatCostPlan(plan);
+  }
+  return 0;
+}
+
+}  // namespace evosig
