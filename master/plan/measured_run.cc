@@ -33,10 +33,22 @@ std::uint64_t IndividualsIn(const v1::Checkpoint& checkpoint) {
 MeasuredRun MeasureRun(const std::filesystem::path& dir) {
   MeasuredRun run;
   run.dir = dir;
-  run.usage = ReadUsage(dir);
+  const v1::Checkpoint checkpoint = LoadNewestCheckpoint(dir / "checkpoint");
+  if (std::filesystem::exists(dir / kUsageFileName)) {
+    run.usage = ReadUsage(dir);
+  } else {
+    // A run whose master is still running (or was killed): its newest checkpoint's counts.
+    run.usage.set_evaluations_done(checkpoint.evaluations_done());
+    run.usage.set_evaluations_reused(checkpoint.evaluations_reused());
+    *run.usage.mutable_tallies() = checkpoint.tallies();
+    run.usage.set_checkpoint_bytes(CheckpointFiles(dir / "checkpoint").empty()
+                                       ? 0
+                                       : std::filesystem::file_size(CheckpointFiles(dir / "checkpoint").back().second));
+  }
   run.tallies = LoadTallies(run.usage.tallies());
   const auto results = dir / "results";
   if (!std::filesystem::is_directory(results)) throw std::runtime_error("no " + results.string());
+  // Tables are merged when the run finishes; before, its rows are in the part files.
   for (const auto& entry : std::filesystem::directory_iterator(results)) {
     if (!entry.is_regular_file()) continue;
     const std::string name = entry.path().filename().string();
@@ -69,7 +81,6 @@ MeasuredRun MeasureRun(const std::filesystem::path& dir) {
       run.champions[genome.encoding()].push_back(std::move(genome));
     }
   if (champion_count > 0) run.bytes_per_champion = champion_bytes / champion_count;
-  const v1::Checkpoint checkpoint = LoadNewestCheckpoint(dir / "checkpoint");
   const std::uint64_t individuals = IndividualsIn(checkpoint);
   if (individuals > 0)
     run.checkpoint_bytes_per_individual =

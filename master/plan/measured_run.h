@@ -26,7 +26,8 @@ struct MeasuredRun {
   std::map<v1::Encoding, std::vector<v1::Genome>> champions;
 };
 
-// Throws std::runtime_error naming what is missing (usage.textproto, results, checkpoint).
+// A run still running (no usage.textproto yet) is measured from its newest checkpoint.
+// Throws std::runtime_error naming what is missing (results, checkpoint).
 MeasuredRun MeasureRun(const std::filesystem::path& dir);
 
 }  // namespace evosig

@@ -193,7 +193,8 @@ std::vector<v1::JobState> Scheduler::Snapshot() {
     auto running = running_.find(i);
     if (running == running_.end()) continue;
     for (std::size_t p = 0; p < running->second.results.size(); ++p) {
-      if (!running->second.results[p]) continue;
+      // Reused results are planned again on resume (and counted then), so they are not saved.
+      if (!running->second.results[p] || running->second.reused_at[p]) continue;
       auto* partial = states[i].add_partial();
       partial->set_position(static_cast<std::uint32_t>(p));
       *partial->mutable_result() = *running->second.results[p];

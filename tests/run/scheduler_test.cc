@@ -406,6 +406,37 @@ TEST(Scheduler, ACopyTakesItsSourceRestoredFromACheckpoint) {
   EXPECT_EQ(scheduler.progress().evaluations_reused, 4u) << "positions 0, 3 (known), 4 and 5 (copies)";
 }
 
+TEST(Scheduler, ASnapshotLeavesReusedResultsOutSoAResumeReusesTheSameWay) {
+  std::vector<v1::PartialResult> saved;
+  {
+    Rig rig([](const Held& held) {
+      // Answers the task of tag 1 only; the one of tag 2 stays outstanding.
+      std::vector<std::size_t> order;
+      for (std::size_t i = 0; i < held.size(); ++i)
+        if (TagOf(held[i]) == 1) order.push_back(i);
+      return order;
+    });
+    rig.config.mutable_cluster()->set_reuse_evaluations(true);
+    Scheduler scheduler(rig.broker, rig.config, 1);
+    scheduler.Add(std::make_unique<RepeatingJob>(6, 1));
+    std::atomic<bool> stop{false};
+    scheduler.Run(
+        stop, [](const SchedulerProgress&) {}, [&](const SchedulerProgress& p) { stop = p.evaluations_done >= 1; });
+    const auto states = scheduler.Snapshot();
+    ASSERT_EQ(states.size(), 1u);
+    saved.assign(states[0].partial().begin(), states[0].partial().end());
+  }
+  ASSERT_EQ(saved.size(), 1u) << "only the evaluated result of position 1; known and copied ones are planned again";
+  EXPECT_EQ(saved[0].position(), 1u);
+  Rig rig(AnswerAll());
+  rig.config.mutable_cluster()->set_reuse_evaluations(true);
+  Scheduler resumed(rig.broker, rig.config, 1);
+  resumed.Add(std::make_unique<RepeatingJob>(6, 1), saved);
+  ASSERT_EQ(RunBounded(resumed), Scheduler::Outcome::kFinished);
+  EXPECT_EQ(resumed.progress().evaluations_reused, 4u) << "as in an uninterrupted run";
+  EXPECT_EQ(rig.worker.received(), 1u);
+}
+
 // A job whose every task is known: its batches complete without any worker, one after another,
 // and the scheduler neither recurses per batch nor waits for a result that is never sent.
 class AllKnownJob : public FakeJob {

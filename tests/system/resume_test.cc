@@ -1,5 +1,6 @@
 // Bit-exact resume through the real binaries: SIGKILL at random moments, SIGTERM with another
 // worker count, SIGKILL in the middle of a checkpoint write, corrupt and foreign checkpoints.
+#include <google/protobuf/text_format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 
 #include "common/util/proto_io.h"
 #include "master/checkpoint/checkpoint_file.h"
+#include "proto/usage.pb.h"
 #include "tests/support/smoke_run.h"
 
 namespace evosig {
@@ -31,6 +33,19 @@ class ResumeTest : public ::testing::Test {
       EXPECT_EQ(actual[i].first, (*reference_)[i].first);
       EXPECT_TRUE(actual[i].second == (*reference_)[i].second) << "differs: " << actual[i].first;
     }
+    // However often it was interrupted, the run reused and evaluated exactly what the reference did.
+    const v1::RunUsage usage = UsageOf(dir), reference = UsageOf(RunDirFor("resume_reference"));
+    EXPECT_EQ(usage.evaluations_done(), reference.evaluations_done());
+    EXPECT_EQ(usage.evaluations_reused(), reference.evaluations_reused());
+    EXPECT_GT(reference.evaluations_reused(), 0u);
+    ASSERT_EQ(usage.tallies_size(), reference.tallies_size());
+    for (int i = 0; i < usage.tallies_size(); ++i)
+      EXPECT_EQ(usage.tallies(i).DebugString(), reference.tallies(i).DebugString());
+  }
+  static v1::RunUsage UsageOf(const std::filesystem::path& dir) {
+    v1::RunUsage usage;
+    EXPECT_TRUE(google::protobuf::TextFormat::ParseFromString(ReadFile(dir / "usage.textproto"), &usage)) << dir;
+    return usage;
   }
   static Tree* reference_;
 };
