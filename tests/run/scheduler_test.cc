@@ -327,6 +327,11 @@ TEST(Scheduler, ResultsRestoredFromACheckpointAreNotSentAgain) {
   EXPECT_EQ(raw->completed[0][2].x(), FakeJob::Tag(0, 0, 2));
 }
 
+// A Rig whose config asks for evaluation reuse.
+struct ReusingRig : Rig {
+  explicit ReusingRig(Policy policy) : Rig(std::move(policy)) { config.mutable_cluster()->set_reuse_evaluations(true); }
+};
+
 // Batches of `size` whose genomes repeat with period 3 (tags 100 b + i % 3), and which claims to
 // know the result of tag 100 b (x = -5, which no worker would answer) for the batch b it is on.
 class RepeatingJob : public FakeJob {
@@ -349,8 +354,7 @@ class RepeatingJob : public FakeJob {
 };
 
 TEST(Scheduler, ReuseSendsEachDistinctUnknownTaskOnceAndGivesEveryPositionItsResult) {
-  Rig rig(AnswerAll());
-  rig.config.mutable_cluster()->set_reuse_evaluations(true);
+  ReusingRig rig(AnswerAll());
   Scheduler scheduler(rig.broker, rig.config, 1);
   ASSERT_TRUE(scheduler.reusing());
   auto job = std::make_unique<RepeatingJob>(8, 3);
@@ -380,16 +384,14 @@ TEST(Scheduler, WithoutReuseEveryTaskIsEvaluated) {
 }
 
 TEST(Scheduler, QuickStepNeverReuses) {
-  Rig rig(AnswerAll());
-  rig.config.mutable_cluster()->set_reuse_evaluations(true);
+  ReusingRig rig(AnswerAll());
   rig.config.mutable_simulation()->set_stepper(v1::STEPPER_QUICK_STEP);
   Scheduler scheduler(rig.broker, rig.config, 1);
   EXPECT_FALSE(scheduler.reusing()) << "QuickStep's results depend on the task seed";
 }
 
 TEST(Scheduler, ACopyTakesItsSourceRestoredFromACheckpoint) {
-  Rig rig(AnswerAll());
-  rig.config.mutable_cluster()->set_reuse_evaluations(true);
+  ReusingRig rig(AnswerAll());
   Scheduler scheduler(rig.broker, rig.config, 1);
   auto job = std::make_unique<RepeatingJob>(6, 1);
   RepeatingJob* raw = job.get();
@@ -409,14 +411,13 @@ TEST(Scheduler, ACopyTakesItsSourceRestoredFromACheckpoint) {
 TEST(Scheduler, ASnapshotLeavesReusedResultsOutSoAResumeReusesTheSameWay) {
   std::vector<v1::PartialResult> saved;
   {
-    Rig rig([](const Held& held) {
+    ReusingRig rig([](const Held& held) {
       // Answers the task of tag 1 only; the one of tag 2 stays outstanding.
       std::vector<std::size_t> order;
       for (std::size_t i = 0; i < held.size(); ++i)
         if (TagOf(held[i]) == 1) order.push_back(i);
       return order;
     });
-    rig.config.mutable_cluster()->set_reuse_evaluations(true);
     Scheduler scheduler(rig.broker, rig.config, 1);
     scheduler.Add(std::make_unique<RepeatingJob>(6, 1));
     std::atomic<bool> stop{false};
@@ -428,8 +429,7 @@ TEST(Scheduler, ASnapshotLeavesReusedResultsOutSoAResumeReusesTheSameWay) {
   }
   ASSERT_EQ(saved.size(), 1u) << "only the evaluated result of position 1; known and copied ones are planned again";
   EXPECT_EQ(saved[0].position(), 1u);
-  Rig rig(AnswerAll());
-  rig.config.mutable_cluster()->set_reuse_evaluations(true);
+  ReusingRig rig(AnswerAll());
   Scheduler resumed(rig.broker, rig.config, 1);
   resumed.Add(std::make_unique<RepeatingJob>(6, 1), saved);
   ASSERT_EQ(RunBounded(resumed), Scheduler::Outcome::kFinished);
@@ -456,8 +456,7 @@ class AllKnownJob : public FakeJob {
 };
 
 TEST(Scheduler, BatchesWhoseResultsAreAllKnownCompleteWithoutWorkers) {
-  Rig rig(AnswerAll());
-  rig.config.mutable_cluster()->set_reuse_evaluations(true);
+  ReusingRig rig(AnswerAll());
   Scheduler scheduler(rig.broker, rig.config, 1);
   auto job = std::make_unique<AllKnownJob>(100000);
   AllKnownJob* raw = job.get();
