@@ -7,6 +7,7 @@
 #   config/      presets, validation, safe changes on resume, the context every job reads
 #   jobs/        one job per stage (evolution, signature, gait frequency, recovery) and their part files
 #   run/         the orchestration: scheduler, checkpointer, local workers, result tables, the runner
+#   replay/      one individual of a run evaluated again, exactly, with its trace
 add_subdirectory(moea)
 add_subdirectory(hexapod)
 add_subdirectory(analysis)
@@ -14,7 +15,8 @@ add_subdirectory(cluster)
 add_subdirectory(checkpoint)
 add_subdirectory(config)
 add_subdirectory(jobs)
+add_subdirectory(replay)
 add_subdirectory(run)
 
 add_executable(evosig-master main.cc)
-target_link_libraries(evosig-master PRIVATE evosig_run CLI11::CLI11)
+target_link_libraries(evosig-master PRIVATE evosig_run evosig_replay CLI11::CLI11)

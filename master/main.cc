@@ -2,13 +2,16 @@
 //   run     start an experiment from a preset or a config file
 //   resume  continue one from its newest valid checkpoint
 //   report  rebuild the statistics and the HTML report of a run directory
+//   replay  evaluate one individual of a run again, exactly, with its full trace
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
 #include <thread>
 
+#include "common/util/stderr_logger.h"
 #include "master/analysis/report_runner.h"
 #include "master/config/config.h"
+#include "master/replay/replay.h"
 #include "master/run/local_workers.h"
 #include "master/run/runner.h"
 
@@ -46,6 +49,7 @@ int Guarded(F&& body) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  LogToStderr("evosig-master");  // run and resume add the log file
   CLI::App app{"evosig master: the evolvability-signature experiments of Tarapore & Mouret (2015)"};
   app.require_subcommand(1);
   int exit_code = 0;
@@ -86,6 +90,30 @@ int main(int argc, char** argv) {
   report_cmd->add_option("dir", report_dir, "Run directory")->required()->check(CLI::ExistingDirectory);
   report_cmd->add_option("--python", python, "Interpreter with matplotlib")->capture_default_str();
   report_cmd->callback([&] { exit_code = Guarded([&] { return analysis::RunReport(report_dir, python); }); });
+
+  std::filesystem::path replay_dir;
+  std::string replay_what;
+  ReplayOptions replay;
+  std::vector<std::uint32_t> replay_damage;
+  CLI::App* replay_cmd = app.add_subcommand(
+      "replay", "Evaluate one individual of a run again, write its trace, and check it against the stored row");
+  replay_cmd->add_option("dir", replay_dir, "Run directory")->required()->check(CLI::ExistingDirectory);
+  replay_cmd
+      ->add_option("what", replay_what,
+                   "supg/3 (champion), supg/3/k=1/17 (signature mutant), supg/3/scenario=2/best (recovery) "
+                   "or a genome file")
+      ->required();
+  replay_cmd->add_option("--trace", replay.trace_file, "Trace CSV (default DIR/replays/NAME.trace.csv)");
+  replay_cmd->add_option("--result", replay.result_file, "Result JSON (default DIR/replays/NAME.result.json)");
+  replay_cmd->add_option("--damage", replay_damage, "A genome file only: removed legs, e.g. 1,4")
+      ->delimiter(',')
+      ->check(CLI::Range(0, 5));
+  replay_cmd->add_option("--seed", replay.genome_file_task.seed, "A genome file only: the ODE seed")
+      ->capture_default_str();
+  replay_cmd->callback([&] {
+    replay.genome_file_task.removed_legs = replay_damage;
+    exit_code = Guarded([&] { return ReplayCommand(replay_dir, replay_what, replay); });
+  });
 
   CLI11_PARSE(app, argc, argv);
   return exit_code;

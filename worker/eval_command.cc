@@ -15,7 +15,7 @@
 #include "common/genome/validate.h"
 #include "common/sim/settings.h"
 #include "common/util/proto_io.h"
-#include "worker/trace_csv.h"
+#include "common/eval/trace_csv.h"
 
 namespace evosig {
 namespace {
@@ -61,6 +61,7 @@ int RunEval(const EvalOptions& o) {
   std::unique_ptr<CsvTraceWriter> trace;
   if (!o.trace_file.empty()) trace = std::make_unique<CsvTraceWriter>(o.trace_file);
   const v1::EvaluationResult result = Evaluate(task, cache, trace.get());
+  if (trace) trace->Close();
   std::cout << ToJson(result) << std::endl;
   return 0;
 }
@@ -77,7 +78,7 @@ void AddEvalCommand(CLI::App& app, int& exit_code) {
   genome->excludes(random);
   cmd->add_option("--seed", options->seed, "Seed of the random genome and of ODE")->capture_default_str();
   cmd->add_option("--damage", options->damage, "Removed legs, e.g. 1,4")->delimiter(',');
-  cmd->add_option("--trace", options->trace_file, "Write one CSV row per control step");
+  cmd->add_option("--trace", options->trace_file, "Write the trace: one CSV row per control step (every body, joint and contact)");
   cmd->add_option("--settings", options->settings_file, "SimulationSettings overrides (protobuf text format)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--save-genome", options->save_genome, "Write the evaluated genome as JSON");

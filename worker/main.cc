@@ -5,10 +5,12 @@
 #include <cstdio>
 
 #include "common/transport/curve_keys.h"
+#include "common/util/stderr_logger.h"
 #include "worker/eval_command.h"
 #include "worker/worker_loop.h"
 
 int main(int argc, char** argv) {
+  evosig::LogToStderr("evosig-worker");
   CLI::App app{
       "evosig worker: hexapod evaluations for the evosig master.\n"
       "  evosig-worker --connect tcp://MASTER:5555   serve a master\n"

@@ -40,6 +40,7 @@ TraceSample Sample(double t, const JointTargets& targets, const HexapodWorld& wo
   }
   s.torso_position = world.TorsoPosition();
   s.torso_quaternion = world.TorsoQuaternion();
+  s.bodies = world.BodyPoses();
   s.contacts = contacts;
   return s;
 }
@@ -200,6 +201,7 @@ v1::EvaluationResult Evaluate(const v1::EvaluationTask& task, StartStateCache& s
   const auto& s = task.settings();
   v1::EvaluationResult result;
   result.set_task_id(task.task_id());
+  result.set_seed(task.seed());
   result.set_contact_rows(static_cast<std::uint32_t>(ControlSteps(s)));
   result.set_contact_legs(kLegs);
 

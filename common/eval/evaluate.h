@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "common/control/layout.h"
+#include "common/sim/hexapod_world.h"
 #include "common/sim/start_state.h"
 #include "proto/evaluation.pb.h"
 
@@ -24,7 +25,8 @@ struct TraceSample {
   std::array<double, 18> targets;  // per leg: s1, s2, s3 (radians)
   std::array<double, 18> angles;   // NaN for removed legs
   std::array<double, 3> torso_position;
-  std::array<double, 4> torso_quaternion;  // (w, x, y, z)
+  std::array<double, 4> torso_quaternion;      // (w, x, y, z)
+  std::array<BodyPose, kTracedBodies> bodies;  // torso, then each leg's coxa, femur, tibia; NaN if removed
   FootContacts contacts;
 };
 
@@ -34,7 +36,8 @@ class TraceSink {
   virtual void OnControlStep(const TraceSample& sample) = 0;
 };
 
-// Throws InvalidGenome or InvalidTask for bad input. A simulation that blows up is not an error:
+// Throws InvalidGenome or InvalidTask for bad input. The result carries the task's seed, so any
+// stored result names the exact task that reproduces it. A simulation that blows up is not an error:
 // it returns dead with DEATH_REASON_NON_FINITE and ODE's message in death_detail.
 // `timers`, when given, accumulates the time spent inside ODE (for the benchmark).
 v1::EvaluationResult Evaluate(const v1::EvaluationTask& task, StartStateCache& start_states, TraceSink* trace = nullptr,

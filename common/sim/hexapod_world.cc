@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace evosig {
@@ -296,6 +297,22 @@ std::array<double, 3> HexapodWorld::TorsoPosition() const {
 std::array<double, 4> HexapodWorld::TorsoQuaternion() const {
   const dReal* q = dBodyGetQuaternion(torso_);
   return {q[0], q[1], q[2], q[3]};
+}
+
+std::array<BodyPose, kTracedBodies> HexapodWorld::BodyPoses() const {
+  auto pose = [](dBodyID b) {
+    const dReal* p = dBodyGetPosition(b);
+    const dReal* q = dBodyGetQuaternion(b);
+    return BodyPose{{p[0], p[1], p[2]}, {q[0], q[1], q[2], q[3]}};
+  };
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  std::array<BodyPose, kTracedBodies> poses;
+  poses[0] = pose(torso_);
+  for (int leg = 0; leg < kLegs; ++leg)
+    for (int j = 0; j < kJointsPerLeg; ++j)
+      poses[1 + kJointsPerLeg * leg + j] =
+          legs_[leg].present ? pose(legs_[leg].bodies[j]) : BodyPose{{nan, nan, nan}, {nan, nan, nan, nan}};
+  return poses;
 }
 
 }  // namespace evosig

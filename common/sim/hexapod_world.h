@@ -14,6 +14,13 @@
 namespace evosig {
 
 inline constexpr int kJointsPerLeg = 3;
+// The torso, then coxa, femur and tibia of each leg (in leg order): what a trace shows.
+inline constexpr int kTracedBodies = 1 + kLegs * kJointsPerLeg;
+
+struct BodyPose {
+  std::array<double, 3> position;
+  std::array<double, 4> quaternion;  // ODE order (w, x, y, z)
+};
 
 struct BodyState {
   std::array<double, 3> position;
@@ -71,6 +78,8 @@ class HexapodWorld {
 
   std::array<double, 3> TorsoPosition() const;
   std::array<double, 4> TorsoQuaternion() const;
+  // Every body in kTracedBodies order; NaN for the segments of removed legs.
+  std::array<BodyPose, kTracedBodies> BodyPoses() const;
   // Current angle of joint (0 = s1, 1 = s2, 2 = s3) of a present leg, radians from the build pose.
   double JointAngle(int leg, int joint) const { return dJointGetHingeAngle(legs_[leg].joints[joint]); }
 

@@ -29,6 +29,11 @@ std::filesystem::path RowsPath(const ExperimentContext& context, v1::Encoding en
 }
 }  // namespace
 
+std::string ChampionRow(v1::Encoding encoding, std::uint32_t replicate, const v1::EvaluationResult& champion) {
+  return fmt::format("{},{},{},{},{}", EncodingName(encoding), replicate, champion.forward_displacement(),
+                     champion.angle_degrees(), ToHex(champion.contacts()));
+}
+
 EvolutionJob::EvolutionJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding,
                            std::uint32_t replicate, const v1::JobState* saved)
     : Nsga2Job(context, encoding, replicate,
@@ -77,9 +82,7 @@ std::vector<std::unique_ptr<Job>> EvolutionJob::FollowUps() {
   WriteJsonFile((context_->results_dir / "champions" / (label + ".result.json")).string(), individual.outcome);
   PartFile row(context_->parts_dir / fmt::format("champion_{}.csv", label));
   row.TruncateTo(0);
-  row.AppendLine(fmt::format("{},{},{},{},{}", EncodingName(encoding_), replicate_,
-                             individual.outcome.forward_displacement(), individual.outcome.angle_degrees(),
-                             ToHex(individual.outcome.contacts())));
+  row.AppendLine(ChampionRow(encoding_, replicate_, individual.outcome));
   row.Sync();
   rows_.Sync();
 

@@ -7,7 +7,8 @@
 
 namespace evosig {
 
-// The row format of results/evolution.csv and results/champions.csv.
+// The champions.csv row of a champion.
+std::string ChampionRow(v1::Encoding encoding, std::uint32_t replicate, const v1::EvaluationResult& champion);
 
 class EvolutionJob : public Nsga2Job {
  public:

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "common/genome/encoding.h"
+#include "common/util/proto_io.h"
 #include "master/jobs/part_marks.h"
 
 namespace evosig {
@@ -38,7 +39,18 @@ std::vector<v1::Genome> InitialMutants(const ExperimentContext& context, const s
   return mutants;
 }
 
+// A champion that did not walk forward leaves nothing to recover: proportion 0.
+double Proportion(double best, double intact_displacement) {
+  return intact_displacement > 0 ? best / intact_displacement : 0.0;
+}
+
 }  // namespace
+
+std::string RecoveryRow(v1::Encoding encoding, std::uint32_t replicate, int scenario, std::uint64_t generation,
+                        double best, double intact_displacement) {
+  return fmt::format("{},{},{},{},{},{}", EncodingName(encoding), replicate, scenario + 1, generation, best,
+                     Proportion(best, intact_displacement));
+}
 
 RecoveryJob::RecoveryJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding,
                          std::uint32_t replicate, int scenario, const v1::Genome& champion, double intact_displacement)
@@ -82,16 +94,17 @@ void RecoveryJob::RecordGeneration() {
   // Best forward displacement among the living whose trajectory stays within the champion rule's
   // angle; 0 when none does.
   double best = 0;
+  const HexapodNsga2::IndividualT* best_individual = nullptr;
   for (const auto& individual : ea_.population()) {
     const auto& r = individual.outcome;
-    if (evolution::IsAlive(r) && std::abs(r.angle_degrees()) <= context_->champion.max_angle_degrees)
-      best = std::max(best, r.forward_displacement());
+    if (evolution::IsAlive(r) && std::abs(r.angle_degrees()) <= context_->champion.max_angle_degrees &&
+        r.forward_displacement() > best) {
+      best = r.forward_displacement();
+      best_individual = &individual;
+    }
   }
-  // A champion that did not walk forward leaves nothing to recover: proportion 0.
-  const double proportion = intact_displacement_ > 0 ? best / intact_displacement_ : 0.0;
-  proportions_.push_back({static_cast<int>(ea_.generation()), proportion});
-  rows_.AppendLine(fmt::format("{},{},{},{},{},{}", EncodingName(encoding_), replicate_, scenario_ + 1,
-                               ea_.generation(), best, proportion));
+  proportions_.push_back({static_cast<int>(ea_.generation()), Proportion(best, intact_displacement_)});
+  rows_.AppendLine(RecoveryRow(encoding_, replicate_, scenario_, ea_.generation(), best, intact_displacement_));
   if (!Finished()) return;
   rows_.Sync();
   PartFile summary(context_->parts_dir /
@@ -103,6 +116,13 @@ void RecoveryJob::RecordGeneration() {
       analysis::GenerationsToThreshold(proportions_, recovery.threshold(), static_cast<int>(recovery.generations())),
       analysis::FinalProportion(proportions_)));
   summary.Sync();
+  // The individual behind the last row, for `evosig-master replay` and the report's 3-D replays.
+  if (best_individual) {
+    const auto stem = context_->results_dir / "recovery" / (Label(encoding_, replicate_, scenario_) + ".best");
+    std::filesystem::create_directories(stem.parent_path());
+    WriteJsonFile(stem.string() + ".genome.json", best_individual->genome);
+    WriteJsonFile(stem.string() + ".result.json", best_individual->outcome);
+  }
 }
 
 }  // namespace evosig

@@ -9,6 +9,10 @@
 
 namespace evosig {
 
+// The recovery.csv row of a generation (scenario 0-based) whose best displacement is `best`.
+std::string RecoveryRow(v1::Encoding encoding, std::uint32_t replicate, int scenario, std::uint64_t generation,
+                        double best, double intact_displacement);
+
 class RecoveryJob : public Nsga2Job {
  public:
   // `scenario` indexes config.recovery.scenarios; it is written 1-based as in the paper.

@@ -53,26 +53,27 @@ void SignatureJob::Complete(std::vector<v1::EvaluationResult> results) {
   PartFile rows(context_->parts_dir /
                 fmt::format("signature_{}_{}.csv", EncodingName(encoding_), ReplicateLabel(replicate_)));
   rows.TruncateTo(0);
-  const double parent = parent_.forward_displacement();
-  const std::string parent_gait = ToHex(parent_.contacts());
-  const std::size_t entries = static_cast<std::size_t>(parent_.contact_rows()) * parent_.contact_legs();
   std::uint32_t index = 0;
   double previous_k = intensities_.empty() ? 0 : intensities_[0];
   for (std::size_t i = 0; i < results.size(); ++i) {
-    const auto& r = results[i];
     if (intensities_[i] != previous_k) index = 0;
     previous_k = intensities_[i];
-    const bool dead = !evolution::IsAlive(r);
-    // A dead mutant performs like the original code's dead individuals: lethal (f1 far below -1).
-    const double performance = dead ? context_->config.objectives().dead_value() : r.forward_displacement();
-    rows.AppendLine(fmt::format("{},{},{},{},{},{},{},{},{},{},{}", EncodingName(encoding_), replicate_,
-                                intensities_[i], index++, parent, r.forward_displacement(),
-                                analysis::PerformanceChange(parent, performance),
-                                analysis::GaitDiversity(parent_.contacts(), r.contacts(), entries), dead ? 1 : 0,
-                                parent_gait, ToHex(r.contacts())));
+    rows.AppendLine(Row(i, index++, results[i]));
   }
   rows.Sync();
   done_ = true;
+}
+
+std::string SignatureJob::Row(std::size_t i, std::uint32_t index, const v1::EvaluationResult& r) const {
+  const double parent = parent_.forward_displacement();
+  const std::size_t entries = static_cast<std::size_t>(parent_.contact_rows()) * parent_.contact_legs();
+  const bool dead = !evolution::IsAlive(r);
+  // A dead mutant performs like the original code's dead individuals: lethal (f1 far below -1).
+  const double performance = dead ? context_->config.objectives().dead_value() : r.forward_displacement();
+  return fmt::format("{},{},{},{},{},{},{},{},{},{},{}", EncodingName(encoding_), replicate_, intensities_[i], index,
+                     parent, r.forward_displacement(), analysis::PerformanceChange(parent, performance),
+                     analysis::GaitDiversity(parent_.contacts(), r.contacts(), entries), dead ? 1 : 0,
+                     ToHex(parent_.contacts()), ToHex(r.contacts()));
 }
 
 }  // namespace evosig

@@ -23,6 +23,12 @@ class SignatureJob : public Job {
   std::uint64_t evaluations_done() const override { return done_ ? mutants_.size() : 0; }
   void Save(v1::JobState& state) override;
 
+  // The mutants (intensity-major, in config order), regenerated from the job's seed, and their intensities.
+  const std::vector<v1::Genome>& mutants() const { return mutants_; }
+  const std::vector<double>& intensities() const { return intensities_; }
+  // The signature.csv row of mutant `i` (the `index`-th at its intensity) with result `r`.
+  std::string Row(std::size_t i, std::uint32_t index, const v1::EvaluationResult& r) const;
+
  private:
   std::shared_ptr<const ExperimentContext> context_;
   v1::Encoding encoding_;

@@ -8,6 +8,7 @@
 #include "common/sim/settings.h"
 #include "common/util/contact_bits.h"
 #include "common/util/fnv1a.h"
+#include "master/jobs/task_of.h"
 
 namespace evosig {
 
@@ -50,18 +51,13 @@ void Scheduler::StartBatch(std::size_t index, std::vector<v1::PartialResult> par
   }
   ++progress_.jobs_running;
   if (running.missing == 0) return FinishBatch(index);
-  const std::uint64_t job_hash = Fnv1a(job.key());
+  const std::string key = job.key();
   for (std::size_t i = 0; i < batch.size(); ++i) {
     if (running.results[i]) continue;
-    v1::EvaluationTask task;
+    v1::EvaluationTask task =
+        TaskOf(std::move(batch[i]), config_.simulation(), TaskSeed(seed_, key, job.batch_number(), i));
     const std::uint64_t id = id_prefix_ | (next_id_++ & 0xffffffffffffULL);
     task.set_task_id(id);
-    *task.mutable_genome() = std::move(batch[i].genome);
-    for (auto leg : batch[i].removed_legs) task.add_removed_legs(leg);
-    task.set_record_joint_targets(batch[i].record_joint_targets);
-    *task.mutable_settings() = config_.simulation();
-    // The ODE seed depends on what is evaluated, never on when or where.
-    task.set_seed(DeriveSeed(seed_, job_hash, job.batch_number(), i));
     owners_[id] = {index, i};
     broker_.Submit(std::move(task));
   }

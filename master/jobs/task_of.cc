@@ -1,0 +1,23 @@
+#include "master/jobs/task_of.h"
+
+#include "common/random/rng.h"
+#include "common/util/fnv1a.h"
+
+namespace evosig {
+
+std::uint64_t TaskSeed(std::uint64_t experiment_seed, const std::string& job_key, std::uint64_t batch,
+                       std::uint64_t position) {
+  return DeriveSeed(experiment_seed, Fnv1a(job_key), batch, position);
+}
+
+v1::EvaluationTask TaskOf(TaskSpec spec, const v1::SimulationSettings& settings, std::uint64_t seed) {
+  v1::EvaluationTask task;
+  *task.mutable_genome() = std::move(spec.genome);
+  for (auto leg : spec.removed_legs) task.add_removed_legs(leg);
+  task.set_record_joint_targets(spec.record_joint_targets);
+  *task.mutable_settings() = settings;
+  task.set_seed(seed);
+  return task;
+}
+
+}  // namespace evosig
