@@ -2,6 +2,7 @@
 //   run     start an experiment from a preset or a config file
 //   resume  continue one from its newest valid checkpoint
 //   report  rebuild the statistics and the HTML report of a run directory
+//   status  print what a running (or stopped) experiment is doing, from DIR/status.json
 //   replay  evaluate one individual of a run again, exactly, with its full trace
 #include <spdlog/spdlog.h>
 
@@ -14,6 +15,7 @@
 #include "master/replay/replay.h"
 #include "master/run/local_workers.h"
 #include "master/run/runner.h"
+#include "master/run/status_command.h"
 
 namespace {
 
@@ -90,6 +92,11 @@ int main(int argc, char** argv) {
   report_cmd->add_option("dir", report_dir, "Run directory")->required()->check(CLI::ExistingDirectory);
   report_cmd->add_option("--python", python, "Interpreter with matplotlib")->capture_default_str();
   report_cmd->callback([&] { exit_code = Guarded([&] { return analysis::RunReport(report_dir, python); }); });
+
+  std::filesystem::path status_dir;
+  CLI::App* status_cmd = app.add_subcommand("status", "Print DIR/status.json readably: a running master's progress");
+  status_cmd->add_option("dir", status_dir, "Run directory")->required()->check(CLI::ExistingDirectory);
+  status_cmd->callback([&] { exit_code = Guarded([&] { return StatusCommand(status_dir); }); });
 
   std::filesystem::path replay_dir;
   std::string replay_what;

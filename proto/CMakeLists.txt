@@ -1,6 +1,6 @@
 # The generated headers are included as "proto/<name>.pb.h" (FindProtobuf keeps the path
 # relative to the source dir, so one include root serves them and the sources).
-set(EVOSIG_PROTOS genome.proto evaluation.proto wire.proto experiment.proto checkpoint.proto)
+set(EVOSIG_PROTOS genome.proto evaluation.proto wire.proto experiment.proto checkpoint.proto status.proto)
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/gen)
 file(MAKE_DIRECTORY ${gen_dir}/proto)
 add_library(evosig_proto STATIC)

@@ -53,6 +53,15 @@ Broker::Broker(zmq::context_t& context, BrokerSettings settings)
 
 Broker::~Broker() = default;
 
+std::vector<WorkerView> Broker::Workers() const {
+  std::vector<WorkerView> views;
+  const auto now = Clock::now();
+  for (const auto& [identity, w] : workers_)
+    views.push_back(
+        {w.description, w.capacity, w.in_flight.size(), std::chrono::duration<double>(now - w.last_heard).count()});
+  return views;
+}
+
 void Broker::Submit(v1::EvaluationTask task) {
   const std::uint64_t id = task.task_id();
   Task entry;

@@ -31,6 +31,14 @@ struct CompletedTask {
   std::string failure;          // when !ok: why it failed on every attempt
 };
 
+// A connected worker as the status file shows it (read-only view).
+struct WorkerView {
+  std::string description;  // host:pid
+  std::uint32_t capacity = 0;
+  std::size_t in_flight = 0;
+  double last_heard_seconds = 0;
+};
+
 struct BrokerStats {
   std::uint64_t malformed = 0;   // frames dropped as unreadable or misaddressed
   std::uint64_t refused = 0;     // hellos refused (version, build, settings)
@@ -57,6 +65,8 @@ class Broker {
 
   std::size_t worker_count() const { return workers_.size(); }
   std::size_t outstanding() const { return tasks_.size(); }
+  std::size_t queued() const { return queue_.size(); }
+  std::vector<WorkerView> Workers() const;
   const BrokerStats& stats() const { return stats_; }
 
  private:

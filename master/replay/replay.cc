@@ -150,9 +150,9 @@ void PlanRecoveryBest(const ExperimentContext& c, const ReplayTarget& t, ReplayP
 
 std::string Legs(const v1::EvaluationTask& task) {
   if (task.removed_legs().empty()) return "intact";
-  std::string legs;
-  for (auto leg : task.removed_legs()) legs += (legs.empty() ? "" : ",") + std::to_string(leg);
-  return "legs " + legs + " removed";
+  std::string legs = "legs";
+  for (auto leg : task.removed_legs()) legs += fmt::format("{}{}", legs.size() > 4 ? "," : " ", leg);
+  return legs + " removed";
 }
 
 }  // namespace

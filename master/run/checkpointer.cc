@@ -60,6 +60,8 @@ void Checkpointer::Write(Scheduler& scheduler, const SchedulerProgress& progress
   checkpoint.set_elapsed_seconds(elapsed_seconds());
   const auto path = WriteCheckpoint(dir_, checkpoint, config_.checkpoint().keep(), PauseHook(dir_));
   last_ = std::chrono::steady_clock::now();
+  last_wall_ = std::chrono::system_clock::now();
+  written_ = true;
   batches_at_last_ = progress.batches_done;
   spdlog::debug("checkpoint {} written in {:.3f} s", path.filename().string(),
                 std::chrono::duration<double>(last_ - t0).count());

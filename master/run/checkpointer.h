@@ -19,6 +19,10 @@ class Checkpointer {
   void MaybeWrite(Scheduler& scheduler, const SchedulerProgress& progress);
   void Write(Scheduler& scheduler, const SchedulerProgress& progress);
   double elapsed_seconds() const;
+  // The last checkpoint this session wrote: its sequence number and when (none_written before the first).
+  bool none_written() const { return !written_; }
+  std::uint64_t last_sequence() const { return sequence_ - 1; }
+  std::chrono::system_clock::time_point last_written() const { return last_wall_; }
 
  private:
   std::filesystem::path dir_;
@@ -27,6 +31,8 @@ class Checkpointer {
   double elapsed_before_ = 0;
   std::uint64_t batches_at_last_ = 0;
   std::chrono::steady_clock::time_point started_, last_;
+  std::chrono::system_clock::time_point last_wall_;
+  bool written_ = false;
 };
 
 }  // namespace evosig

@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 #include <spdlog/sinks/basic_file_sink.h>
-#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include <csignal>
 #include <deque>
@@ -25,6 +25,7 @@
 #include "master/jobs/job_restore.h"
 #include "master/run/checkpointer.h"
 #include "master/run/local_workers.h"
+#include "master/run/progress.h"
 #include "master/run/results_merge.h"
 #include "master/run/scheduler.h"
 
@@ -34,74 +35,19 @@ namespace {
 std::atomic<bool> g_stop{false};
 void OnStopSignal(int) { g_stop = true; }
 
-void SetUpLogging(const std::filesystem::path& log_dir) {
+std::shared_ptr<ConsoleSink> SetUpLogging(const std::filesystem::path& log_dir) {
   std::filesystem::create_directories(log_dir);
-  auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+  auto console = std::make_shared<ConsoleSink>(isatty(STDERR_FILENO) == 1);
   auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>((log_dir / "master.log").string());
   auto logger = std::make_shared<spdlog::logger>("evosig", spdlog::sinks_init_list{console, file});
   logger->flush_on(spdlog::level::info);
   spdlog::set_default_logger(logger);
+  return console;
 }
-
-std::string Duration(double seconds) {
-  if (!(seconds >= 0) || seconds > 1e9) return "?";
-  const auto s = static_cast<long long>(seconds + 0.5);
-  if (s >= 3600) return fmt::format("{}h{:02d}m", s / 3600, (s % 3600) / 60);
-  if (s >= 60) return fmt::format("{}m{:02d}s", s / 60, s % 60);
-  return fmt::format("{}s", s);
-}
-
-// The live progress line: throughput over the last ~10 s, ETA from the remaining evaluations.
-class ProgressLine {
- public:
-  ProgressLine(std::uint64_t planned, const Broker& broker, const Scheduler& scheduler)
-      : planned_(planned), broker_(broker), scheduler_(scheduler) {}
-
-  void operator()(const SchedulerProgress& p) {
-    const auto now = std::chrono::steady_clock::now();
-    samples_.push_back({now, p.evaluations_done});
-    while (samples_.size() > 2 && now - samples_.front().first > std::chrono::seconds(10)) samples_.pop_front();
-    const double span = std::chrono::duration<double>(now - samples_.front().first).count();
-    const double rate = span > 0 ? (p.evaluations_done - samples_.front().second) / span : 0;
-    struct StageCount {
-      int finished = 0, known = 0;
-      std::uint64_t lowest = UINT64_MAX, highest = 0;  // generations being made by unfinished runs
-    };
-    std::map<Stage, StageCount> stages;
-    for (const auto& job : scheduler_.jobs()) {
-      auto& s = stages[job->stage()];
-      s.known++;
-      if (job->Finished()) {
-        s.finished++;
-        continue;
-      }
-      s.lowest = std::min(s.lowest, job->batch_number());
-      s.highest = std::max(s.highest, job->batch_number());
-    }
-    std::string runs;
-    for (const Stage stage : kStages) {
-      if (!stages.count(stage)) continue;
-      const StageCount& s = stages[stage];
-      runs += fmt::format(" {} {}/{}", StageName(stage), s.finished, s.known);
-      if (IsGenerational(stage) && s.finished < s.known)
-        runs += s.lowest == s.highest ? fmt::format(" (gen {})", s.lowest)
-                                      : fmt::format(" (gen {}-{})", s.lowest, s.highest);
-    }
-    spdlog::info("evals {}/{} ({:.1f}%) | {:.1f} evals/s | {} workers | runs done:{} | ETA {}", p.evaluations_done,
-                 planned_, 100.0 * p.evaluations_done / std::max<std::uint64_t>(planned_, 1), rate,
-                 broker_.worker_count(), runs, rate > 0 ? Duration((planned_ - p.evaluations_done) / rate) : "?");
-  }
-
- private:
-  std::uint64_t planned_;
-  const Broker& broker_;
-  const Scheduler& scheduler_;
-  std::deque<std::pair<std::chrono::steady_clock::time_point, std::uint64_t>> samples_;
-};
 
 // Serves one incarnation of the master: from the jobs in `scheduler` to the end or to a signal.
 int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& options, Broker& broker,
-          Scheduler& scheduler, Checkpointer& checkpointer) {
+          Scheduler& scheduler, Checkpointer& checkpointer, std::shared_ptr<ConsoleSink> console) {
   const auto& config = context->config;
   const auto& out = options.out;
   LocalWorkers workers;
@@ -113,19 +59,21 @@ int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& 
 
   const auto started = std::chrono::steady_clock::now();
   const std::uint64_t done_before = scheduler.progress().evaluations_done;
-  ProgressLine progress(PlannedEvaluations(config), broker, scheduler);
   checkpointer.Write(scheduler, scheduler.progress());  // resumable from the first second
+  ProgressReporter progress(out, config, broker, scheduler, checkpointer, console);
   const auto outcome = scheduler.Run(g_stop, std::ref(progress),
                                      [&](const SchedulerProgress& p) { checkpointer.MaybeWrite(scheduler, p); });
   checkpointer.Write(scheduler, scheduler.progress());
 
   if (outcome == Scheduler::Outcome::kStopped) {
+    progress.Finish(v1::RUN_STATE_STOPPED);
     // Remote workers are not told to stop: to them the master's absence is a pause.
     spdlog::warn("stopped by a signal after a checkpoint; continue with `evosig-master resume {}`", out.string());
     workers.Stop();
     return 0;
   }
   MergeResults(*context);
+  progress.Finish(v1::RUN_STATE_FINISHED);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const auto& p = scheduler.progress();
   spdlog::info(
@@ -201,7 +149,7 @@ int RunExperiment(const v1::ExperimentConfig& config, const ServeOptions& option
     return 2;
   }
   std::filesystem::create_directories(out / "results" / "parts");
-  SetUpLogging(out / "log");
+  auto console = SetUpLogging(out / "log");
   CatchStopSignals();
   WriteFileAtomically(out / "config.textproto", ConfigToText(config));
   auto context = std::make_shared<const ExperimentContext>(config, out);
@@ -213,7 +161,7 @@ int RunExperiment(const v1::ExperimentConfig& config, const ServeOptions& option
     for (std::uint32_t r = 0; r < config.replicates(); ++r)
       scheduler.Add(std::make_unique<EvolutionJob>(context, static_cast<v1::Encoding>(e), r));
   Checkpointer checkpointer(out, context->config, nullptr);
-  return Serve(context, options, broker, scheduler, checkpointer);
+  return Serve(context, options, broker, scheduler, checkpointer, console);
 }
 
 int ResumeExperiment(const ServeOptions& options, const std::string& config_file) {
@@ -223,7 +171,7 @@ int ResumeExperiment(const ServeOptions& options, const std::string& config_file
     spdlog::error("no run directory {}", out.string());
     return 2;
   }
-  SetUpLogging(out / "log");
+  auto console = SetUpLogging(out / "log");
   CatchStopSignals();
   v1::Checkpoint checkpoint;
   try {
@@ -260,7 +208,7 @@ int ResumeExperiment(const ServeOptions& options, const std::string& config_file
   progress.evaluations_failed = checkpoint.evaluations_failed();
   scheduler.set_progress(progress);
   Checkpointer checkpointer(out, context->config, &checkpoint);
-  return Serve(context, options, broker, scheduler, checkpointer);
+  return Serve(context, options, broker, scheduler, checkpointer, console);
 }
 
 }  // namespace evosig

@@ -79,6 +79,8 @@ void Scheduler::Accept(const CompletedTask& completed) {
     shape.set_task_id(completed.task_id);
     running.results[position] = FailedEvaluation(shape, completed.failure);
     ++progress_.evaluations_failed;
+    recent_failures_.push_back({jobs_[index]->key(), completed.failure});
+    if (recent_failures_.size() > kRecentFailures) recent_failures_.pop_front();
   }
   ++progress_.evaluations_done;
   if (--running.missing > 0) return;

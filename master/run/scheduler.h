@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -23,6 +24,12 @@ struct SchedulerProgress {
   std::uint64_t evaluations_failed = 0;  // tasks given up on after max_attempts
   std::size_t jobs_running = 0;
   std::size_t jobs_finished = 0;
+};
+
+// A task given up on: which job it belonged to and why it failed.
+struct FailureRecord {
+  std::string job;
+  std::string reason;
 };
 
 class Scheduler {
@@ -45,6 +52,9 @@ class Scheduler {
 
   const std::vector<std::unique_ptr<Job>>& jobs() const { return jobs_; }
   const SchedulerProgress& progress() const { return progress_; }
+  // The newest failures of this session, oldest first (at most kRecentFailures).
+  static constexpr std::size_t kRecentFailures = 10;
+  const std::deque<FailureRecord>& recent_failures() const { return recent_failures_; }
 
  private:
   struct Running {
@@ -65,6 +75,7 @@ class Scheduler {
   std::unordered_map<std::size_t, std::vector<v1::PartialResult>> restored_partial_;
   std::unordered_map<std::uint64_t, std::pair<std::size_t, std::size_t>> owners_;  // task id -> (job, position)
   SchedulerProgress progress_;
+  std::deque<FailureRecord> recent_failures_;
 };
 
 // The result recorded for a task that failed on every attempt: dead, with the reason.
