@@ -14,6 +14,7 @@
 #include "master/config/config.h"
 #include "master/replay/replay.h"
 #include "master/run/local_workers.h"
+#include "master/run/report_command.h"
 #include "master/run/runner.h"
 #include "master/run/status_command.h"
 
@@ -91,7 +92,7 @@ int main(int argc, char** argv) {
   CLI::App* report_cmd = app.add_subcommand("report", "Recompute the statistics and write DIR/report/index.html");
   report_cmd->add_option("dir", report_dir, "Run directory")->required()->check(CLI::ExistingDirectory);
   report_cmd->add_option("--python", python, "Interpreter with matplotlib")->capture_default_str();
-  report_cmd->callback([&] { exit_code = Guarded([&] { return analysis::RunReport(report_dir, python); }); });
+  report_cmd->callback([&] { exit_code = Guarded([&] { return ReportCommand(report_dir, python); }); });
 
   std::filesystem::path status_dir;
   CLI::App* status_cmd = app.add_subcommand("status", "Print DIR/status.json readably: a running master's progress");

@@ -52,7 +52,8 @@ std::filesystem::path ReportScriptPath() {
   return EVOSIG_REPORT_SCRIPT_DEFAULT;
 }
 
-int RunReport(const std::filesystem::path& run_dir, const std::string& python) {
+int RunReport(const std::filesystem::path& run_dir, const std::string& python,
+              const std::vector<std::string>& script_args) {
   try {
     WriteStatistics(run_dir);
   } catch (const std::exception& e) {
@@ -66,7 +67,12 @@ int RunReport(const std::filesystem::path& run_dir, const std::string& python) {
   }
   spdlog::info("report: {} {}", python, script.string());
   int spawn_error = 0;
-  const int status = RunProcess({python, script.string(), run_dir.string()}, &spawn_error);
+  std::filesystem::path page = run_dir / "report" / "index.html";
+  for (std::size_t i = 0; i + 1 < script_args.size(); ++i)
+    if (script_args[i] == "--out") page = std::filesystem::path(script_args[i + 1]) / "index.html";
+  std::vector<std::string> command = {python, script.string(), run_dir.string()};
+  command.insert(command.end(), script_args.begin(), script_args.end());
+  const int status = RunProcess(command, &spawn_error);
   if (status == -1) {
     spdlog::error("report: cannot run the Python interpreter '{}': {}", python,
                   spawn_error ? std::strerror(spawn_error) : "wait failed");
@@ -76,14 +82,14 @@ int RunReport(const std::filesystem::path& run_dir, const std::string& python) {
     spdlog::warn(
         "report: {} cannot import matplotlib: {} has every table but no figures "
         "(install python3-matplotlib or pass another --python)",
-        python, (run_dir / "report" / "index.html").string());
+        python, page.string());
     return 0;
   }
   if (status != 0) {
     spdlog::error("report: {} {} exited with status {}", python, script.string(), status);
     return 1;
   }
-  spdlog::info("report: wrote {}", (run_dir / "report" / "index.html").string());
+  spdlog::info("report: wrote {}", page.string());
   return 0;
 }
 

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace evosig::analysis {
 
@@ -20,6 +21,8 @@ std::filesystem::path ReportScriptPath();
 // The interpreter with Debian's numpy and matplotlib (not the first python3 on some PATHs).
 inline constexpr const char* kDefaultPython = "/usr/bin/python3";
 
-int RunReport(const std::filesystem::path& run_dir, const std::string& python);
+// `script_args` follow the run directory on the script's command line (e.g. --out, --traces, --partial).
+int RunReport(const std::filesystem::path& run_dir, const std::string& python,
+              const std::vector<std::string>& script_args = {});
 
 }  // namespace evosig::analysis

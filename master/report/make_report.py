@@ -1,6 +1,12 @@
 #!/usr/bin/env python3
 """The HTML report of an evosig run: make_report.py RUN_DIR -> RUN_DIR/report/index.html.
 
+    make_report.py RUN_DIR [--out DIR] [--traces DIR] [--partial TEXT]
+
+--out: where index.html and figures/ go (default RUN_DIR/report); --traces: the replays' trace CSVs
+and results (written by `evosig-master report`; see replays.py); --partial: the run has not finished,
+TEXT says how far it got (shown in a banner).
+
 Reads only files the C++ side wrote: RUN_DIR/config.textproto and RUN_DIR/results/ (the stage
 CSVs, and stats/, kde/ and beneficial.csv from evosig::analysis::WriteStatistics). One
 self-contained page: figures are embedded as base64 PNG; every figure is also written as SVG to
@@ -220,7 +226,7 @@ class Figures:
             return missing(f"Figure “{caption}”: {result}")
         os.makedirs(self.dir, exist_ok=True)
         svg_path = os.path.join(self.dir, fig_id + ".svg")
-        result.savefig(svg_path + ".tmp", format="svg", bbox_inches="tight",
+        result.savefig(svg_path + ".tmp", format="svg", bbox_inches="tight", dpi=150,
                        metadata={"Date": None})
         os.replace(svg_path + ".tmp", svg_path)
         buffer = io.BytesIO()
@@ -315,7 +321,8 @@ def draw_signature_density(run):
                              sharey=True)
     for ax, e in zip(axes[0], panels):
         xs, ys, density = read_kde(run.kde_path(e, "1"))
-        mesh = ax.pcolormesh(xs, ys, density, shading="auto", cmap="viridis")
+        # A raster inside the SVG: 10,000 cells per panel as vectors made the SVG ~10 MB.
+        mesh = ax.pcolormesh(xs, ys, density, shading="auto", cmap="viridis", rasterized=True)
         if density.max() > 0:
             ax.contour(xs, ys, density, levels=np.linspace(0, density.max(), 7)[1:-1],
                        colors="white", linewidths=0.6, alpha=0.8)
@@ -603,6 +610,19 @@ def tools_line():
             "Boost.Math distributions, Gaussian KDE with Eigen).</p>\n")
 
 
+REPLAY_CSS = """
+#replays { display: flex; flex-wrap: wrap; gap: 1em; }
+.replay { border: 1px solid #ccc; padding: .5em; width: 700px; }
+.replay h4 { margin: 0 0 .3em; }
+.replay-body { display: flex; gap: .8em; }
+.replay-canvas { background: #dde6ee; width: 480px; height: 300px; }
+.replay-side { font-size: .85em; }
+.replay-numbers dt { color: #666; } .replay-numbers dd { margin: 0 0 .4em; font-weight: bold; }
+.replay-controls { display: flex; align-items: center; gap: .6em; margin: .3em 0; font-size: .85em; }
+.replay-scrub { width: 260px; }
+.replay-gait { display: block; width: 480px; height: 78px; }
+"""
+
 CSS = """
 body { font-family: sans-serif; max-width: 1150px; margin: 2em auto; color: #222; }
 h1 { font-size: 1.6em; } h2 { border-bottom: 1px solid #ccc; padding-bottom: .2em; margin-top: 2em; }
@@ -615,17 +635,35 @@ figure { margin: 1em 0; } figure img { max-width: 100%; }
 figcaption { font-size: .85em; color: #555; }
 .missing { background: #fff4e0; border-left: 4px solid #f0a030; padding: .4em .8em; }
 .banner { background: #fde8e8; border-left: 4px solid #d04040; padding: .6em 1em; }
+.partial { background: #e8f0fd; border-left: 4px solid #4070d0; padding: .6em 1em; }
 .ok { color: #217a21; } .off { color: #b03030; } .tools { font-size: .85em; color: #555; }
 """
 
 
-def build(run, out_dir):
+def replay_section(run, traces_dir):
+    if FIGURES_ERROR:
+        return missing(f"3-D replays skipped: {FIGURES_ERROR}")
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import replays
+    def order(encoding):  # the paper's order, then any other
+        return ENCODINGS.index(encoding) if encoding in ENCODINGS else len(ENCODINGS)
+
+    text, _ = replays.section(run.config, traces_dir, order, label,
+                              {s: name.split(": ", 1)[-1] for s, name in SCENARIO.items()})
+    return text
+
+
+def build(run, out_dir, traces_dir=None, partial=None):
     figs = Figures(out_dir)
     parts = ["<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">",
              f"<title>evosig report: {esc(os.path.basename(os.path.abspath(run.dir)))}</title>",
-             f"<style>{CSS}</style></head><body>\n",
+             f"<style>{CSS}{REPLAY_CSS}</style></head><body>\n",
              f"<h1>Evolvability signatures — run {esc(os.path.basename(os.path.abspath(run.dir)))}</h1>\n",
              tools_line()]
+    if partial:
+        parts.append(f'<p class="partial"><b>Partial report</b>: the run has not finished ({esc(partial)}). '
+                     f'Every table and figure below is from the rows written so far; rerun '
+                     f'<code>evosig-master report</code> when it has.</p>\n')
     if FIGURES_ERROR:
         parts.append(f'<p class="banner"><b>Figures skipped</b>: numpy/matplotlib could not be '
                      f'imported ({esc(FIGURES_ERROR)}). Every table below is complete; install '
@@ -708,7 +746,10 @@ def build(run, out_dir):
 
     parts.append(gait_frequency_section(run))
 
-    parts.append("<h2>7. All statistics</h2>\n<h3>Kruskal–Wallis tests across encodings</h3>\n")
+    parts.append("<h2>7. The champions walking (3-D replays)</h2>\n")
+    parts.append(replay_section(run, traces_dir))
+
+    parts.append("<h2>8. All statistics</h2>\n<h3>Kruskal–Wallis tests across encodings</h3>\n")
     parts.append(kruskal_section(run))
     parts.append("<h3>Medians ± IQR of every reported quantity</h3>\n"
                  "<p>Quantiles by linear interpolation (numpy's default). signature_* are pooled "
@@ -718,14 +759,30 @@ def build(run, out_dir):
     return "".join(parts)
 
 
+def parse_args(argv):
+    """(run_dir, out_dir, traces_dir, partial), or None for bad usage."""
+    if len(argv) < 2 or not os.path.isdir(argv[1]):
+        return None
+    options = {"--out": None, "--traces": None, "--partial": None}
+    rest = argv[2:]
+    while rest:
+        if rest[0] not in options or len(rest) < 2:
+            return None
+        options[rest[0]] = rest[1]
+        rest = rest[2:]
+    return (argv[1], options["--out"] or os.path.join(argv[1], "report"), options["--traces"],
+            options["--partial"])
+
+
 def main(argv):
-    if len(argv) != 2 or not os.path.isdir(argv[1]):
-        print("usage: make_report.py RUN_DIR", file=sys.stderr)
+    parsed = parse_args(argv)
+    if parsed is None:
+        print("usage: make_report.py RUN_DIR [--out DIR] [--traces DIR] [--partial TEXT]", file=sys.stderr)
         return 2
-    run = Run(argv[1])
-    out_dir = os.path.join(argv[1], "report")
+    run_dir, out_dir, traces_dir, partial = parsed
+    run = Run(run_dir)
     os.makedirs(out_dir, exist_ok=True)
-    page = build(run, out_dir)
+    page = build(run, out_dir, traces_dir, partial)
     index = os.path.join(out_dir, "index.html")
     with open(index + ".tmp", "w", encoding="utf-8") as f:
         f.write(page)

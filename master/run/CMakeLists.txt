@@ -1,5 +1,5 @@
 # Running an experiment: the scheduler that feeds the broker from the jobs, the checkpointer, local
 # workers, the merged result tables and the runner behind `evosig-master run|resume|report`.
 add_library(evosig_run STATIC checkpointer.cc console_sink.cc local_workers.cc progress.cc results_merge.cc runner.cc
-  scheduler.cc status_command.cc)
-target_link_libraries(evosig_run PUBLIC evosig_jobs evosig_cluster evosig_checkpoint spdlog::spdlog)
+  report_command.cc scheduler.cc status_command.cc)
+target_link_libraries(evosig_run PUBLIC evosig_jobs evosig_replay evosig_cluster evosig_checkpoint spdlog::spdlog)

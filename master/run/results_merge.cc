@@ -25,7 +25,9 @@ void Merge(const ExperimentContext& c, const schema::Table& table, const std::ve
   for (const auto& name : part_names) {
     const auto path = c.parts_dir / name;
     if (!std::filesystem::exists(path)) continue;
-    out += ReadWholeFile(path.string());
+    // Complete lines only: a running job may be in the middle of appending one (a partial report).
+    const std::string rows = ReadWholeFile(path.string());
+    out += rows.substr(0, rows.rfind('\n') + 1);
     any = true;
   }
   if (any) WriteFileAtomically(c.results_dir / table.file, out);

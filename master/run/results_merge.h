@@ -7,7 +7,8 @@
 namespace evosig {
 
 // Writes results/{evolution,champions,gait_frequency,signature,recovery,recovery_summary}.csv (each atomically:
-// a temporary file renamed into place). Tables whose stage did not run are not written.
+// a temporary file renamed into place) from context.parts_dir into context.results_dir. Tables whose
+// stage did not run are not written; a part file's last line without its newline is left out.
 void MergeResults(const ExperimentContext& context);
 
 // Total evaluations the config asks for, every stage included (for progress and ETA).

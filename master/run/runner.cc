@@ -26,6 +26,7 @@
 #include "master/run/checkpointer.h"
 #include "master/run/local_workers.h"
 #include "master/run/progress.h"
+#include "master/run/report_command.h"
 #include "master/run/results_merge.h"
 #include "master/run/scheduler.h"
 
@@ -83,7 +84,7 @@ int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& 
   broker.ShutdownWorkers("the experiment is finished");
   workers.Stop();
   if (!options.report) return 0;
-  const int report = analysis::RunReport(out, options.python);
+  const int report = ReportCommand(out, options.python);
   if (report == 0) spdlog::info("report: {}", (out / "report" / "index.html").string());
   return report;
 }

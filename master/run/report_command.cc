@@ -1,0 +1,124 @@
+#include "master/run/report_command.h"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+
+#include "common/eval/trace_csv.h"
+#include "common/genome/encoding.h"
+#include "common/util/atomic_file.h"
+#include "common/util/proto_io.h"
+#include "master/analysis/report_runner.h"
+#include "master/config/config.h"
+#include "master/config/context.h"
+#include "master/replay/replay.h"
+#include "master/run/results_merge.h"
+#include "proto/status.pb.h"
+
+namespace evosig {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A copy of the run as far as it got, in DIR/report/partial-run: the config, the champions and
+// recovery individuals, and result tables merged from the part files' complete rows.
+fs::path PartialSnapshot(const fs::path& run_dir) {
+  const fs::path snapshot = run_dir / "report" / "partial-run";
+  fs::remove_all(snapshot);
+  fs::create_directories(snapshot / "results");
+  fs::copy_file(run_dir / "config.textproto", snapshot / "config.textproto");
+  for (const char* folder : {"champions", "recovery"})
+    if (fs::exists(run_dir / "results" / folder))
+      fs::copy(run_dir / "results" / folder, snapshot / "results" / folder, fs::copy_options::recursive);
+  ExperimentContext context(LoadConfigFile((run_dir / "config.textproto").string()), snapshot);
+  context.parts_dir = run_dir / "results" / "parts";
+  MergeResults(context);
+  return snapshot;
+}
+
+std::string PartialLabel(const fs::path& run_dir) {
+  const fs::path status_file = run_dir / "status.json";
+  if (!fs::exists(status_file)) return "the run has not finished";
+  try {
+    const auto status = ReadJsonFile<v1::RunStatus>(status_file.string());
+    const auto& e = status.evaluations();
+    return fmt::format("{} of {} evaluations ({:.0f}%) when the status was last written", e.done(), e.planned(),
+                       100.0 * e.done() / std::max<std::uint64_t>(e.planned(), 1));
+  } catch (const std::exception&) {
+    return "the run has not finished";
+  }
+}
+
+}  // namespace
+
+bool RunFinished(const fs::path& run_dir) {
+  const fs::path status_file = run_dir / "status.json";
+  if (fs::exists(status_file)) {
+    try {
+      return ReadJsonFile<v1::RunStatus>(status_file.string()).state() == v1::RUN_STATE_FINISHED;
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+  return fs::exists(run_dir / "results" / "evolution.csv");
+}
+
+int WriteReportTraces(const fs::path& run_dir, const fs::path& traces_dir) {
+  fs::remove_all(traces_dir);
+  fs::create_directories(traces_dir);
+  const v1::ExperimentConfig config = LoadConfigFile((run_dir / "config.textproto").string());
+  std::vector<std::string> targets;
+  for (int e : config.encodings())
+    for (std::uint32_t r = 0; r < config.replicates(); ++r) {
+      const std::string run = fmt::format("{}/{}", EncodingName(static_cast<v1::Encoding>(e)), r);
+      const std::string label = fmt::format("{}_{}", EncodingName(static_cast<v1::Encoding>(e)), ReplicateLabel(r));
+      if (!fs::exists(run_dir / "results" / "champions" / (label + ".genome.json"))) continue;
+      targets.push_back(run);
+      for (int s = 1; s <= config.recovery().scenarios_size(); ++s)
+        if (fs::exists(run_dir / "results" / "recovery" / fmt::format("{}_s{}.best.genome.json", label, s)))
+          targets.push_back(fmt::format("{}/scenario={}/best", run, s));
+    }
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const auto& what : targets) {
+    const ReplayTarget target = ParseReplayTarget(what);
+    const ReplayPlan plan = PlanReplay(run_dir, target);
+    const std::string name = ReplayName(target);
+    CsvTraceWriter trace((traces_dir / (name + ".trace.csv")).string());
+    const ReplayOutcome outcome = RunReplay(plan, &trace);
+    trace.Close();
+    WriteJsonFile((traces_dir / (name + ".result.json")).string(), outcome.result);
+    if (!outcome.row_matches || !outcome.result_matches)
+      spdlog::error("report: the replay of {} differs from the stored row: {} instead of {}", plan.description,
+                    outcome.replayed_row, plan.stored_row);
+  }
+  spdlog::info("report: {} replays traced in {:.2f} s", targets.size(),
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return static_cast<int>(targets.size());
+}
+
+int ReportCommand(const fs::path& run_dir, const std::string& python) {
+  const fs::path out = run_dir / "report";
+  const bool finished = RunFinished(run_dir);
+  fs::path source = run_dir;
+  std::vector<std::string> args = {"--out", out.string()};
+  try {
+    if (!finished) {
+      source = PartialSnapshot(run_dir);
+      args.insert(args.end(), {"--partial", PartialLabel(run_dir)});
+      spdlog::info("report: the run has not finished; a partial report from the rows written so far");
+    }
+    const fs::path traces = out / "traces";
+    WriteReportTraces(source, traces);
+    args.insert(args.end(), {"--traces", traces.string()});
+  } catch (const std::exception& e) {
+    spdlog::error("report: {}", e.what());
+    return 1;
+  }
+  const int code = analysis::RunReport(source, python, args);
+  // The page holds what it needs of the traces; `evosig-master replay` writes any of them again.
+  if (code == 0) fs::remove_all(out / "traces");
+  return code;
+}
+
+}  // namespace evosig
