@@ -10,12 +10,12 @@
 #include <sstream>
 
 #include "common/eval/evaluate.h"
+#include "common/eval/trace_csv.h"
 #include "common/genome/encoding.h"
 #include "common/genome/random_genome.h"
 #include "common/genome/validate.h"
 #include "common/sim/settings.h"
 #include "common/util/proto_io.h"
-#include "common/eval/trace_csv.h"
 
 namespace evosig {
 namespace {
@@ -78,7 +78,8 @@ void AddEvalCommand(CLI::App& app, int& exit_code) {
   genome->excludes(random);
   cmd->add_option("--seed", options->seed, "Seed of the random genome and of ODE")->capture_default_str();
   cmd->add_option("--damage", options->damage, "Removed legs, e.g. 1,4")->delimiter(',');
-  cmd->add_option("--trace", options->trace_file, "Write the trace: one CSV row per control step (every body, joint and contact)");
+  cmd->add_option("--trace", options->trace_file,
+                  "Write the trace: one CSV row per control step (every body, joint and contact)");
   cmd->add_option("--settings", options->settings_file, "SimulationSettings overrides (protobuf text format)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--save-genome", options->save_genome, "Write the evaluated genome as JSON");
