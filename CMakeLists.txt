@@ -54,7 +54,7 @@ endif()
 # (found by an installed master), the deployment files and docs beside it.
 include(GNUInstallDirs)
 install(TARGETS evosig-master evosig-worker RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES master/report/make_report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/evosig)
+install(FILES master/report/make_report.py master/report/replays.py DESTINATION ${CMAKE_INSTALL_DATADIR}/evosig)
 install(DIRECTORY deploy/slurm deploy/k8s DESTINATION ${CMAKE_INSTALL_DATADIR}/evosig/deploy)
 install(FILES README.md docs/protocol.md docs/fidelity.md docs/architecture.md docs/deployment.md
   DESTINATION ${CMAKE_INSTALL_DOCDIR})

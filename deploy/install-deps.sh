@@ -14,6 +14,8 @@ PACKAGES=(
   libboost-dev           # header-only Boost.Math: normal and chi-squared tails of the rank tests
   libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
   python3-matplotlib python3-numpy python3-scipy  # report figures; SciPy cross-checks
+  libjs-three            # the report's 3-D replays: three.js, inlined into index.html
+  chromium python3-websocket  # tests/browser/check_report.py: the report in headless Chromium (DevTools protocol)
   python3-deap           # reference NSGA-II for the validation benchmark
   slurm-wlm munge        # deploy/slurm/test_slurm.sh: a throw-away single-node Slurm 22.05 (started by hand, no systemd)
   python3-yaml           # deploy/k8s/check_manifests.py parses the Kubernetes manifests

@@ -22,14 +22,16 @@ RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DEVOSIG_BUILD_TESTS=OFF -DE
  && cmake --build /build -j"$(nproc)" --target evosig-master evosig-worker \
  && install -D -m 755 /build/master/evosig-master /out/usr/local/bin/evosig-master \
  && install -D -m 755 /build/worker/evosig-worker /out/usr/local/bin/evosig-worker \
- && install -D -m 644 master/report/make_report.py /out/usr/local/share/evosig/make_report.py
+ && install -D -m 644 master/report/make_report.py /out/usr/local/share/evosig/make_report.py \
+ && install -D -m 644 master/report/replays.py /out/usr/local/share/evosig/replays.py
 
 # ---- runtime stage: only the shared libraries the binaries link, plus the report's Python ----
 FROM debian:12-slim
 # Every package that provides a library in `objdump -p evosig-* | grep NEEDED` (check_manifests.py
-# verifies this against ldd + dpkg -S), plus the report's interpreter and modules. libc6, libgcc-s1
+# verifies this against ldd + dpkg -S), plus the report's interpreter and modules and three.js (libjs-three,
+# inlined into the report's 3-D replays). libc6, libgcc-s1
 # and libstdc++6 are in debian:12-slim already; they are listed to make the set explicit.
-ARG RUNTIME_PACKAGES="libc6 libgcc-s1 libstdc++6 libode8 libzmq5 libprotobuf32 libspdlog1.10 libfmt9 python3 python3-numpy python3-matplotlib"
+ARG RUNTIME_PACKAGES="libc6 libgcc-s1 libstdc++6 libode8 libzmq5 libprotobuf32 libspdlog1.10 libfmt9 python3 python3-numpy python3-matplotlib libjs-three"
 RUN apt-get update -qq \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $RUNTIME_PACKAGES \
  && rm -rf /var/lib/apt/lists/* \

@@ -39,7 +39,8 @@ DNS1123_LABEL = re.compile(r"^[a-z0-9]([-a-z0-9]*[a-z0-9])?$")
 CONFIG_KEY = re.compile(r"^[-._a-zA-Z0-9]+$")
 VOLUME_SOURCES = {"persistentVolumeClaim", "configMap", "secret", "emptyDir", "hostPath", "projected",
                   "downwardAPI", "nfs", "csi", "ephemeral"}
-REPORT_PYTHON = {"python3", "python3-numpy", "python3-matplotlib"}
+# What the report needs besides the binaries' libraries: its interpreter and modules, and three.js.
+REPORT_PYTHON = {"python3", "python3-numpy", "python3-matplotlib", "libjs-three"}
 
 problems = []
 

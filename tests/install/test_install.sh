@@ -7,7 +7,7 @@ build=$(cd "$1" && pwd)
 work=$(mktemp -d /tmp/evosig_install_XXXXXX)
 trap 'rm -rf "$work"' EXIT
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
-for f in bin/evosig-master bin/evosig-worker share/evosig/make_report.py; do
+for f in bin/evosig-master bin/evosig-worker share/evosig/make_report.py share/evosig/replays.py; do
   [ -e "$work/prefix/$f" ] || { echo "FAIL: $f not installed"; exit 1; }
 done
 unset EVOSIG_REPORT_SCRIPT
@@ -15,6 +15,8 @@ unset EVOSIG_REPORT_SCRIPT
 (cd "$work" && "$work/prefix/bin/evosig-master" run --preset smoke --out "$work/run" --local-workers 2) > "$work/run.log" 2>&1 \
   || { echo "FAIL: installed master exited $?"; tail -20 "$work/run.log"; exit 1; }
 [ -s "$work/run/report/index.html" ] || { echo "FAIL: no report"; tail -20 "$work/run.log"; exit 1; }
+grep -q "replay-canvas" "$work/run/report/index.html" \
+  || { echo "FAIL: the report has no 3-D replays (the installed replays.py?)"; exit 1; }
 grep -q "report: .*$work/prefix/share/evosig/make_report.py" "$work/run/log/master.log" \
   || { echo "FAIL: the report did not use the installed script"; grep "report:" "$work/run/log/master.log"; exit 1; }
 grep -q "$work/prefix/bin/evosig-worker" "$work/run/log/master.log" \
