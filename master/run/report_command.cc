@@ -21,19 +21,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A copy of the run as far as it got, in DIR/report/partial-run: the config, the champions and
-// recovery individuals, and result tables merged from the part files' complete rows.
+// A copy of the run as far as it got, in DIR/report/partial-run: the config, the part files, the
+// champions and recovery individuals, and result tables merged from the part files' complete rows.
 fs::path PartialSnapshot(const fs::path& run_dir) {
   const fs::path snapshot = run_dir / "report" / "partial-run";
   fs::remove_all(snapshot);
   fs::create_directories(snapshot / "results");
   fs::copy_file(run_dir / "config.textproto", snapshot / "config.textproto");
-  for (const char* folder : {"champions", "recovery"})
+  for (const char* folder : {"parts", "champions", "recovery"})
     if (fs::exists(run_dir / "results" / folder))
       fs::copy(run_dir / "results" / folder, snapshot / "results" / folder, fs::copy_options::recursive);
-  ExperimentContext context(LoadConfigFile((run_dir / "config.textproto").string()), snapshot);
-  context.parts_dir = run_dir / "results" / "parts";
-  MergeResults(context);
+  MergeResults(ExperimentContext(LoadConfigFile((run_dir / "config.textproto").string()), snapshot));
   return snapshot;
 }
 
@@ -80,21 +78,28 @@ int WriteReportTraces(const fs::path& run_dir, const fs::path& traces_dir) {
           targets.push_back(fmt::format("{}/scenario={}/best", run, s));
     }
   const auto t0 = std::chrono::steady_clock::now();
+  int traced = 0;
   for (const auto& what : targets) {
-    const ReplayTarget target = ParseReplayTarget(what);
-    const ReplayPlan plan = PlanReplay(run_dir, target);
-    const std::string name = ReplayName(target);
-    CsvTraceWriter trace((traces_dir / (name + ".trace.csv")).string());
-    const ReplayOutcome outcome = RunReplay(plan, &trace);
-    trace.Close();
-    WriteJsonFile((traces_dir / (name + ".result.json")).string(), outcome.result);
-    if (!outcome.row_matches || !outcome.result_matches)
-      spdlog::error("report: the replay of {} differs from the stored row: {} instead of {}", plan.description,
-                    outcome.replayed_row, plan.stored_row);
+    try {
+      const ReplayTarget target = ParseReplayTarget(what);
+      const ReplayPlan plan = PlanReplay(run_dir, target);
+      const std::string name = ReplayName(target);
+      CsvTraceWriter trace((traces_dir / (name + ".trace.csv")).string());
+      const ReplayOutcome outcome = RunReplay(plan, &trace);
+      trace.Close();
+      WriteJsonFile((traces_dir / (name + ".result.json")).string(), outcome.result);
+      if (!outcome.row_matches || !outcome.result_matches)
+        spdlog::error("report: the replay of {} differs from the stored row: {} instead of {}", plan.description,
+                      outcome.replayed_row, plan.stored_row);
+      ++traced;
+    } catch (const std::exception& e) {
+      // One individual the page cannot show (a row not written yet) leaves the others.
+      spdlog::warn("report: no 3-D replay of {}: {}", what, e.what());
+    }
   }
-  spdlog::info("report: {} replays traced in {:.2f} s", targets.size(),
+  spdlog::info("report: {} replays traced in {:.2f} s", traced,
                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  return static_cast<int>(targets.size());
+  return traced;
 }
 
 int ReportCommand(const fs::path& run_dir, const std::string& python) {

@@ -201,7 +201,9 @@ TEST(StatusTest, RunningStoppedAndKilled) {
   {
     Process master({kMaster, "resume", dir.string(), "--local-workers", "1", "--no-report"},
                    (dir / "master.out").string());
-    for (int i = 0; i < 3000 && status().exit_code != 0; ++i)
+    // Running again, and far enough for a champion (the partial report then plays it).
+    const fs::path champion = dir / "results/champions/direct_r00.genome.json";
+    for (int i = 0; i < 6000 && (status().exit_code != 0 || !fs::exists(champion)); ++i)
       ASSERT_EQ(master.Wait(std::chrono::milliseconds(20)), -1) << "the resumed master ended before it was observed";
     master.Signal(SIGKILL);
     master.Wait(std::chrono::seconds(10));
@@ -211,7 +213,9 @@ TEST(StatusTest, RunningStoppedAndKilled) {
   EXPECT_NE(s.out.find("NOT RUNNING"), std::string::npos) << s.out;
   const auto report = RunCommandSeparately(kMaster + " report " + dir.string());
   EXPECT_EQ(report.exit_code, 0) << report.err;
-  EXPECT_NE(ReadFile(dir / "report/index.html").find("Partial report"), std::string::npos);
+  const std::string page = ReadFile(dir / "report/index.html");
+  EXPECT_NE(page.find("Partial report"), std::string::npos);
+  EXPECT_NE(page.find("data-replay=\"direct_r00\""), std::string::npos) << "the champion so far is played";
 }
 
 }  // namespace
