@@ -59,6 +59,9 @@ TEST_F(ReportTest, FullRunHasEveryFigureTableAndTheHeadlineComparison) {
   EXPECT_NE(html.find("78.9 %"), std::string::npos);
   EXPECT_NE(html.find("matplotlib"), std::string::npos);
   EXPECT_EQ(html.find("Traceback"), std::string::npos);
+  // No traces were given: the replay section says so. The density heat map is a raster in its SVG.
+  EXPECT_NE(html.find("No 3-D replays"), std::string::npos);
+  EXPECT_NE(ReadText(dir.path() / "report/figures/fig-signature-density.svg").find("<image"), std::string::npos);
 }
 
 TEST_F(ReportTest, WithoutMatplotlibEveryTableIsStillWritten) {
