@@ -129,7 +129,11 @@ def section(run_config_text, traces_dir, order, label_of, scenario_names):
                 f'libjs-three, or set EVOSIG_THREE_JS).</p>\n'), 0
     geo = geometry(run_config_text)
     traced = [(run, s, paths) for run, by in runs.items() for s, paths in sorted(by.items())]
-    steps = max(1, max(sum(1 for _ in open(p[0])) - 1 for _, _, p in traced))
+    def rows(path):
+        with open(path) as f:
+            return sum(1 for _ in f) - 1
+
+    steps = max(1, max(rows(p[0]) for _, _, p in traced))
     stride = MIN_STRIDE
     while frame_bytes(steps, stride) * len(traced) > FRAME_BYTES_BUDGET:
         stride += 1
@@ -142,11 +146,15 @@ def section(run_config_text, traces_dir, order, label_of, scenario_names):
         views = []
         for s, (trace, result) in sorted(runs[run].items()):
             col, data = read_trace(trace)
+            if len(data) < 2:  # stopped at a death in its first step: nothing to play
+                continue
             packed = pack(col, data, stride)
             packed["scenario"] = s
             packed["name"] = "intact" if s == 0 else scenario_names.get(s, f"scenario {s}")
             packed["result"] = result_summary(result)
             views.append(packed)
+        if not views:
+            continue
         players.append({"id": run, "title": f"{label_of(encoding)} — replicate {int(replicate)}",
                         "encoding": encoding, "views": views})
     data = json.dumps({"geometry": geo, "players": players}, separators=(",", ":"))

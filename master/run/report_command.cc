@@ -21,17 +21,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A copy of the run as far as it got, in DIR/report/partial-run: the config, the part files, the
-// champions and recovery individuals, and result tables merged from the part files' complete rows.
+// A copy of the run as far as it got, in DIR/report/partial-run: the config, the champions and
+// recovery individuals, and result tables merged from the part files' complete rows.
 fs::path PartialSnapshot(const fs::path& run_dir) {
   const fs::path snapshot = run_dir / "report" / "partial-run";
   fs::remove_all(snapshot);
   fs::create_directories(snapshot / "results");
   fs::copy_file(run_dir / "config.textproto", snapshot / "config.textproto");
-  for (const char* folder : {"parts", "champions", "recovery"})
+  for (const char* folder : {"champions", "recovery"})
     if (fs::exists(run_dir / "results" / folder))
       fs::copy(run_dir / "results" / folder, snapshot / "results" / folder, fs::copy_options::recursive);
-  MergeResults(ExperimentContext(LoadConfigFile((run_dir / "config.textproto").string()), snapshot));
+  ExperimentContext context(LoadConfigFile((run_dir / "config.textproto").string()), snapshot);
+  context.parts_dir = run_dir / "results" / "parts";
+  MergeResults(context);
   return snapshot;
 }
 
@@ -113,8 +115,9 @@ int ReportCommand(const fs::path& run_dir, const std::string& python) {
       args.insert(args.end(), {"--partial", PartialLabel(run_dir)});
       spdlog::info("report: the run has not finished; a partial report from the rows written so far");
     }
+    // From the run itself: replays read the part files' complete rows, also while the run goes on.
     const fs::path traces = out / "traces";
-    WriteReportTraces(source, traces);
+    WriteReportTraces(run_dir, traces);
     args.insert(args.end(), {"--traces", traces.string()});
   } catch (const std::exception& e) {
     spdlog::error("report: {}", e.what());
