@@ -249,17 +249,13 @@ PLAYER_JS = r"""
     const ground = new THREE.Mesh(new THREE.PlaneBufferGeometry(20, 20),
                                   new THREE.MeshLambertMaterial({color: 0xb8c4a8}));
     this.scene.add(ground);
-    const grid = new THREE.GridHelper(20, 100, 0x889080, 0x9aa591);
-    grid.rotation.x = Math.PI / 2;
-    grid.position.z = 0.0005;
-    this.scene.add(grid);
     this.bodies = [new THREE.Mesh(new THREE.BoxBufferGeometry(geo.torso_size_x, geo.torso_size_y, geo.torso_size_z),
                                   torsoMaterial)];
     for (let leg = 0; leg < 6; ++leg)
       for (let j = 0; j < 3; ++j) this.bodies.push(capsule(segment[j][0], segment[j][1], legMaterials[j]));
     for (const b of this.bodies) this.scene.add(b);
     this.trailGeometry = new THREE.BufferGeometry();
-    this.trail = new THREE.Line(this.trailGeometry, new THREE.LineBasicMaterial({color: 0xc02020}));
+    this.trail = new THREE.Line(this.trailGeometry, new THREE.LineBasicMaterial({color: 0xd01010}));
     this.scene.add(this.trail);
     this.camera = new THREE.PerspectiveCamera(40, W / H, 0.01, 50);
     this.camera.up.set(0, 0, 1);
@@ -278,7 +274,7 @@ PLAYER_JS = r"""
     if (!this.view.torsoXYZ) decode(this.view);
     const v = this.view, points = new Float32Array(v.frames * 3);
     for (let f = 0; f < v.frames; ++f)
-      for (let a = 0; a < 3; ++a) points[3 * f + a] = v.torsoXYZ[3 * f + a] + (a === 2 ? -0.03 : 0);
+      for (let a = 0; a < 3; ++a) points[3 * f + a] = a === 2 ? 0.004 : v.torsoXYZ[3 * f + a];  // on the ground
     this.trailGeometry.setAttribute("position", new THREE.BufferAttribute(points, 3));
     for (let leg = 0; leg < 6; ++leg)
       for (let j = 0; j < 3; ++j) this.bodies[1 + 3 * leg + j].visible = v.present[leg];
