@@ -8,6 +8,7 @@
 #   jobs/        one job per stage (evolution, signature, gait frequency, recovery) and their part files
 #   run/         the orchestration: scheduler, checkpointer, local workers, result tables, the runner
 #   plan/        the cost of an experiment before it runs: calibration, measured rates, projection
+#   replay/      one individual of a run evaluated again, exactly, with its trace
 add_subdirectory(moea)
 add_subdirectory(hexapod)
 add_subdirectory(analysis)
@@ -15,8 +16,9 @@ add_subdirectory(cluster)
 add_subdirectory(checkpoint)
 add_subdirectory(config)
 add_subdirectory(jobs)
+add_subdirectory(replay)
 add_subdirectory(run)
 add_subdirectory(plan)
 
 add_executable(evosig-master main.cc)
-target_link_libraries(evosig-master PRIVATE evosig_run evosig_plan CLI11::CLI11)
+target_link_libraries(evosig-master PRIVATE evosig_run evosig_plan evosig_replay CLI11::CLI11)

@@ -9,6 +9,7 @@
 #include "common/util/contact_bits.h"
 #include "common/util/fnv1a.h"
 #include "master/run/evaluation_reuse.h"
+#include "master/jobs/task_of.h"
 
 namespace evosig {
 
@@ -66,6 +67,7 @@ bool Scheduler::StartBatch(std::size_t index, std::vector<v1::PartialResult> par
     --running.missing;
   }
   ++progress_.jobs_running;
+  const std::string key = job.key();
   if (reuse_ && running.missing > 0) {
     std::vector<bool> have(batch.size());
     for (std::size_t i = 0; i < batch.size(); ++i) have[i] = running.results[i].has_value();
@@ -77,6 +79,8 @@ bool Scheduler::StartBatch(std::size_t index, std::vector<v1::PartialResult> par
       if (plan.known[i]) {
         running.results[i] = std::move(plan.known[i]);
         running.results[i]->clear_task_id();
+        // The seed this task would have been evaluated with: with reuse off the result says the same.
+        running.results[i]->set_seed(TaskSeed(seed_, key, job.batch_number(), i));
       }
       running.copy_of[i] = plan.copy_of[i];
     }
@@ -84,18 +88,12 @@ bool Scheduler::StartBatch(std::size_t index, std::vector<v1::PartialResult> par
     running.reused = plan.reused;
   }
   if (running.missing == 0) return true;
-  const std::uint64_t job_hash = Fnv1a(job.key());
   for (std::size_t i = 0; i < batch.size(); ++i) {
     if (running.results[i] || running.copy_of[i]) continue;
-    v1::EvaluationTask task;
+    v1::EvaluationTask task =
+        TaskOf(std::move(batch[i]), config_.simulation(), TaskSeed(seed_, key, job.batch_number(), i));
     const std::uint64_t id = id_prefix_ | (next_id_++ & 0xffffffffffffULL);
     task.set_task_id(id);
-    *task.mutable_genome() = std::move(batch[i].genome);
-    for (auto leg : batch[i].removed_legs) task.add_removed_legs(leg);
-    task.set_record_joint_targets(batch[i].record_joint_targets);
-    *task.mutable_settings() = config_.simulation();
-    // The ODE seed depends on what is evaluated, never on when or where.
-    task.set_seed(DeriveSeed(seed_, job_hash, job.batch_number(), i));
     owners_[id] = {index, i};
     broker_.Submit(std::move(task));
   }
@@ -118,6 +116,8 @@ void Scheduler::Accept(const CompletedTask& completed) {
     shape.set_task_id(completed.task_id);
     running.results[position] = FailedEvaluation(shape, completed.failure);
     ++progress_.evaluations_failed;
+    recent_failures_.push_back({jobs_[index]->key(), completed.failure});
+    if (recent_failures_.size() > kRecentFailures) recent_failures_.pop_front();
   }
   ++progress_.evaluations_done;
   if (--running.missing > 0) return;
@@ -126,10 +126,13 @@ void Scheduler::Accept(const CompletedTask& completed) {
 
 std::vector<std::size_t> Scheduler::FinishBatch(std::size_t index) {
   Running& running = running_[index];
-  // A copy's source is never a copy itself, so one pass fills them all.
-  for (std::size_t i = 0; i < running.copy_of.size(); ++i)
-    if (running.copy_of[i]) running.results[i] = running.results[*running.copy_of[i]];
   Job& job = *jobs_[index];
+  // A copy's source is never a copy itself, so one pass fills them all.
+  for (std::size_t i = 0; i < running.copy_of.size(); ++i) {
+    if (!running.copy_of[i]) continue;
+    running.results[i] = running.results[*running.copy_of[i]];
+    running.results[i]->set_seed(TaskSeed(seed_, job.key(), job.batch_number(), i));  // its own, as evaluated
+  }
   EvaluationTally& tally = progress_.tallies[{job.stage(), job.encoding()}];
   tally.tasks += running.results.size();
   tally.reused += running.reused;

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <deque>
 #include <functional>
 #include <map>
 #include <memory>
@@ -30,6 +31,12 @@ struct SchedulerProgress {
   std::size_t jobs_finished = 0;
 };
 
+// A task given up on: which job it belonged to and why it failed.
+struct FailureRecord {
+  std::string job;
+  std::string reason;
+};
+
 class Scheduler {
  public:
   enum class Outcome { kFinished, kStopped };
@@ -53,6 +60,9 @@ class Scheduler {
 
   const std::vector<std::unique_ptr<Job>>& jobs() const { return jobs_; }
   const SchedulerProgress& progress() const { return progress_; }
+  // The newest failures of this session, oldest first (at most kRecentFailures).
+  static constexpr std::size_t kRecentFailures = 10;
+  const std::deque<FailureRecord>& recent_failures() const { return recent_failures_; }
 
  private:
   struct Running {
@@ -82,6 +92,7 @@ class Scheduler {
   std::unordered_map<std::size_t, std::vector<v1::PartialResult>> restored_partial_;
   std::unordered_map<std::uint64_t, std::pair<std::size_t, std::size_t>> owners_;  // task id -> (job, position)
   SchedulerProgress progress_;
+  std::deque<FailureRecord> recent_failures_;
 };
 
 // The result recorded for a task that failed on every attempt: dead, with the reason.
