@@ -5,3 +5,7 @@ add_executable(evosig-checkpoint-bench checkpoint/checkpoint_bench.cc)
 target_link_libraries(evosig-checkpoint-bench PRIVATE evosig_checkpoint evosig_genome)
 
 add_subdirectory(evolution)
+
+# Many synthetic workers over real CURVE connections from one process (bench/cluster/run_swarm_bench.sh).
+add_executable(evosig-swarm cluster/swarm.cc)
+target_link_libraries(evosig-swarm PRIVATE evosig_transport evosig_settings CLI11::CLI11)

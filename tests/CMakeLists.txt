@@ -63,3 +63,10 @@ set_tests_properties(install_smoke PROPERTIES TIMEOUT 600)
 
 # The house style (.clang-format), checked on every C++ file.
 add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${PROJECT_SOURCE_DIR})
+
+# Across hosts: network namespaces joined by a userspace link emulator (tests/netns), CURVE on, every
+# result tree compared with a loopback run: delay and loss, a partitioned worker host, the master's
+# link down, the master killed and resumed on another address. Needs root and /dev/net/tun.
+add_test(NAME netns_cluster COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns/test_netns.sh ${CMAKE_BINARY_DIR}
+  delay partition master-link master-move)
+set_tests_properties(netns_cluster PROPERTIES TIMEOUT 900 LABELS "netns;root")

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
       "  evosig-worker eval ...                      evaluate one genome locally"};
   evosig::WorkerOptions options;
   app.add_option("--connect", options.endpoint, "The master's endpoint, e.g. tcp://10.0.0.1:5555");
+  app.add_option("--endpoint-file", options.endpoint_file,
+                 "The master's rendezvous file (RUN_DIR/master.endpoint), read again at every reconnection");
   app.add_option("--capacity", options.capacity, "Tasks held at once")->capture_default_str()->check(CLI::Range(1, 64));
   app.add_option("--max-silence", options.max_silence_seconds, "Exit after the master is silent this long (s)")
       ->capture_default_str();
@@ -45,7 +47,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (app.got_subcommand("eval") || app.got_subcommand("keygen")) return exit_code;
-  if (options.endpoint.empty()) {
+  if (options.endpoint.empty() && options.endpoint_file.empty()) {
     std::fprintf(stderr, "%s", app.help().c_str());
     return 2;
   }

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <csignal>
 #include <deque>
+#include <fstream>
 #include <random>
 #include <thread>
 
@@ -31,10 +32,20 @@ std::string HostName() {
   return name;
 }
 
+// The first line of the rendezvous file, or "" while it is missing or empty (the master rewrites it
+// atomically, so a partial line is never seen).
+std::string ReadEndpointFile(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
 // Paranoid-Pirate style reconnection: a fresh socket (and routing id) per attempt, with backoff.
 class MasterConnection {
  public:
-  MasterConnection(zmq::context_t& context, const WorkerOptions& options) : context_(context), options_(options) {
+  MasterConnection(zmq::context_t& context, const WorkerOptions& options)
+      : context_(context), options_(options), endpoint_(options.endpoint) {
     if (!options.master_key_file.empty()) {
       master_key_ = ReadKeyFile(options.master_key_file);
       secret_key_ = ReadKeyFile(options.key_file);
@@ -42,7 +53,20 @@ class MasterConnection {
     }
   }
 
+  // The endpoint to use now: the rendezvous file's if it names one.
+  std::string Wanted() const {
+    if (options_.endpoint_file.empty()) return endpoint_;
+    const std::string named = ReadEndpointFile(options_.endpoint_file);
+    return named.empty() ? endpoint_ : named;
+  }
+  bool Moved() const { return Wanted() != endpoint_; }
+  const std::string& endpoint() const { return endpoint_; }
+
   void Open() {
+    if (const std::string wanted = Wanted(); wanted != endpoint_) {
+      spdlog::info("the master's endpoint is now {} (was {})", wanted, endpoint_.empty() ? "unknown" : endpoint_);
+      endpoint_ = wanted;
+    }
     socket_ = std::make_unique<zmq::socket_t>(context_, zmq::socket_type::dealer);
     socket_->set(zmq::sockopt::linger, 0);
     socket_->set(zmq::sockopt::maxmsgsize, kMaxMessageBytes);
@@ -56,7 +80,7 @@ class MasterConnection {
     std::random_device entropy;  // routing ids only need to differ, not to be reproducible
     socket_->set(zmq::sockopt::routing_id,
                  "w-" + HostName() + "-" + std::to_string(getpid()) + "-" + std::to_string(entropy()));
-    socket_->connect(options_.endpoint);
+    socket_->connect(endpoint_);
     welcomed_ = false;
     last_heard_ = Clock::now();
     auto hello = MakeEnvelope();
@@ -69,7 +93,12 @@ class MasterConnection {
     Send(hello);
   }
 
-  void Send(const v1::Envelope& e) { socket_->send(Pack(e), zmq::send_flags::dontwait); }
+  void Send(const v1::Envelope& e) {
+    socket_->send(Pack(e), zmq::send_flags::dontwait);
+    last_sent_ = Clock::now();
+  }
+  // Any message is a sign of life to the master: heartbeats only when nothing else went out.
+  bool BeatDue() const { return Clock::now() - last_sent_ >= interval_; }
   zmq::socket_t& socket() { return *socket_; }
   bool welcomed() const { return welcomed_; }
   void set_welcomed(const v1::Welcome& w) {
@@ -85,11 +114,13 @@ class MasterConnection {
   zmq::context_t& context_;
   const WorkerOptions& options_;
   std::unique_ptr<zmq::socket_t> socket_;
+  std::string endpoint_;
   std::string master_key_, public_key_, secret_key_;
   bool welcomed_ = false;
   milliseconds interval_{1000};
   std::uint32_t liveness_ = 5;
   Clock::time_point last_heard_;
+  Clock::time_point last_sent_;
 };
 
 }  // namespace
@@ -104,10 +135,21 @@ int RunWorker(const WorkerOptions& options) {
   std::thread evaluator([&] { RunEvaluator(context, stop, options.synthetic); });
 
   MasterConnection master(context, options);
+  // A worker started before its master waits for the rendezvous file.
+  const auto started = Clock::now();
+  while (master.Wanted().empty() && !g_signalled) {
+    if (std::chrono::duration<double>(Clock::now() - started).count() > options.max_silence_seconds) {
+      spdlog::info("no endpoint in {} after {:.0f} s; stopping", options.endpoint_file, options.max_silence_seconds);
+      stop = true;
+      pipe.send(zmq::message_t(), zmq::send_flags::dontwait);
+      evaluator.join();
+      return 0;
+    }
+    std::this_thread::sleep_for(milliseconds(100));
+  }
   master.Open();
-  spdlog::info("worker {} connecting to {} (capacity {})", getpid(), options.endpoint, options.capacity);
+  spdlog::info("worker {} connecting to {} (capacity {})", getpid(), master.endpoint(), options.capacity);
   std::deque<v1::Envelope> unsent;  // outcomes finished while the master was away
-  auto last_beat = Clock::now();
   auto last_contact = Clock::now();
   milliseconds backoff(1000);
   int exit_code = 0;
@@ -177,11 +219,10 @@ int RunWorker(const WorkerOptions& options) {
       }
     }
     const auto now = Clock::now();
-    if (now - last_beat >= master.interval()) {
+    if (master.BeatDue()) {
       auto beat = MakeEnvelope();
       beat.mutable_heartbeat();
       master.Send(beat);
-      last_beat = now;
     }
     if (std::chrono::duration<double>(now - last_contact).count() > options.max_silence_seconds) {
       spdlog::info("the master has been silent for {:.0f} s; stopping", options.max_silence_seconds);
@@ -190,7 +231,9 @@ int RunWorker(const WorkerOptions& options) {
     if (master.Silent()) {
       // The master may be restarting from a checkpoint: a pause, not a failure. Reconnect with backoff.
       spdlog::warn("no word from the master for a while; reconnecting in {} ms", backoff.count());
-      std::this_thread::sleep_for(std::min(backoff, milliseconds(32000)));
+      // In slices: a master that moved (a new rendezvous file) is followed at once.
+      const auto resume_at = Clock::now() + std::min(backoff, milliseconds(32000));
+      while (Clock::now() < resume_at && !g_signalled && !master.Moved()) std::this_thread::sleep_for(milliseconds(50));
       backoff = std::min(backoff * 2, milliseconds(32000));
       master.Open();
     }

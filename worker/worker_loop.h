@@ -9,7 +9,10 @@
 namespace evosig {
 
 struct WorkerOptions {
-  std::string endpoint;              // tcp://HOST:PORT of the master's ROUTER
+  std::string endpoint;  // tcp://HOST:PORT of the master's ROUTER
+  // The master's rendezvous file (RUN_DIR/master.endpoint): read at every (re)connection, so a
+  // master that comes back on another host or port is followed. Overrides `endpoint` when readable.
+  std::string endpoint_file;
   std::uint32_t capacity = 2;        // tasks held at once: one evaluating, one queued
   double max_silence_seconds = 600;  // exit when the master has been silent this long
   bool synthetic = false;            // benchmark only: answer at once without simulating

@@ -48,7 +48,6 @@ Broker::Broker(zmq::context_t& context, BrokerSettings settings)
   }
   socket_.bind(settings_.bind);
   endpoint_ = AdvertisedEndpoint(socket_.get(zmq::sockopt::last_endpoint));
-  last_beat_ = Clock::now();
 }
 
 Broker::~Broker() = default;
@@ -157,13 +156,12 @@ void Broker::OnHello(const std::string& identity, const v1::Envelope& envelope) 
   }
   std::vector<CompletedTask> ignored;
   if (workers_.count(identity)) Forget(identity, "said hello again", ignored);
-  Worker w;
+  Worker& w = workers_[identity];
   w.capacity = std::clamp<std::uint32_t>(hello.capacity(), 1, 64);
   w.last_heard = Clock::now();
   w.description = hello.host() + ":" + std::to_string(hello.pid());
-  workers_.emplace(identity, std::move(w));
-  spdlog::info("worker {} joined (capacity {}); {} connected", workers_[identity].description,
-               workers_[identity].capacity, workers_.size());
+  MarkReady(identity, w);
+  spdlog::info("worker {} joined (capacity {}); {} connected", w.description, w.capacity, workers_.size());
   auto welcome = MakeEnvelope();
   welcome.mutable_welcome()->set_heartbeat_interval_ms(settings_.heartbeat_interval_ms);
   welcome.mutable_welcome()->set_liveness(settings_.liveness);
@@ -226,12 +224,20 @@ void Broker::Release(const std::string& identity, std::uint64_t task_id) {
   if (w == workers_.end()) return;
   auto& f = w->second.in_flight;
   f.erase(std::remove(f.begin(), f.end(), task_id), f.end());
+  MarkReady(identity, w->second);
+}
+
+void Broker::MarkReady(const std::string& identity, Worker& worker) {
+  if (worker.ready || worker.in_flight.size() >= worker.capacity) return;
+  worker.ready = true;
+  ready_.push_back(identity);
 }
 
 bool Broker::SendTo(const std::string& identity, const v1::Envelope& envelope) {
   try {
     socket_.send(zmq::buffer(identity), zmq::send_flags::sndmore | zmq::send_flags::dontwait);
     socket_.send(Pack(envelope), zmq::send_flags::dontwait);
+    if (auto w = workers_.find(identity); w != workers_.end()) w->second.last_sent = Clock::now();
     return true;
   } catch (const zmq::error_t& e) {
     // router_mandatory: the peer is gone (EHOSTUNREACH) or cannot take more (EAGAIN).
@@ -241,55 +247,58 @@ bool Broker::SendTo(const std::string& identity, const v1::Envelope& envelope) {
 }
 
 void Broker::Dispatch() {
-  bool progress = true;
   std::vector<CompletedTask> lost;  // Forget cannot complete tasks from here: they are requeued
-  while (progress && !queue_.empty()) {
-    progress = false;
-    for (auto w = workers_.begin(); w != workers_.end() && !queue_.empty();) {
-      Worker& worker = w->second;
-      if (worker.in_flight.size() >= worker.capacity) {
-        ++w;
-        continue;
-      }
-      const std::uint64_t id = queue_.front();
-      queue_.pop_front();
-      auto t = tasks_.find(id);
-      if (t == tasks_.end()) continue;  // completed meanwhile
-      auto envelope = MakeEnvelope();
-      *envelope.mutable_task() = t->second.task;
-      const std::string identity = w->first;
-      ++w;
-      if (!SendTo(identity, envelope)) {
-        queue_.push_front(id);
-        Forget(identity, "unreachable", lost);
-        continue;
-      }
-      t->second.worker = identity;
-      t->second.sent_to.push_back(identity);
-      t->second.deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                              std::chrono::duration<double>(settings_.task_timeout_seconds));
-      workers_[identity].in_flight.push_back(id);
-      progress = true;
+  // One task per ready worker per turn (round robin); only workers with spare credit are visited.
+  while (!queue_.empty() && !ready_.empty()) {
+    const std::string identity = std::move(ready_.front());
+    ready_.pop_front();
+    auto w = workers_.find(identity);
+    if (w == workers_.end()) continue;  // forgotten since it became ready
+    w->second.ready = false;
+    if (w->second.in_flight.size() >= w->second.capacity) continue;
+    const std::uint64_t id = queue_.front();
+    queue_.pop_front();
+    auto t = tasks_.find(id);
+    if (t == tasks_.end()) {  // completed meanwhile
+      MarkReady(identity, w->second);
+      continue;
     }
+    auto envelope = MakeEnvelope();
+    *envelope.mutable_task() = t->second.task;
+    if (!SendTo(identity, envelope)) {
+      queue_.push_front(id);
+      Forget(identity, "unreachable", lost);
+      continue;
+    }
+    t->second.worker = identity;
+    t->second.sent_to.push_back(identity);
+    t->second.deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                            std::chrono::duration<double>(settings_.task_timeout_seconds));
+    w->second.in_flight.push_back(id);
+    MarkReady(identity, w->second);
   }
 }
 
 void Broker::Maintain(std::vector<CompletedTask>& done) {
   const auto now = Clock::now();
   const auto interval = std::chrono::milliseconds(settings_.heartbeat_interval_ms);
-  if (now - last_beat_ >= interval) {
-    auto beat = MakeEnvelope();
-    beat.mutable_heartbeat();
-    for (const auto& [identity, worker] : workers_) SendTo(identity, beat);
-    last_beat_ = now;
-  }
   // The scans below visit every worker and every outstanding task: not after every message (at
   // tens of thousands of results a second), but a few times per heartbeat interval.
   if (now - last_scan_ < std::min(interval / 4, std::chrono::milliseconds(100))) return;
   last_scan_ = now;
   std::vector<std::string> silent;
-  for (const auto& [identity, worker] : workers_)
-    if (now - worker.last_heard > interval * settings_.liveness) silent.push_back(identity);
+  for (const auto& [identity, worker] : workers_) {
+    if (now - worker.last_heard > interval * settings_.liveness) {
+      silent.push_back(identity);
+      continue;
+    }
+    // A worker that was sent a task within the interval has heard from us: no heartbeat needed.
+    if (now - worker.last_sent >= interval) {
+      auto envelope = MakeEnvelope();
+      envelope.mutable_heartbeat();
+      SendTo(identity, envelope);
+    }
+  }
   for (const auto& identity : silent) Forget(identity, "silent past its liveness", done);
   std::vector<std::uint64_t> overdue;
   for (const auto& [id, task] : tasks_)

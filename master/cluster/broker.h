@@ -65,6 +65,8 @@ class Broker {
     std::uint32_t capacity = 1;
     std::vector<std::uint64_t> in_flight;
     Clock::time_point last_heard;
+    Clock::time_point last_sent;  // any message counts as a heartbeat to the worker
+    bool ready = false;           // in ready_ (has spare credit)
     std::string description;
   };
   struct Task {
@@ -86,15 +88,18 @@ class Broker {
   void Forget(const std::string& identity, const std::string& why, std::vector<CompletedTask>& done);
   bool SendTo(const std::string& identity, const v1::Envelope& envelope);
   void Release(const std::string& identity, std::uint64_t task_id);
+  void MarkReady(const std::string& identity, Worker& worker);
 
   BrokerSettings settings_;
   zmq::socket_t socket_;
   std::string endpoint_;
-  std::map<std::string, Worker> workers_;  // ordered: dispatch visits workers in a stable order
+  std::unordered_map<std::string, Worker> workers_;
   std::unordered_map<std::uint64_t, Task> tasks_;
   std::deque<std::uint64_t> queue_;  // tasks waiting for a worker
-  Clock::time_point last_beat_;
-  Clock::time_point last_scan_;  // of liveness and deadlines
+  // Workers with spare credit, round robin: dispatch never scans all workers. May hold identities
+  // forgotten since (skipped when met).
+  std::deque<std::string> ready_;
+  Clock::time_point last_scan_;  // of liveness, heartbeats and deadlines
   BrokerStats stats_;
 };
 
