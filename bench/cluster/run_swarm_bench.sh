@@ -16,7 +16,7 @@ build=$(realpath -m "${1:-$here/../../build}")
 shift || true
 sizes=("$@")
 [ ${#sizes[@]} -gt 0 ] || sizes=(10 100 500 1000 2000)
-master=$build/master/evosig-master
+master=${MASTER:-$build/master/evosig-master}  # MASTER: another build of the master, to compare
 worker=$build/worker/evosig-worker
 swarm=$build/bench/evosig-swarm
 processes=${SWARM_PROCESSES:-2}
@@ -83,7 +83,7 @@ import glob, json, re, sys, datetime
 d, n, silent = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
 files = sorted(glob.glob(d + ".swarm*.json"))
 runs = [json.load(open(f)) for f in files]
-silenced = {re.search(r"\.(swarm\d+)\.json$", f).group(1): r["silenced_at_epoch"] for f, r in zip(files, runs)}
+silenced = {re.search(r"\.(swarm\d+)\.json$", f).group(1): r for f, r in zip(files, runs)}
 rate = sum(r["answered_per_second"] for r in runs)
 hb_in = sum(r["heartbeats_in_per_second"] for r in runs)
 hb_out = sum(r["heartbeats_out_per_second"] for r in runs)
@@ -96,14 +96,15 @@ cpu = (inside[-1][1] - inside[0][1]) / (inside[-1][0] - inside[0][0]) if len(ins
 rss = max(s[2] for s in samples) / 1024
 lost, others = [], 0
 for line in open(d + "/log/master.log"):
-    m = re.match(r"\[(\S+ \S+)\] .*lost worker (swarm\d+)-\d+:\d+ \(silent past its liveness\)", line)
+    m = re.match(r"\[(\S+ \S+)\] .*lost worker (swarm\d+)-(\d+):\d+ \((.*?)\)", line)
     if m:
         t = datetime.datetime.strptime(m.group(1), "%Y-%m-%d %H:%M:%S.%f").timestamp()
-        if t >= silenced[m.group(2)]:
-            lost.append(t - silenced[m.group(2)])
+        r = silenced[m.group(2)]
+        if m.group(4) == "silent past its liveness" and int(m.group(3)) < r["silent"] and t >= r["silenced_at_epoch"]:
+            lost.append(t - r["silenced_at_epoch"])
             continue
-    if "lost worker" in line:
-        others += 1
+    if "lost worker" in line and m and t < min(r["ended_at_epoch"] for r in runs):
+        others += 1  # a loss other than of the frozen ones, while every swarm still ran
 lost_ok = len(lost) == silent and others == 0
 detect = f"{max(lost):.2f} s ({len(lost)}/{silent}; bound 6 s)" if lost else f"none of {silent}"
 if not lost_ok:

@@ -200,7 +200,7 @@ int main(int argc, char** argv) {
       phase = Phase::kDone;
     }
   }
-  std::printf(", \"silent\": %d, \"silenced_at_epoch\": %.3f, \"silent_names\": \"%s-0..%d\"}\n", silent, silenced_at,
-              name.c_str(), silent - 1);
+  std::printf(", \"silent\": %d, \"silenced_at_epoch\": %.3f, \"ended_at_epoch\": %.3f}\n", silent, silenced_at,
+              WallSeconds());
   return 0;
 }

@@ -41,6 +41,10 @@ Broker::Broker(zmq::context_t& context, BrokerSettings settings)
   socket_.set(zmq::sockopt::maxmsgsize, kMaxMessageBytes);
   socket_.set(zmq::sockopt::sndhwm, 0);
   socket_.set(zmq::sockopt::rcvhwm, 0);
+  // Thousands of workers connect at once when a master starts or comes back; with ZeroMQ's default
+  // listen backlog of 100 the kernel drops the other SYNs and those workers wait for TCP's
+  // retransmissions (1, 3, 7, 15 s...): 2,000 workers took 32 s to connect instead of 2.
+  socket_.set(zmq::sockopt::backlog, 4096);
   if (!settings_.curve_secret_key.empty()) {
     socket_.set(zmq::sockopt::curve_server, 1);
     socket_.set(zmq::sockopt::curve_secretkey, settings_.curve_secret_key);
