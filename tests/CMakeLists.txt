@@ -56,6 +56,11 @@ add_test(NAME deploy_k8s_manifests
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/deploy/k8s/check_manifests.py --build ${CMAKE_BINARY_DIR})
 add_test(NAME deploy_slurm COMMAND bash ${CMAKE_SOURCE_DIR}/deploy/slurm/test_slurm.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(deploy_slurm PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS "slurm;root")
+# Multi-node: slurmctld and three slurmd in network namespaces (tests/netns/testbed.sh), a master job
+# and a worker array on different nodes with CURVE, a requeue in the middle.
+add_test(NAME deploy_slurm_multinode
+  COMMAND bash ${CMAKE_SOURCE_DIR}/deploy/slurm/test_slurm_multinode.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(deploy_slurm_multinode PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS "slurm;netns;root")
 
 # Install like a real program: the installed binaries run the smoke experiment and write the report.
 add_test(NAME install_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_BINARY_DIR})

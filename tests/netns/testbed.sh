@@ -82,15 +82,23 @@ tb_create() {
 tb_exec() {
   local i=$1
   shift
-  ip netns exec "${TB_NS[$i]}" "$@"
+  tb_enter "$i" "$@"
 }
 
 tb_spawn() {
   local i=$1 log=$2
   shift 2
-  ip netns exec "${TB_NS[$i]}" "$@" >> "$log" 2>&1 &
+  tb_enter "$i" "$@" >> "$log" 2>&1 &
   TB_PID=$!
   TB_PIDS+=("$TB_PID")
+}
+
+# Only the network namespace changes (nsenter, not `ip netns exec`, which also mounts a fresh /sys
+# and so hides /sys/fs/cgroup from daemons such as slurmd). nsenter execs CMD: same pid.
+tb_enter() {
+  local i=$1
+  shift
+  nsenter --net="/run/netns/${TB_NS[$i]}" "$@"
 }
 
 tb_link() { ip -n "${TB_NS[$1]}" link set "${TB_TAP[$1]}" "$2"; }

@@ -84,6 +84,26 @@ inline bool WaitForFile(const std::filesystem::path& p, std::chrono::millisecond
   return false;
 }
 
+// Waits until `ready()` holds (polled every 20 ms); false at the deadline. For events such as a
+// checkpoint file or a log line, so tests never bet on how fast the machine is.
+template <class Ready>
+bool WaitUntil(Ready ready, std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (!ready()) {
+    if (std::chrono::steady_clock::now() >= until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
+// How often `needle` occurs in the file (0 when it does not exist).
+inline std::size_t CountInFile(const std::filesystem::path& p, const std::string& needle) {
+  const std::string text = ReadFile(p);
+  std::size_t n = 0;
+  for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
+  return n;
+}
+
 // Every file under dir (relative path -> bytes), for comparing whole result trees.
 inline std::vector<std::pair<std::string, std::string>> TreeContents(const std::filesystem::path& dir) {
   std::vector<std::pair<std::string, std::string>> files;

@@ -55,11 +55,13 @@ TEST_F(Cluster, KilledAndFrozenWorkersDoNotChangeTheResults) {
   Process doomed(WorkerFor(dir), (dir / "doomed.out").string());
   Process frozen(WorkerFor(dir), (dir / "frozen.out").string());
   Process steady(WorkerFor(dir), (dir / "steady.out").string());
-  // Let them hold tasks, then kill one mid-task and freeze another.
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  // Once all three have joined (and so hold tasks), kill one mid-task and freeze another; thaw it
+  // only after the master has given up on both. Events, not times: a slow machine only waits longer.
+  const auto log_file = dir / "log" / "master.log";
+  ASSERT_TRUE(WaitUntil([&] { return CountInFile(log_file, " joined ") >= 3; }, std::chrono::seconds(120)));
   doomed.Signal(SIGKILL);
   frozen.Signal(SIGSTOP);
-  std::this_thread::sleep_for(std::chrono::seconds(3));
+  EXPECT_TRUE(WaitUntil([&] { return CountInFile(log_file, "lost worker") >= 2; }, std::chrono::seconds(120)));
   frozen.Signal(SIGCONT);  // it comes back with stale results, which must be dropped or be identical
   ASSERT_EQ(master.Wait(std::chrono::seconds(240)), 0) << ReadFile(dir / "master.out");
   const std::string log = ReadFile(dir / "log" / "master.log");

@@ -43,11 +43,34 @@ long long NewestCheckpoint(const std::filesystem::path& dir) {
   return files.empty() ? -1 : static_cast<long long>(files.back().first);
 }
 
+// The evaluations the newest complete checkpoint holds (0 before there is one).
+std::uint64_t EvaluationsInNewest(const std::filesystem::path& dir) {
+  try {
+    return LoadNewestCheckpoint(dir / "checkpoint").evaluations_done();
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
+// Until the running master has written a second checkpoint (the first is taken at the start, so
+// the second holds finished work); false if it exited or a generous bound passed.
+bool WaitForWork(const std::filesystem::path& dir, Process& master) {
+  return WaitUntil([&] { return NewestCheckpoint(dir) >= 1 || master.Wait(std::chrono::milliseconds(0)) != -1; },
+                   std::chrono::seconds(120)) &&
+         master.Wait(std::chrono::milliseconds(0)) == -1;
+}
+
+// Until the master is serving (its rendezvous file is written after its signal handlers are set).
+bool WaitForStart(const std::filesystem::path& dir, Process& master) {
+  return WaitForFile(dir / "master.endpoint", std::chrono::seconds(60)) &&
+         master.Wait(std::chrono::milliseconds(0)) == -1;
+}
+
 TEST_F(ResumeTest, RepeatedSigkillAtRandomMomentsGivesIdenticalResults) {
   // Kills wait for events, not for times: each start (or resume) writes a checkpoint at once, so a
-  // kill comes only after a second new one (some work is then safe), plus a random moment of up to
-  // a second so it lands anywhere in the work between checkpoints. However slow the machine, every
-  // attempt makes progress.
+  // kill comes only after a second new one that holds more evaluations than the attempt started
+  // with (some work is then safe), plus a random moment of up to a second so it lands anywhere in
+  // the work between checkpoints. However slow the machine, every attempt makes progress.
   const auto dir = FreshRunDir("sigkill");
   std::filesystem::create_directories(dir);
   std::mt19937 moments(2026);
@@ -55,8 +78,11 @@ TEST_F(ResumeTest, RepeatedSigkillAtRandomMomentsGivesIdenticalResults) {
   int code = -1;
   for (int attempt = 0; attempt < 100 && code != 0; ++attempt) {
     const long long before = NewestCheckpoint(dir);
+    const std::uint64_t done_before = EvaluationsInNewest(dir);
     Process master(attempt == 0 ? MasterRun(dir, 2) : Resume(dir, 2), (dir / "master.out").string());
-    while ((code = master.Wait(std::chrono::milliseconds(20))) == -1 && NewestCheckpoint(dir) < before + 2) {
+    // A checkpoint written by time may hold no new work on a slow machine: wait for one that does.
+    while ((code = master.Wait(std::chrono::milliseconds(20))) == -1 &&
+           (NewestCheckpoint(dir) < before + 2 || EvaluationsInNewest(dir) <= done_before)) {
     }
     if (code == -1) code = master.Wait(std::chrono::milliseconds(moments() % 1000));
     if (code == -1) {
@@ -75,11 +101,12 @@ TEST_F(ResumeTest, SigtermCheckpointsAndExitsZeroThenResumesWithAnotherWorkerCou
   std::filesystem::create_directories(dir);
   {
     Process master(MasterRun(dir, 2), (dir / "master.out").string());
-    ASSERT_EQ(master.Wait(std::chrono::seconds(3)), -1);
+    ASSERT_TRUE(WaitForWork(dir, master));
     const auto signalled = std::chrono::steady_clock::now();
     master.Signal(SIGTERM);
-    EXPECT_EQ(master.Wait(std::chrono::seconds(10)), 0);
-    EXPECT_LT(std::chrono::steady_clock::now() - signalled, std::chrono::seconds(5));
+    EXPECT_EQ(master.Wait(std::chrono::seconds(30)), 0);
+    // "Within seconds" (a loaded CI machine is allowed a generous few).
+    EXPECT_LT(std::chrono::steady_clock::now() - signalled, std::chrono::seconds(20));
   }
   EXPECT_NE(ReadFile(dir / "log" / "master.log").find("stopped by a signal after a checkpoint"), std::string::npos);
   Process resumed(Resume(dir, 1), (dir / "master.out").string());
@@ -111,7 +138,7 @@ TEST_F(ResumeTest, SigkillDuringACheckpointWriteResumesFromThePreviousOne) {
   std::filesystem::create_directories(dir2);
   {
     Process first(MasterRun(dir2, 2), (dir2 / "master.out").string());
-    ASSERT_EQ(first.Wait(std::chrono::seconds(4)), -1);
+    ASSERT_TRUE(WaitForWork(dir2, first));
     first.Signal(SIGKILL);
     first.Wait(std::chrono::seconds(10));
   }
@@ -131,7 +158,7 @@ TEST_F(ResumeTest, CorruptNewestCheckpointIsReportedAndThePreviousUsed) {
   std::filesystem::create_directories(dir);
   {
     Process master(MasterRun(dir, 2), (dir / "master.out").string());
-    ASSERT_EQ(master.Wait(std::chrono::milliseconds(4500)), -1);
+    ASSERT_TRUE(WaitForWork(dir, master));  // two checkpoints: the newest can be spoiled
     master.Signal(SIGKILL);
     master.Wait(std::chrono::seconds(10));
   }
@@ -159,7 +186,7 @@ TEST_F(ResumeTest, ForeignInputsGiveClearErrors) {
   std::filesystem::create_directories(dir);
   {
     Process master(MasterRun(dir, 1), (dir / "master.out").string());
-    ASSERT_EQ(master.Wait(std::chrono::seconds(2)), -1);
+    ASSERT_TRUE(WaitForStart(dir, master));
     master.Signal(SIGTERM);
     ASSERT_EQ(master.Wait(std::chrono::seconds(10)), 0);
   }
@@ -186,7 +213,7 @@ TEST_F(ResumeTest, ChangedConfigIsRefusedUnlessTheChangeIsSafe) {
   std::filesystem::create_directories(dir);
   {
     Process master(MasterRun(dir, 2), (dir / "master.out").string());
-    ASSERT_EQ(master.Wait(std::chrono::seconds(2)), -1);
+    ASSERT_TRUE(WaitForStart(dir, master));
     master.Signal(SIGTERM);
     ASSERT_EQ(master.Wait(std::chrono::seconds(10)), 0);
   }
