@@ -15,7 +15,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
   python3-matplotlib python3-numpy python3-scipy  # report figures; SciPy cross-checks
   python3-deap           # reference NSGA-II for the validation benchmark
-  slurm-wlm munge        # deploy/slurm/test_slurm.sh: a throw-away single-node Slurm 22.05 (started by hand, no systemd)
+  slurm-wlm munge        # deploy/slurm/test_slurm*.sh: throw-away single- and multi-node Slurm 22.05 (started by hand, no systemd)
+  iproute2               # tests/netns: network namespaces and TAP links for the multi-host tests (ip)
   python3-yaml           # deploy/k8s/check_manifests.py parses the Kubernetes manifests
   clang-format           # CTest `format`: every C++ file follows .clang-format
 )

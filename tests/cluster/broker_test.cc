@@ -353,3 +353,26 @@ TEST_F(BrokerTest, MalformedFramesAreCountedAndDroppedWithoutHarm) {
 
 }  // namespace
 }  // namespace evosig
+
+namespace evosig {
+namespace {
+
+TEST_F(BrokerTest, CreditIsSpreadOverWorkersAndRefilledWhenAResultFreesIt) {
+  Start();
+  FakeWorker& wide = Join("wide", 2);
+  FakeWorker& narrow = Join("narrow", 1);
+  for (std::uint64_t id = 1; id <= 4; ++id) broker_->Submit(MakeTask(id));
+  NextTask(wide);
+  NextTask(wide);
+  const auto held = NextTask(narrow);
+  Turns();
+  EXPECT_FALSE(wide.TryReceive().has_value()) << "a worker got more tasks than its capacity";
+  EXPECT_FALSE(narrow.TryReceive().has_value()) << "a worker got more tasks than its capacity";
+  narrow.Answer(held, 1.0);
+  const auto next = NextTask(narrow);  // its freed credit takes the waiting task
+  EXPECT_NE(next.task_id(), held.task_id());
+  EXPECT_EQ(broker_->outstanding(), 3u);
+}
+
+}  // namespace
+}  // namespace evosig
