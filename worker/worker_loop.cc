@@ -152,6 +152,7 @@ int RunWorker(const WorkerOptions& options) {
   std::deque<v1::Envelope> unsent;  // outcomes finished while the master was away
   auto last_contact = Clock::now();
   milliseconds backoff(1000);
+  auto next_attempt = Clock::now();
   int exit_code = 0;
 
   while (!g_signalled) {
@@ -178,6 +179,7 @@ int RunWorker(const WorkerOptions& options) {
           case v1::Envelope::kWelcome:
             master.set_welcomed(envelope->welcome());
             backoff = milliseconds(1000);
+            next_attempt = Clock::now();
             spdlog::info("registered with the master");
             while (!unsent.empty()) {
               master.Send(unsent.front());
@@ -228,14 +230,15 @@ int RunWorker(const WorkerOptions& options) {
       spdlog::info("the master has been silent for {:.0f} s; stopping", options.max_silence_seconds);
       break;
     }
-    if (master.Silent()) {
-      // The master may be restarting from a checkpoint: a pause, not a failure. Reconnect with backoff.
-      spdlog::warn("no word from the master for a while; reconnecting in {} ms", backoff.count());
-      // In slices: a master that moved (a new rendezvous file) is followed at once.
-      const auto resume_at = Clock::now() + std::min(backoff, milliseconds(32000));
-      while (Clock::now() < resume_at && !g_signalled && !master.Moved()) std::this_thread::sleep_for(milliseconds(50));
-      backoff = std::min(backoff * 2, milliseconds(32000));
+    if (master.Silent() && (now >= next_attempt || master.Moved())) {
+      // The master may be restarting from a checkpoint: a pause, not a failure. A fresh socket now,
+      // the next one only after the backoff. Meanwhile this one is served as usual: never sleep
+      // blind, or a welcome (and tasks) arriving after a partition heals would go unanswered and
+      // the master would lose this worker again. A master that moved is followed at once.
+      spdlog::warn("no word from the master for a while; reconnecting (next attempt in {} ms)", backoff.count());
       master.Open();
+      next_attempt = now + backoff;
+      backoff = std::min(backoff * 2, milliseconds(32000));
     }
   }
   stop = true;

@@ -324,7 +324,14 @@ void Broker::Forget(const std::string& identity, const std::string& why, std::ve
     auto t = tasks_.find(id);
     if (t == tasks_.end()) continue;
     t->second.worker.clear();
-    Fail(id, "worker " + description + " " + why, done);
+    if (++t->second.losses < settings_.max_losses) {
+      ++stats_.resent;
+      queue_.push_front(id);  // first in line: its run is waiting for it
+      continue;
+    }
+    // It has taken down every worker it was given: most likely it crashes them.
+    t->second.failures = settings_.max_attempts - 1;
+    Fail(id, "lost with " + std::to_string(t->second.losses) + " workers; last: " + description + " " + why, done);
   }
 }
 

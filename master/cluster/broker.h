@@ -3,10 +3,10 @@
 // results, not NSGA-II: callers Submit tasks and Poll for what has completed.
 //
 // Reliability (ZeroMQ guide, Paranoid Pirate): a worker silent past its liveness is forgotten and
-// its tasks are queued again; a task past its deadline is queued again; a result for a task that
-// is no longer outstanding (late, duplicate, unknown) is dropped; a task that failed on
-// max_attempts workers completes as a failure. Nothing a peer sends can crash the master or
-// change a result: malformed frames are counted, logged and dropped.
+// its tasks are queued again (a loss, not a failure of the task); a task past its deadline is queued
+// again; a result for a task that is no longer outstanding (late, duplicate, unknown) is dropped; a
+// task that failed on max_attempts workers, or was lost with max_losses, completes as a failure. Nothing a peer sends
+// can crash the master or change a result: malformed frames are counted, logged and dropped.
 #pragma once
 
 #include <chrono>
@@ -72,6 +72,7 @@ class Broker {
   struct Task {
     v1::EvaluationTask task;
     std::uint32_t failures = 0;
+    std::uint32_t losses = 0;  // workers forgotten while holding it
     std::string last_failure;
     std::string worker;                // routing id holding it, empty while queued
     std::vector<std::string> sent_to;  // only these workers may answer it

@@ -376,3 +376,48 @@ TEST_F(BrokerTest, CreditIsSpreadOverWorkersAndRefilledWhenAResultFreesIt) {
 
 }  // namespace
 }  // namespace evosig
+
+namespace evosig {
+namespace {
+
+// An outage loses every task in flight; that must never turn a task into a recorded failure.
+TEST_F(BrokerTest, TasksLostWithTheirWorkersAreSentAgainNotFailed) {
+  auto settings = Quiet();
+  settings.heartbeat_interval_ms = 50;
+  settings.liveness = 4;
+  settings.max_attempts = 1;  // a single counted failure would end the task
+  Start(settings);
+  for (const char* name : {"lost-1", "lost-2"}) {
+    FakeWorker& doomed = Join(name, 1);
+    if (broker_->outstanding() == 0) broker_->Submit(MakeTask(31));
+    EXPECT_EQ(NextTask(doomed).task_id(), 31u);
+    ASSERT_TRUE(ServeUntil([&] { return broker_->worker_count() == 0; }));
+  }
+  EXPECT_TRUE(completed_.empty()) << "a lost task was recorded as failed";
+  FakeWorker& steady = Join("steady", 1);
+  const auto task = NextTask(steady);
+  steady.Answer(task, 2.0);
+  ASSERT_TRUE(ServeUntil([&] { return !completed_.empty(); }));
+  EXPECT_TRUE(completed_[0].ok);
+  EXPECT_EQ(broker_->stats().resent, 2u);
+}
+
+TEST_F(BrokerTest, ATaskLostWithMaxLossesWorkersCompletesAsFailed) {
+  auto settings = Quiet();
+  settings.heartbeat_interval_ms = 50;
+  settings.liveness = 4;
+  settings.max_losses = 2;
+  Start(settings);
+  broker_->Submit(MakeTask(41));
+  for (const char* name : {"crashed-1", "crashed-2"}) {
+    FakeWorker& doomed = Join(name, 1);
+    EXPECT_EQ(NextTask(doomed).task_id(), 41u);
+    ASSERT_TRUE(ServeUntil([&] { return broker_->worker_count() == 0; }));
+  }
+  ASSERT_EQ(completed_.size(), 1u);
+  EXPECT_FALSE(completed_[0].ok);
+  EXPECT_NE(completed_[0].failure.find("lost with 2 workers"), std::string::npos) << completed_[0].failure;
+}
+
+}  // namespace
+}  // namespace evosig
