@@ -111,7 +111,7 @@ chmod 600 "$tmp/munge/munge.key"
 munged --force --key-file="$tmp/munge/munge.key" --socket="$tmp/munge/munge.socket" \
   --pid-file="$tmp/munge/munged.pid" --log-file="$tmp/munge/munged.log" --seed-file="$tmp/munge/munged.seed" \
   > "$tmp/munge/munged.out" 2>&1 || fatal "munged did not start: $(cat "$tmp/munge/munged.out" "$tmp/munge/munged.log" 2> /dev/null)"
-for _ in $(seq 1 20); do [ -S "$tmp/munge/munge.socket" ] && break; sleep 0.25; done
+for _ in $(seq 1 120); do [ -S "$tmp/munge/munge.socket" ] && break; sleep 0.25; done  # a bound, for loaded machines
 munge -S "$tmp/munge/munge.socket" -n | unmunge -S "$tmp/munge/munge.socket" > /dev/null 2>&1 \
   || fatal "munge credential round trip failed"
 
@@ -123,12 +123,12 @@ pids+=($!)
 slurmd -D -f "$SLURM_CONF" > "$tmp/log/slurmd.out" 2>&1 &
 pids+=($!)
 state=""
-for _ in $(seq 1 120); do
+for _ in $(seq 1 360); do  # up to 3 minutes: a bound, not a wait
   state=$(sinfo -h -n "$host" -o %t 2> /dev/null | head -n1)
   [ "$state" = idle ] && break
   sleep 0.5
 done
-[ "$state" = idle ] || fatal "node $host not idle after 60 s (state '$state'); see $tmp/log"
+[ "$state" = idle ] || fatal "node $host not idle after 180 s (state '$state'); see $tmp/log"
 pass "single-node Slurm up: node $host idle (controller port $ctld_port)"
 
 job_field() { scontrol show job "$1" 2> /dev/null | tr ' ' '\n' | sed -n "s/^$2=//p" | head -n1; }

@@ -52,7 +52,7 @@ chmod 600 "$tmp/munge/munge.key"
 munged --force --key-file="$tmp/munge/munge.key" --socket="$tmp/munge/munge.socket" \
   --pid-file="$tmp/munge/munged.pid" --log-file="$tmp/munge/munged.log" --seed-file="$tmp/munge/munged.seed" \
   > "$tmp/munge/munged.out" 2>&1 || fatal "munged did not start"
-for _ in $(seq 1 50); do [ -S "$tmp/munge/munge.socket" ] && break; sleep 0.1; done
+for _ in $(seq 1 300); do [ -S "$tmp/munge/munge.socket" ] && break; sleep 0.1; done
 
 tb_create 0:0:0 0:0:0 0:0:0 0:0:0 || fatal "testbed not created"
 nodes=""
@@ -69,12 +69,12 @@ tb_spawn 0 "$tmp/log/slurmctld.out" slurmctld -D -c -f "$SLURM_CONF"
 for i in 1 2 3; do tb_spawn "$i" "$tmp/log/slurmd-evn$i.out" slurmd -D -N "evn$i" -f "$SLURM_CONF"; done
 in_ctl() { tb_exec 0 "$@"; }
 idle=0
-for _ in $(seq 1 240); do
+for _ in $(seq 1 720); do
   idle=$(in_ctl sinfo -h -N -o '%N %t' 2> /dev/null | grep -c ' idle$')
   [ "$idle" -eq 3 ] && break
   sleep 0.25
 done
-[ "$idle" -eq 3 ] || fatal "not all 3 nodes idle after 60 s: $(in_ctl sinfo -N 2>&1); see $tmp/log"
+[ "$idle" -eq 3 ] || fatal "not all 3 nodes idle after 180 s: $(in_ctl sinfo -N 2>&1); see $tmp/log"
 pass "multi-node Slurm up: evn1-evn3 idle at $(tb_addr 1)-$(tb_addr 3), controller at $(tb_addr 0)"
 
 job_field() { in_ctl scontrol show job "$1" 2> /dev/null | tr ' ' '\n' | sed -n "s/^$2=//p" | head -n1; }

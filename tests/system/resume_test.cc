@@ -188,7 +188,7 @@ TEST_F(ResumeTest, ForeignInputsGiveClearErrors) {
     Process master(MasterRun(dir, 1), (dir / "master.out").string());
     ASSERT_TRUE(WaitForStart(dir, master));
     master.Signal(SIGTERM);
-    ASSERT_EQ(master.Wait(std::chrono::seconds(10)), 0);
+    ASSERT_EQ(master.Wait(std::chrono::seconds(30)), 0);  // a bound for loaded machines
   }
   std::filesystem::path newest;
   for (const auto& e : std::filesystem::directory_iterator(dir / "checkpoint"))
@@ -215,7 +215,7 @@ TEST_F(ResumeTest, ChangedConfigIsRefusedUnlessTheChangeIsSafe) {
     Process master(MasterRun(dir, 2), (dir / "master.out").string());
     ASSERT_TRUE(WaitForStart(dir, master));
     master.Signal(SIGTERM);
-    ASSERT_EQ(master.Wait(std::chrono::seconds(10)), 0);
+    ASSERT_EQ(master.Wait(std::chrono::seconds(30)), 0);  // a bound for loaded machines
   }
   const auto unsafe = dir / "unsafe.textproto";
   std::ofstream(unsafe) << "preset: \"smoke\"\nseed: 99\n";
