@@ -88,7 +88,8 @@ tb_exec() {
 tb_spawn() {
   local i=$1 log=$2
   shift 2
-  tb_enter "$i" "$@" >> "$log" 2>&1 &
+  # nsenter itself, not through a function: a backgrounded function is a subshell with its own pid.
+  nsenter --net="/run/netns/${TB_NS[$i]}" "$@" >> "$log" 2>&1 &
   TB_PID=$!
   TB_PIDS+=("$TB_PID")
 }
