@@ -75,6 +75,9 @@ for n in "${sizes[@]}"; do
     left_silent=$((left_silent - s))
   done
   for p in "${swarm_pids[@]}"; do wait "$p"; done
+  for f in "$dir".swarm*.json; do
+    grep -q connections "$f" || { echo "a swarm failed: $(head -c 400 "${f%.json}.err")" >&2; exit 1; }
+  done
   kill -TERM "$mpid"
   wait "$mpid" || true
   wait "$spid" 2> /dev/null || true

@@ -267,9 +267,19 @@ void Broker::Dispatch() {
       MarkReady(identity, w->second);
       continue;
     }
+    // The task is lent to the envelope, not copied: a deep copy of every genome was a fifth of the
+    // master's time at 2,000 workers (malloc, protobuf merge and destroy).
     auto envelope = MakeEnvelope();
-    *envelope.mutable_task() = t->second.task;
-    if (!SendTo(identity, envelope)) {
+    envelope.unsafe_arena_set_allocated_task(&t->second.task);
+    bool sent = false;
+    {
+      struct GiveBack {  // even if sending throws: the envelope must not delete what it borrowed
+        v1::Envelope& e;
+        ~GiveBack() { e.unsafe_arena_release_task(); }
+      } give_back{envelope};
+      sent = SendTo(identity, envelope);
+    }
+    if (!sent) {
       queue_.push_front(id);
       Forget(identity, "unreachable", lost);
       continue;
