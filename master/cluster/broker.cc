@@ -65,7 +65,8 @@ void Broker::Submit(v1::EvaluationTask task) {
 }
 
 std::vector<CompletedTask> Broker::Poll(std::chrono::milliseconds timeout) {
-  std::vector<CompletedTask> done;
+  std::vector<CompletedTask> done = std::move(undelivered_);
+  undelivered_.clear();
   const auto until = Clock::now() + timeout;
   do {
     Dispatch();
@@ -83,6 +84,8 @@ std::vector<CompletedTask> Broker::Poll(std::chrono::milliseconds timeout) {
     Maintain(done);
   } while (done.empty() && Clock::now() < until);
   Dispatch();
+  done.insert(done.end(), std::make_move_iterator(undelivered_.begin()), std::make_move_iterator(undelivered_.end()));
+  undelivered_.clear();
   return done;
 }
 
@@ -158,8 +161,7 @@ void Broker::OnHello(const std::string& identity, const v1::Envelope& envelope) 
     SendTo(identity, refuse);
     return;
   }
-  std::vector<CompletedTask> ignored;
-  if (workers_.count(identity)) Forget(identity, "said hello again", ignored);
+  if (workers_.count(identity)) Forget(identity, "said hello again", undelivered_);
   Worker& w = workers_[identity];
   w.capacity = std::clamp<std::uint32_t>(hello.capacity(), 1, 64);
   w.last_heard = Clock::now();
@@ -251,7 +253,6 @@ bool Broker::SendTo(const std::string& identity, const v1::Envelope& envelope) {
 }
 
 void Broker::Dispatch() {
-  std::vector<CompletedTask> lost;  // Forget cannot complete tasks from here: they are requeued
   // One task per ready worker per turn (round robin); only workers with spare credit are visited.
   while (!queue_.empty() && !ready_.empty()) {
     const std::string identity = std::move(ready_.front());
@@ -281,7 +282,7 @@ void Broker::Dispatch() {
     }
     if (!sent) {
       queue_.push_front(id);
-      Forget(identity, "unreachable", lost);
+      Forget(identity, "unreachable", undelivered_);  // Poll hands on what this completes
       continue;
     }
     t->second.worker = identity;

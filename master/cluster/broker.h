@@ -100,7 +100,8 @@ class Broker {
   // Workers with spare credit, round robin: dispatch never scans all workers. May hold identities
   // forgotten since (skipped when met).
   std::deque<std::string> ready_;
-  Clock::time_point last_scan_;  // of liveness, heartbeats and deadlines
+  std::vector<CompletedTask> undelivered_;  // completed inside Dispatch (outside a Poll's list)
+  Clock::time_point last_scan_;             // of liveness, heartbeats and deadlines
   BrokerStats stats_;
 };
 
