@@ -54,7 +54,7 @@ tb_create() {
   trap 'tb_destroy; tb_on_exit' EXIT
   trap 'exit 130' INT TERM
   TB_TMP=$(mktemp -d /tmp/evosig-testbed.XXXXXX)
-  TB_ID=$(printf '%05d' $(( (TB_ID * 31 + RANDOM) % 100000 )))
+  TB_ID=$(printf '%05d' $(( (10#$TB_ID * 31 + RANDOM) % 100000 )))  # 10#: "09800" is not octal
   local sw="evt${TB_ID}-sw" ports=() i=0 spec
   ip netns add "$sw" || return 1
   TB_NS=() TB_TAP=() TB_PIDS=()
