@@ -17,7 +17,8 @@ PACKAGES=(
   libjs-three            # the report's 3-D replays: three.js, inlined into index.html
   chromium python3-websocket  # tests/browser/check_report.py: the report in headless Chromium (DevTools protocol)
   python3-deap           # reference NSGA-II for the validation benchmark
-  slurm-wlm munge        # deploy/slurm/test_slurm.sh: a throw-away single-node Slurm 22.05 (started by hand, no systemd)
+  slurm-wlm munge        # deploy/slurm/test_slurm*.sh: throw-away single- and multi-node Slurm 22.05 (started by hand, no systemd)
+  iproute2               # tests/netns: network namespaces and TAP links for the multi-host tests (ip)
   python3-yaml           # deploy/k8s/check_manifests.py parses the Kubernetes manifests
   clang-format           # CTest `format`: every C++ file follows .clang-format
 )

@@ -3,10 +3,10 @@
 // results, not NSGA-II: callers Submit tasks and Poll for what has completed.
 //
 // Reliability (ZeroMQ guide, Paranoid Pirate): a worker silent past its liveness is forgotten and
-// its tasks are queued again; a task past its deadline is queued again; a result for a task that
-// is no longer outstanding (late, duplicate, unknown) is dropped; a task that failed on
-// max_attempts workers completes as a failure. Nothing a peer sends can crash the master or
-// change a result: malformed frames are counted, logged and dropped.
+// its tasks are queued again (a loss, not a failure of the task); a task past its deadline is queued
+// again; a result for a task that is no longer outstanding (late, duplicate, unknown) is dropped; a
+// task that failed on max_attempts workers, or was lost with max_losses, completes as a failure. Nothing a peer sends
+// can crash the master or change a result: malformed frames are counted, logged and dropped.
 #pragma once
 
 #include <chrono>
@@ -75,11 +75,14 @@ class Broker {
     std::uint32_t capacity = 1;
     std::vector<std::uint64_t> in_flight;
     Clock::time_point last_heard;
+    Clock::time_point last_sent;  // any message counts as a heartbeat to the worker
+    bool ready = false;           // in ready_ (has spare credit)
     std::string description;
   };
   struct Task {
     v1::EvaluationTask task;
     std::uint32_t failures = 0;
+    std::uint32_t losses = 0;  // workers forgotten while holding it
     std::string last_failure;
     std::string worker;                // routing id holding it, empty while queued
     std::vector<std::string> sent_to;  // only these workers may answer it
@@ -96,15 +99,19 @@ class Broker {
   void Forget(const std::string& identity, const std::string& why, std::vector<CompletedTask>& done);
   bool SendTo(const std::string& identity, const v1::Envelope& envelope);
   void Release(const std::string& identity, std::uint64_t task_id);
+  void MarkReady(const std::string& identity, Worker& worker);
 
   BrokerSettings settings_;
   zmq::socket_t socket_;
   std::string endpoint_;
-  std::map<std::string, Worker> workers_;  // ordered: dispatch visits workers in a stable order
+  std::unordered_map<std::string, Worker> workers_;
   std::unordered_map<std::uint64_t, Task> tasks_;
   std::deque<std::uint64_t> queue_;  // tasks waiting for a worker
-  Clock::time_point last_beat_;
-  Clock::time_point last_scan_;  // of liveness and deadlines
+  // Workers with spare credit, round robin: dispatch never scans all workers. May hold identities
+  // forgotten since (skipped when met).
+  std::deque<std::string> ready_;
+  std::vector<CompletedTask> undelivered_;  // completed inside Dispatch (outside a Poll's list)
+  Clock::time_point last_scan_;             // of liveness, heartbeats and deadlines
   BrokerStats stats_;
 };
 
