@@ -8,8 +8,8 @@
 #include "common/sim/settings.h"
 #include "common/util/contact_bits.h"
 #include "common/util/fnv1a.h"
-#include "master/run/evaluation_reuse.h"
 #include "master/jobs/task_of.h"
+#include "master/run/evaluation_reuse.h"
 
 namespace evosig {
 

@@ -71,9 +71,10 @@ std::string FormatStatus(const v1::RunStatus& s, double now) {
   if (s.state() == v1::RUN_STATE_STOPPED)
     out += fmt::format("             continue with `evosig-master resume {}`\n", s.run_dir());
   const auto& e = s.evaluations();
-  out += fmt::format("evaluations: {} of {} ({:.1f}%), {} reused ({:.1f}%, not evaluated), {} failed; {} this session\n",
-                     e.done(), e.planned(), 100.0 * e.done() / std::max<std::uint64_t>(e.planned(), 1), e.reused(),
-                     100.0 * e.reused() / std::max<std::uint64_t>(e.done(), 1), e.failed(), e.this_session());
+  out +=
+      fmt::format("evaluations: {} of {} ({:.1f}%), {} reused ({:.1f}%, not evaluated), {} failed; {} this session\n",
+                  e.done(), e.planned(), 100.0 * e.done() / std::max<std::uint64_t>(e.planned(), 1), e.reused(),
+                  100.0 * e.reused() / std::max<std::uint64_t>(e.done(), 1), e.failed(), e.this_session());
   out += fmt::format("rate:        {:.1f} evals/s over the last minute, {:.1f} overall (this session, {})\n",
                      s.evals_per_second_last_minute(), s.evals_per_second_overall(),
                      FormatDuration(s.updated_unix() - s.started_unix()));
