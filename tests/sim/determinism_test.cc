@@ -52,10 +52,17 @@ TEST(Determinism, UnderWorldStepTheSeedChangesNothing) {
   StartStateCache cache;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     ASSERT_EQ(tasks[i].settings().stepper(), v1::STEPPER_WORLD_STEP);
-    const std::string first = Bytes(Evaluate(tasks[i], cache));
+    // The result records its task's seed (for replay); everything else must not depend on it.
+    const auto without_seed = [&](const v1::EvaluationTask& task) {
+      v1::EvaluationResult r = Evaluate(task, cache);
+      EXPECT_EQ(r.seed(), task.seed());
+      r.clear_seed();
+      return Bytes(r);
+    };
+    const std::string first = without_seed(tasks[i]);
     for (std::uint64_t seed : {2ULL, 987654321ULL, 0xfedcba9876543210ULL}) {
       tasks[i].set_seed(seed);
-      EXPECT_EQ(Bytes(Evaluate(tasks[i], cache)), first) << "task " << i << " with seed " << seed;
+      EXPECT_EQ(without_seed(tasks[i]), first) << "task " << i << " with seed " << seed;
     }
   }
 }
