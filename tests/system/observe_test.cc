@@ -211,6 +211,11 @@ TEST(StatusTest, RunningStoppedAndKilled) {
   s = status();
   EXPECT_EQ(s.exit_code, 1);
   EXPECT_NE(s.out.find("NOT RUNNING"), std::string::npos) << s.out;
+  // What exact reuse saved shows too: the first champion's evolution reused parents' results.
+  const auto reused_at = s.out.find(" reused (");
+  ASSERT_NE(reused_at, std::string::npos) << s.out;
+  const auto count_at = s.out.rfind(' ', reused_at - 1) + 1;
+  EXPECT_GT(std::stoull(s.out.substr(count_at, reused_at - count_at)), 0u) << s.out;
   const auto report = RunCommandSeparately(kMaster + " report " + dir.string());
   EXPECT_EQ(report.exit_code, 0) << report.err;
   const std::string page = ReadFile(dir / "report/index.html");
