@@ -37,6 +37,25 @@ void AddServeOptions(CLI::App* cmd, ServeOptions& o) {
   cmd->add_option("--python", o.python, "Interpreter with matplotlib for the report")->capture_default_str();
 }
 
+// Where an experiment's config comes from: --preset NAME or --config FILE (one of them).
+struct ExperimentSource {
+  std::string preset, config_file;
+
+  void AddOptions(CLI::App* cmd) {
+    auto* preset_opt = cmd->add_option("--preset", preset, "smoke, demo or paper")->check(CLI::IsMember(PresetNames()));
+    auto* config_opt =
+        cmd->add_option("--config", config_file, "ExperimentConfig in protobuf text format")->check(CLI::ExistingFile);
+    preset_opt->excludes(config_opt);
+  }
+  // The validated config; InvalidConfig when neither was given or it is bad.
+  v1::ExperimentConfig Load() const {
+    if (preset.empty() && config_file.empty()) throw InvalidConfig("give --preset NAME or --config FILE");
+    v1::ExperimentConfig config = config_file.empty() ? Preset(preset) : LoadConfigFile(config_file);
+    ValidateConfig(config);
+    return config;
+  }
+};
+
 // Runs `body`, mapping exceptions to exit codes with a clear message.
 template <typename F>
 int Guarded(F&& body) {
@@ -63,23 +82,12 @@ int main(int argc, char** argv) {
   serve.local_workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   serve.worker_binary = DefaultWorkerBinary();
 
-  std::string preset, config_file;
+  ExperimentSource run_source;
   CLI::App* run_cmd = app.add_subcommand("run", "Run an experiment from a preset or a config file");
-  auto* preset_opt =
-      run_cmd->add_option("--preset", preset, "smoke, demo or paper")->check(CLI::IsMember(PresetNames()));
-  auto* config_opt = run_cmd->add_option("--config", config_file, "ExperimentConfig in protobuf text format")
-                         ->check(CLI::ExistingFile);
-  preset_opt->excludes(config_opt);
+  run_source.AddOptions(run_cmd);
   run_cmd->add_option("--out", serve.out, "Run directory (must not hold a run yet)")->required();
   AddServeOptions(run_cmd, serve);
-  run_cmd->callback([&] {
-    exit_code = Guarded([&] {
-      if (preset.empty() && config_file.empty()) throw InvalidConfig("give --preset NAME or --config FILE");
-      v1::ExperimentConfig config = config_file.empty() ? Preset(preset) : LoadConfigFile(config_file);
-      ValidateConfig(config);
-      return RunExperiment(config, serve);
-    });
-  });
+  run_cmd->callback([&] { exit_code = Guarded([&] { return RunExperiment(run_source.Load(), serve); }); });
 
   std::string resume_config;
   CLI::App* resume_cmd = app.add_subcommand("resume", "Continue a run from its newest valid checkpoint");
@@ -125,15 +133,11 @@ int main(int argc, char** argv) {
     exit_code = Guarded([&] { return ReplayCommand(replay_dir, replay_what, replay); });
   });
 
-  std::string plan_preset, plan_config;
+  ExperimentSource plan_source;
   PlanOptions plan;
   CLI::App* plan_cmd = app.add_subcommand(
       "plan", "The bill of an experiment: evaluations per stage, core-hours, wall time, disk, memory, Slurm array");
-  auto* plan_preset_opt =
-      plan_cmd->add_option("--preset", plan_preset, "smoke, demo or paper")->check(CLI::IsMember(PresetNames()));
-  auto* plan_config_opt = plan_cmd->add_option("--config", plan_config, "ExperimentConfig in protobuf text format")
-                              ->check(CLI::ExistingFile);
-  plan_preset_opt->excludes(plan_config_opt);
+  plan_source.AddOptions(plan_cmd);
   auto* cores_opt = plan_cmd->add_option("--cores", plan.request.cores, "Wall time on this many cores")
                         ->check(CLI::Range(1u, 10000000u));
   auto* hours_opt = plan_cmd->add_option("--hours", plan.request.hours, "The cores needed to finish in this time")
@@ -147,14 +151,7 @@ int main(int argc, char** argv) {
                    "A finished run whose reuse share, steps per evaluation, champions and sizes to measure")
       ->check(CLI::ExistingDirectory);
   plan_cmd->add_flag("--json", plan.json, "Print the plan as JSON (proto/usage.proto CostPlan)");
-  plan_cmd->callback([&] {
-    exit_code = Guarded([&] {
-      if (plan_preset.empty() && plan_config.empty()) throw InvalidConfig("give --preset NAME or --config FILE");
-      v1::ExperimentConfig config = plan_config.empty() ? Preset(plan_preset) : LoadConfigFile(plan_config);
-      ValidateConfig(config);
-      return RunPlan(config, plan);
-    });
-  });
+  plan_cmd->callback([&] { exit_code = Guarded([&] { return RunPlan(plan_source.Load(), plan); }); });
 
   CLI11_PARSE(app, argc, argv);
   return exit_code;
