@@ -67,6 +67,9 @@ add_test(NAME deploy_slurm_multinode
 set_tests_properties(deploy_slurm_multinode PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS "slurm;netns;root")
 
 # Install like a real program: the installed binaries run the smoke experiment and write the report.
+# The demo's report (from a finished demo run kept in tests/data/demo_run) in headless Chromium.
+add_test(NAME report_demo_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/test_demo_report.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(report_demo_browser PROPERTIES TIMEOUT 300)
 add_test(NAME install_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(install_smoke PROPERTIES TIMEOUT 600)
 
