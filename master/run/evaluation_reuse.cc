@@ -4,8 +4,7 @@
 #include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 
 #include <algorithm>
-
-#include "common/util/fnv1a.h"
+#include <functional>
 
 namespace evosig {
 
@@ -31,7 +30,9 @@ std::string EvaluationIdentity(const v1::Genome& genome, std::span<const std::ui
 }
 
 IdentityIndex::IdentityIndex(Hash hash) : hash_(std::move(hash)) {
-  if (!hash_) hash_ = [](std::string_view bytes) { return Fnv1a(bytes); };
+  // In memory only, never stored: the standard library's hash (8 bytes a step) is stable enough.
+  if (!hash_)
+    hash_ = [](std::string_view bytes) { return static_cast<std::uint64_t>(std::hash<std::string_view>{}(bytes)); };
 }
 
 void IdentityIndex::Insert(std::string identity, std::size_t value) {
