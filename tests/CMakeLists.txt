@@ -42,7 +42,7 @@ evosig_unit_tests(worker evosig_worker_lib)
 # End-to-end suites in tests/system: one binary that starts the real master and worker binaries over
 # real sockets (SIGKILL, SIGSTOP, malformed peers, resume). Each suite is one CTest entry, since a
 # suite shares one reference run instead of repeating it per test.
-add_executable(system_tests system/cluster_test.cc system/resume_test.cc system/observe_test.cc)
+add_executable(system_tests system/cluster_test.cc system/resume_test.cc system/observe_test.cc system/plan_test.cc)
 target_link_libraries(system_tests PRIVATE evosig_transport evosig_checkpoint evosig_util GTest::gtest_main)
 target_compile_definitions(system_tests PRIVATE EVOSIG_MASTER_BIN="$<TARGET_FILE:evosig-master>"
   EVOSIG_WORKER_BIN="$<TARGET_FILE:evosig-worker>" EVOSIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -53,6 +53,9 @@ foreach(suite Cluster ResumeTest ReplayTest StatusTest)
   add_test(NAME system_${suite} COMMAND system_tests --gtest_filter=${suite}.*)
   set_tests_properties(system_${suite} PROPERTIES TIMEOUT 1200)
 endforeach()
+# PlanTest: `plan` against a finished smoke run; alone, since it compares CPU times.
+add_test(NAME system_PlanTest COMMAND system_tests --gtest_filter=PlanTest.*)
+set_tests_properties(system_PlanTest PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 
 # Deployment: the Kubernetes manifests and Dockerfile checked statically (no cluster or Docker engine
 # here), and a real single-node Slurm (started by the test as root) running the smoke experiment.

@@ -1,5 +1,6 @@
 #include "master/plan/calibration.h"
 
+#include <algorithm>
 #include <ctime>
 
 #include "common/eval/evaluate.h"
@@ -29,6 +30,9 @@ Sample Measure(const v1::SimulationSettings& settings, StartStateCache& cache, d
   task.set_seed(1);
   double cpu = 0, steps = 0;
   std::uint64_t n = 0;
+  // One evaluation first, not counted: the first of a kind pays for cold caches and allocations.
+  *task.mutable_genome() = next(0);
+  Evaluate(task, cache);
   while (n < 2 || cpu < budget) {
     *task.mutable_genome() = next(n);
     const double t0 = ThreadCpuSeconds();
@@ -68,6 +72,48 @@ std::vector<v1::EncodingCalibration> Calibrate(const v1::SimulationSettings& set
       c.set_champion_ms(evolved.ms);
       c.set_champion_steps(evolved.steps);
     }
+    out.push_back(c);
+  }
+  return out;
+}
+
+std::vector<v1::ScenarioCalibration> CalibrateScenarios(const v1::SimulationSettings& settings,
+                                                        const std::vector<v1::Encoding>& encodings,
+                                                        const std::vector<std::vector<std::uint32_t>>& scenarios,
+                                                        double seconds) {
+  std::vector<v1::ScenarioCalibration> out;
+  if (encodings.empty()) return out;
+  StartStateCache cache;
+  const double per_scenario = seconds / static_cast<double>(std::max<std::size_t>(scenarios.size(), 1));
+  for (const auto& legs : scenarios) {
+    v1::ScenarioCalibration c;
+    for (auto leg : legs) c.add_removed_legs(leg);
+    v1::EvaluationTask intact, damaged;
+    *intact.mutable_settings() = settings;
+    intact.set_seed(1);
+    damaged = intact;
+    for (auto leg : legs) damaged.add_removed_legs(leg);
+    Rng rng(0x5ce7a210 + legs.size());
+    // Settles both start poses and warms the caches, not counted.
+    *intact.mutable_genome() = *damaged.mutable_genome() = RandomGenome(encodings[0], rng);
+    Evaluate(intact, cache);
+    Evaluate(damaged, cache);
+    double cpu[2] = {0, 0}, steps[2] = {0, 0};
+    std::uint64_t n = 0;
+    while (n < 4 || cpu[0] + cpu[1] < per_scenario) {
+      const v1::Genome genome = RandomGenome(encodings[n % encodings.size()], rng);
+      v1::EvaluationTask* robots[2] = {&intact, &damaged};
+      for (int r = 0; r < 2; ++r) {  // in turn, so a change of the machine's speed hits both alike
+        *robots[r]->mutable_genome() = genome;
+        const double t0 = ThreadCpuSeconds();
+        const auto result = Evaluate(*robots[r], cache);
+        cpu[r] += ThreadCpuSeconds() - t0;
+        steps[r] += result.physics_steps();
+      }
+      ++n;
+    }
+    c.set_evaluations(n);
+    c.set_step_ratio(steps[0] > 0 && steps[1] > 0 && cpu[0] > 0 ? (cpu[1] / steps[1]) / (cpu[0] / steps[0]) : 1.0);
     out.push_back(c);
   }
   return out;

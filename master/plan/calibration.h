@@ -18,6 +18,13 @@ std::vector<v1::EncodingCalibration> Calibrate(const v1::SimulationSettings& set
                                                const std::vector<v1::Encoding>& encodings, double seconds,
                                                const std::map<v1::Encoding, std::vector<v1::Genome>>& champions);
 
+// For each damage scenario (its removed legs), the cost of a step relative to the intact robot's:
+// the same random genomes of every encoding evaluated on both robots in turn, for about `seconds`.
+std::vector<v1::ScenarioCalibration> CalibrateScenarios(const v1::SimulationSettings& settings,
+                                                        const std::vector<v1::Encoding>& encodings,
+                                                        const std::vector<std::vector<std::uint32_t>>& scenarios,
+                                                        double seconds);
+
 // CPU milliseconds per physics step: on champions when there are, else on random genomes.
 double MillisecondsPerStep(const v1::EncodingCalibration& calibration);
 

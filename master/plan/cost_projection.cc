@@ -53,8 +53,18 @@ std::string Hours(double h) {
 }  // namespace
 
 v1::CostPlan ProjectCost(const v1::ExperimentConfig& config, const std::vector<v1::EncodingCalibration>& calibration,
-                         const MeasuredRun* run, const PlanRequest& request) {
+                         const MeasuredRun* run, const PlanRequest& request,
+                         const std::vector<v1::ScenarioCalibration>& scenario_costs) {
   v1::CostPlan plan;
+  // The recovery stage's tasks are shared equally among its scenarios.
+  double recovery_step_ratio = 1;
+  if (!scenario_costs.empty()) {
+    recovery_step_ratio = 0;
+    for (const auto& s : scenario_costs) {
+      recovery_step_ratio += s.step_ratio() / static_cast<double>(scenario_costs.size());
+      *plan.add_scenarios() = s;
+    }
+  }
   plan.set_experiment(config.name());
   if (run) plan.set_measured_run(run->dir.string());
   for (const auto& c : calibration) *plan.add_calibration() = c;
@@ -81,7 +91,7 @@ v1::CostPlan ProjectCost(const v1::ExperimentConfig& config, const std::vector<v
         s->set_source(fmt::format("measured in the run ({} tasks)", t.tasks));
       }
     }
-    const double ms = MillisecondsPerStep(*cal) * steps;
+    const double ms = MillisecondsPerStep(*cal) * steps * (stage == Stage::kRecovery ? recovery_step_ratio : 1.0);
     s->set_reuse_share(reuse);
     s->set_steps_per_evaluation(steps);
     s->set_ms_per_evaluation(ms);
@@ -148,6 +158,12 @@ std::string FormatCostPlan(const v1::CostPlan& p) {
                        c.champion_evaluations() ? fmt::format("{:.1f}", c.champion_ms()) : "-",
                        c.champion_evaluations() ? fmt::format("{:.0f}", c.champion_steps()) : "-",
                        c.champion_evaluations());
+  for (const auto& s : p.scenarios()) {
+    std::string legs;
+    for (auto leg : s.removed_legs()) legs += (legs.empty() ? "" : ",") + std::to_string(leg);
+    out += fmt::format("  without leg(s) {:<5} a step costs {:.2f} of the intact robot's ({} genomes on both)\n", legs,
+                       s.step_ratio(), s.evaluations());
+  }
   out += "\nEvaluations (tasks are exact; reuse and steps per evaluation as measured):\n";
   out += fmt::format("  {:<10} {:<8} {:>14} {:>8} {:>8} {:>8} {:>9} {:>12}\n", "stage", "encoding", "tasks", "reused",
                      "steps", "ms/eval", "death cut", "core-hours");

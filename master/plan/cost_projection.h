@@ -22,8 +22,10 @@ struct PlanRequest {
   double hours = 0;         // ...or the cores needed to finish in this many hours
 };
 
+// `scenarios`: the damage scenarios' step ratios (CalibrateScenarios); none means 1 (as intact).
 v1::CostPlan ProjectCost(const v1::ExperimentConfig& config, const std::vector<v1::EncodingCalibration>& calibration,
-                         const MeasuredRun* run, const PlanRequest& request);
+                         const MeasuredRun* run, const PlanRequest& request,
+                         const std::vector<v1::ScenarioCalibration>& scenarios = {});
 
 // The plan as a reader wants it: tables and a few lines, numbers with units.
 std::string FormatCostPlan(const v1::CostPlan& plan);

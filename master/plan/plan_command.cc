@@ -30,7 +30,14 @@ int RunPlan(const v1::ExperimentConfig& config, const PlanOptions& options) {
                run ? ", random genomes and the run's champions" : ", random genomes");
   const auto calibration = Calibrate(config.simulation(), encodings, options.calibrate_seconds,
                                      run ? run->champions : std::map<v1::Encoding, std::vector<v1::Genome>>{});
-  v1::CostPlan plan = ProjectCost(config, calibration, run ? &*run : nullptr, options.request);
+  std::vector<std::vector<std::uint32_t>> scenarios;
+  if (config.recovery().enabled())
+    for (const auto& s : config.recovery().scenarios())
+      scenarios.push_back({s.removed_legs().begin(), s.removed_legs().end()});
+  // A third as long again for the damaged robots, whose steps are cheaper.
+  const auto scenario_calibration =
+      CalibrateScenarios(config.simulation(), encodings, scenarios, options.calibrate_seconds / 3);
+  v1::CostPlan plan = ProjectCost(config, calibration, run ? &*run : nullptr, options.request, scenario_calibration);
   plan.set_calibration_seconds(options.calibrate_seconds);
   if (options.json) {
     std::string json;

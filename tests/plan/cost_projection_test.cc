@@ -79,6 +79,17 @@ TEST(CostProjection, NoNumberOfCoresBeatsTheGenerationsInTurn) {
   EXPECT_DOUBLE_EQ(plan.wall_hours(), plan.critical_path_hours());
 }
 
+TEST(CostProjection, RecoveryStepsCostTheMeanOfItsScenariosRatios) {
+  const auto demo = Preset("demo");
+  std::vector<v1::ScenarioCalibration> scenarios(2);
+  scenarios[0].set_step_ratio(0.5);
+  scenarios[1].set_step_ratio(0.25);
+  const auto plan = ProjectCost(demo, FlatCalibration(demo, 40, 400), nullptr, {}, scenarios);
+  for (const auto& s : plan.stages())
+    EXPECT_DOUBLE_EQ(s.ms_per_evaluation(), s.stage() == "recovery" ? 40 * 0.375 : 40) << s.stage();
+  EXPECT_EQ(plan.scenarios_size(), 2);
+}
+
 TEST(CostProjection, AnEncodingWithoutCalibrationIsAnError) {
   const auto paper = Preset("paper");
   auto calibration = FlatCalibration(paper, 50, 400);

@@ -1,15 +1,11 @@
 // The evolution and analysis stages over real processes on loopback: a master, workers, faults.
-#include <google/protobuf/text_format.h>
-#include <google/protobuf/util/json_util.h>
 #include <gtest/gtest.h>
 
 #include <random>
 #include <zmq.hpp>
 
 #include "common/transport/protocol.h"
-#include "proto/usage.pb.h"
 #include "proto/wire.pb.h"
-#include "tests/support/run_command.h"
 #include "tests/support/smoke_run.h"
 
 namespace evosig {
@@ -57,41 +53,6 @@ std::uint64_t ReusedEvaluations(const std::string& log) {
   if (at == std::string::npos) return 0;
   const auto start = log.rfind('(', at);
   return std::stoull(log.substr(start + 1, at - start - 1));
-}
-
-// `evosig-master plan` against the finished reference run: its task counts must be the run's exactly,
-// by stage and encoding, and its CPU cost of the evaluations the run made (after reuse) must be
-// within a factor 1.5 of what the local workers used (docs/deployment.md states the tolerance).
-TEST_F(Cluster, PlanPredictsTheRunsEvaluationsExactlyAndItsCpuTimeWithinAFactorOneAndAHalf) {
-  const auto dir = RunDirFor("reference_2workers");
-  const auto json = dir.parent_path() / (dir.filename().string() + ".plan.json");
-  const auto run = RunCommand("(" + kMaster + " plan --config " + (dir / "config.textproto").string() + " --run " +
-                              dir.string() + " --calibrate 4 --cores 2 --json > " + json.string() + ")");
-  ASSERT_EQ(run.exit_code, 0) << run.output;
-  v1::CostPlan plan;
-  ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(ReadFile(json), &plan).ok()) << ReadFile(json);
-  v1::RunUsage usage;
-  ASSERT_TRUE(google::protobuf::TextFormat::ParseFromString(ReadFile(dir / "usage.textproto"), &usage));
-  ASSERT_TRUE(usage.finished());
-  EXPECT_EQ(plan.tasks(), usage.evaluations_done());
-  ASSERT_EQ(plan.stages_size(), usage.tallies_size());
-  double predicted_cpu_seconds = 0;
-  for (const auto& stage : plan.stages()) {
-    bool found = false;
-    for (const auto& tally : usage.tallies()) {
-      if (tally.stage() != stage.stage() || tally.encoding() != stage.encoding()) continue;
-      found = true;
-      EXPECT_EQ(stage.tasks(), tally.tasks()) << stage.stage() << " " << stage.encoding();
-    }
-    EXPECT_TRUE(found) << stage.stage() << " " << stage.encoding() << " did not run";
-    predicted_cpu_seconds += stage.core_hours() * 3600;
-  }
-  EXPECT_NEAR(plan.evaluated(), static_cast<double>(usage.incarnation_evaluated()), 1e-6);
-  const double actual = usage.local_worker_cpu_seconds();
-  EXPECT_GT(predicted_cpu_seconds, actual / 1.5) << "predicted " << predicted_cpu_seconds << " s, used " << actual;
-  EXPECT_LT(predicted_cpu_seconds, actual * 1.5) << "predicted " << predicted_cpu_seconds << " s, used " << actual;
-  EXPECT_GT(plan.results_bytes(), 0u);
-  EXPECT_GT(plan.checkpoint_bytes(), 0u);
 }
 
 TEST_F(Cluster, ReusingKnownResultsChangesNoByteOfTheResults) {
