@@ -15,6 +15,7 @@
 #include "common/sim/settings.h"
 #include "common/transport/curve_keys.h"
 #include "common/transport/protocol.h"
+#include "common/util/host_name.h"
 #include "worker/evaluator_thread.h"
 
 namespace evosig {
@@ -25,12 +26,6 @@ using std::chrono::milliseconds;
 
 std::atomic<bool> g_signalled{false};
 void OnSignal(int) { g_signalled = true; }
-
-std::string HostName() {
-  char name[256] = {0};
-  gethostname(name, sizeof name - 1);
-  return name;
-}
 
 // The first line of the rendezvous file, or "" while it is missing or empty (the master rewrites it
 // atomically, so a partial line is never seen).

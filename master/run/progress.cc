@@ -8,6 +8,7 @@
 #include <map>
 
 #include "common/genome/encoding.h"
+#include "common/util/host_name.h"
 #include "common/util/proto_io.h"
 #include "master/run/planned_tasks.h"
 
@@ -16,12 +17,6 @@ namespace {
 
 double Unix(std::chrono::system_clock::time_point t) {
   return std::chrono::duration<double>(t.time_since_epoch()).count();
-}
-
-std::string HostName() {
-  char name[256] = {};
-  gethostname(name, sizeof name - 1);
-  return name;
 }
 
 // "evolution/supg/r03" -> "supg": every job key names its encoding second.

@@ -7,7 +7,6 @@
 #include "common/random/rng.h"
 #include "common/sim/settings.h"
 #include "common/util/contact_bits.h"
-#include "common/util/fnv1a.h"
 #include "master/jobs/task_of.h"
 #include "master/run/evaluation_reuse.h"
 
@@ -128,10 +127,11 @@ std::vector<std::size_t> Scheduler::FinishBatch(std::size_t index) {
   Running& running = running_[index];
   Job& job = *jobs_[index];
   // A copy's source is never a copy itself, so one pass fills them all.
+  const std::string key = job.key();
   for (std::size_t i = 0; i < running.copy_of.size(); ++i) {
     if (!running.copy_of[i]) continue;
     running.results[i] = running.results[*running.copy_of[i]];
-    running.results[i]->set_seed(TaskSeed(seed_, job.key(), job.batch_number(), i));  // its own, as evaluated
+    running.results[i]->set_seed(TaskSeed(seed_, key, job.batch_number(), i));  // its own, as evaluated
   }
   EvaluationTally& tally = progress_.tallies[{job.stage(), job.encoding()}];
   tally.tasks += running.results.size();

@@ -10,17 +10,12 @@
 #include <cstdio>
 #include <ctime>
 
+#include "common/util/host_name.h"
 #include "common/util/proto_io.h"
 #include "master/run/progress.h"
 
 namespace evosig {
 namespace {
-
-std::string HostName() {
-  char name[256] = {};
-  gethostname(name, sizeof name - 1);
-  return name;
-}
 
 std::string LocalTime(double unix_seconds) {
   const std::time_t t = static_cast<std::time_t>(unix_seconds);

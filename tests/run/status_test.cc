@@ -4,23 +4,18 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "common/util/host_name.h"
 #include "master/run/status_command.h"
 
 namespace evosig {
 namespace {
-
-std::string Host() {
-  char name[256] = {};
-  gethostname(name, sizeof name - 1);
-  return name;
-}
 
 v1::RunStatus Running(double updated, std::int64_t pid) {
   v1::RunStatus s;
   s.set_state(v1::RUN_STATE_RUNNING);
   s.set_experiment("demo");
   s.set_run_dir("/runs/demo");
-  s.set_host(Host());
+  s.set_host(HostName());
   s.set_pid(pid);
   s.set_started_unix(updated - 100);
   s.set_updated_unix(updated);

@@ -1,0 +1,16 @@
+// This machine's host name, as the master's status and the worker's hello report it.
+#pragma once
+
+#include <unistd.h>
+
+#include <string>
+
+namespace evosig {
+
+inline std::string HostName() {
+  char name[256] = {};
+  gethostname(name, sizeof name - 1);
+  return name;
+}
+
+}  // namespace evosig
