@@ -21,6 +21,14 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 find_package(fmt REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math distributions
+# The master's allocator. Every result it handles is a few protobuf messages built, moved and freed,
+# and glibc's malloc was a quarter of its time at 2,000 workers; with jemalloc it serves about 40 %
+# more evaluations a second (docs/deployment.md, "One master, many workers"). Allocation never
+# changes a result; the workers keep glibc's.
+option(EVOSIG_MASTER_JEMALLOC "Link evosig-master with jemalloc (libjemalloc-dev)" ON)
+if(EVOSIG_MASTER_JEMALLOC)
+  pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)
+endif()
 
 # One include root: every include names its folder from the repository root
 # ("common/sim/settings.h", "master/cluster/broker.h"); generated protobuf headers are "proto/*.pb.h".

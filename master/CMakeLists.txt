@@ -22,3 +22,7 @@ add_subdirectory(plan)
 
 add_executable(evosig-master main.cc)
 target_link_libraries(evosig-master PRIVATE evosig_run evosig_plan evosig_replay CLI11::CLI11)
+if(EVOSIG_MASTER_JEMALLOC)
+  # Nothing calls jemalloc by name: it replaces malloc for the whole process by being linked in.
+  target_link_libraries(evosig-master PRIVATE PkgConfig::JEMALLOC)
+endif()

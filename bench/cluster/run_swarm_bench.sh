@@ -9,7 +9,8 @@
 # SWARM_PROCESSES (default 2) swarm processes sharing the connections; MEASURE seconds (default 10)
 # of steady state once all are welcomed; then 1 % of the connections (at least 2) freeze and the
 # rest run on until the master must have noticed (liveness x interval + 3 s). Everything shares this
-# machine's cores, so the master's numbers are with the swarm's CURVE work beside it.
+# machine's cores, so the master's numbers are with the swarm's CURVE work beside it; PIN=1 gives the
+# master CPU 0 to itself and the swarm processes the other CPUs (as if they ran on other machines).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=$(realpath -m "${1:-$here/../../build}")
@@ -20,6 +21,12 @@ master=${MASTER:-$build/master/evosig-master}  # MASTER: another build of the ma
 worker=$build/worker/evosig-worker
 swarm=$build/bench/evosig-swarm
 processes=${SWARM_PROCESSES:-2}
+master_cpus=() swarm_cpus=()
+if [ "${PIN:-0}" = 1 ]; then
+  last=$(( $(nproc) - 1 ))
+  [ "$last" -ge 1 ] || { echo "PIN=1 needs at least 2 CPUs" >&2; exit 2; }
+  master_cpus=(taskset -c 0) swarm_cpus=(taskset -c "1-$last")
+fi
 measure=${MEASURE:-10}
 ulimit -n 65536 2> /dev/null || ulimit -n "$(ulimit -Hn)"
 tmp=$(mktemp -d /tmp/evosig-swarm.XXXXXX)
@@ -50,7 +57,7 @@ for n in "${sizes[@]}"; do
   mkdir -p "$dir/keys/authorized"
   "$worker" keygen --out "$dir/keys/swarm" > /dev/null
   cp "$dir/keys/swarm.pub" "$dir/keys/authorized/"
-  "$master" run --config "$here/swarm.textproto" --out "$dir" --curve --local-workers 0 --no-report \
+  "${master_cpus[@]}" "$master" run --config "$here/swarm.textproto" --out "$dir" --curve --local-workers 0 --no-report \
     > "$dir.master.out" 2>&1 &
   mpid=$!
   pids+=("$mpid")
@@ -67,7 +74,7 @@ for n in "${sizes[@]}"; do
     [ "$c" -gt 0 ] || break
     s=$(( (silent_total + processes - 1) / processes ))
     s=$(( s < left_silent ? s : left_silent ))
-    "$swarm" --endpoint-file "$dir/master.endpoint" --master-key "$dir/keys/master.pub" --key "$dir/keys/swarm.key" \
+    "${swarm_cpus[@]}" "$swarm" --endpoint-file "$dir/master.endpoint" --master-key "$dir/keys/master.pub" --key "$dir/keys/swarm.key" \
       --connections "$c" --measure "$measure" --silent "$s" --detect-wait 8 --name "swarm$i" \
       > "$dir.swarm$i.json" 2> "$dir.swarm$i.err" &
     swarm_pids+=($!)

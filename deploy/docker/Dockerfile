@@ -31,7 +31,7 @@ FROM debian:12-slim
 # verifies this against ldd + dpkg -S), plus the report's interpreter and modules and three.js (libjs-three,
 # inlined into the report's 3-D replays). libc6, libgcc-s1
 # and libstdc++6 are in debian:12-slim already; they are listed to make the set explicit.
-ARG RUNTIME_PACKAGES="libc6 libgcc-s1 libstdc++6 libode8 libzmq5 libprotobuf32 libspdlog1.10 libfmt9 python3 python3-numpy python3-matplotlib libjs-three"
+ARG RUNTIME_PACKAGES="libc6 libgcc-s1 libstdc++6 libode8 libzmq5 libprotobuf32 libspdlog1.10 libfmt9 libjemalloc2 python3 python3-numpy python3-matplotlib libjs-three"
 RUN apt-get update -qq \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $RUNTIME_PACKAGES \
  && rm -rf /var/lib/apt/lists/* \

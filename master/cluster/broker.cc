@@ -120,7 +120,7 @@ void Broker::Receive(std::vector<CompletedTask>& done) {
 
 void Broker::Handle(const std::string& identity, const zmq::message_t& frame, std::vector<CompletedTask>& done) {
   std::string error;
-  const auto envelope = Unpack(frame, error);
+  auto envelope = Unpack(frame, error);
   if (!envelope) {
     ++stats_.malformed;
     spdlog::warn("dropped a malformed message from {}: {}", Printable(identity), error);
@@ -138,7 +138,7 @@ void Broker::Handle(const std::string& identity, const zmq::message_t& frame, st
     case v1::Envelope::kHeartbeat:
       break;
     case v1::Envelope::kOutcome:
-      OnOutcome(identity, envelope->outcome(), done);
+      OnOutcome(identity, *envelope->mutable_outcome(), done);
       break;
     default:
       ++stats_.malformed;
@@ -183,7 +183,7 @@ void Broker::OnHello(const std::string& identity, const v1::Envelope& envelope) 
   SendTo(identity, welcome);
 }
 
-void Broker::OnOutcome(const std::string& identity, const v1::TaskOutcome& outcome, std::vector<CompletedTask>& done) {
+void Broker::OnOutcome(const std::string& identity, v1::TaskOutcome& outcome, std::vector<CompletedTask>& done) {
   const std::uint64_t id = outcome.has_result() ? outcome.result().task_id() : outcome.failure().task_id();
   auto it = tasks_.find(id);
   if (it == tasks_.end() ||
@@ -206,7 +206,7 @@ void Broker::OnOutcome(const std::string& identity, const v1::TaskOutcome& outco
   CompletedTask c;
   c.task_id = id;
   c.ok = true;
-  c.result = outcome.result();
+  c.result = std::move(*outcome.mutable_result());  // moved, not copied: it goes on to the job
   done.push_back(std::move(c));
   tasks_.erase(it);
 }

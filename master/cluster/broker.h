@@ -92,7 +92,7 @@ class Broker {
   void Receive(std::vector<CompletedTask>& done);
   void Handle(const std::string& identity, const zmq::message_t& frame, std::vector<CompletedTask>& done);
   void OnHello(const std::string& identity, const v1::Envelope& envelope);
-  void OnOutcome(const std::string& identity, const v1::TaskOutcome& outcome, std::vector<CompletedTask>& done);
+  void OnOutcome(const std::string& identity, v1::TaskOutcome& outcome, std::vector<CompletedTask>& done);
   void Fail(std::uint64_t task_id, const std::string& why, std::vector<CompletedTask>& done);
   void Dispatch();
   void Maintain(std::vector<CompletedTask>& done);

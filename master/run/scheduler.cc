@@ -99,7 +99,7 @@ bool Scheduler::StartBatch(std::size_t index, std::vector<v1::PartialResult> par
   return false;
 }
 
-void Scheduler::Accept(const CompletedTask& completed) {
+void Scheduler::Accept(CompletedTask& completed) {
   auto owner = owners_.find(completed.task_id);
   if (owner == owners_.end()) return;
   const auto [index, position] = owner->second;
@@ -107,7 +107,7 @@ void Scheduler::Accept(const CompletedTask& completed) {
   Running& running = running_[index];
   if (running.results[position]) return;
   if (completed.ok) {
-    running.results[position] = completed.result;
+    running.results[position] = std::move(completed.result);
     running.results[position]->clear_task_id();  // ids differ between runs; results must not
   } else {
     v1::EvaluationTask shape;
@@ -177,7 +177,7 @@ Scheduler::Outcome Scheduler::Run(const std::atomic<bool>& stop,
   auto last_tick = std::chrono::steady_clock::now();
   while (!running_.empty()) {
     if (stop) return Outcome::kStopped;
-    for (const auto& completed : broker_.Poll(std::chrono::milliseconds(100))) Accept(completed);
+    for (auto& completed : broker_.Poll(std::chrono::milliseconds(100))) Accept(completed);
     if (between_batches) between_batches(progress_);
     const auto now = std::chrono::steady_clock::now();
     if (now - last_tick >= std::chrono::seconds(1)) {

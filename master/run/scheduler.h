@@ -79,7 +79,7 @@ class Scheduler {
   bool StartBatch(std::size_t job_index, std::vector<v1::PartialResult> partial);
   // Tells the job its batch; returns the jobs whose next batch is to start (itself or follow-ups).
   std::vector<std::size_t> FinishBatch(std::size_t job_index);
-  void Accept(const CompletedTask& completed);
+  void Accept(CompletedTask& completed);  // takes the result
 
   Broker& broker_;
   const v1::ExperimentConfig& config_;
