@@ -85,3 +85,12 @@ add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_forma
 add_test(NAME netns_cluster COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns/test_netns.sh ${CMAKE_BINARY_DIR}
   delay partition master-link master-move)
 set_tests_properties(netns_cluster PROPERTIES TIMEOUT 900 LABELS "netns;root")
+
+# The swarm benchmark kept working: one master against 10 and 200 synthetic CURVE workers, evaluations
+# must flow, every frozen connection must be declared lost (however long it takes) and no other.
+# Its numbers are the benchmark's (bench/cluster/run_swarm_bench.sh), not asserted here.
+if(EVOSIG_BUILD_BENCHMARKS)  # evosig-swarm is built with the benchmarks
+  add_test(NAME bench_swarm_smoke
+    COMMAND bash ${PROJECT_SOURCE_DIR}/bench/cluster/run_swarm_bench.sh ${CMAKE_BINARY_DIR} 10 200)
+  set_tests_properties(bench_swarm_smoke PROPERTIES ENVIRONMENT "CHECK=1;MEASURE=2" TIMEOUT 900)
+endif()

@@ -28,6 +28,11 @@ if [ "${PIN:-0}" = 1 ]; then
   master_cpus=(taskset -c 0) swarm_cpus=(taskset -c "1-$last")
 fi
 measure=${MEASURE:-10}
+# CHECK=1 (CTest bench_swarm_smoke): wait for the detection as long as it takes (no time bound) and
+# exit 1 unless evaluations flowed, every frozen connection was declared lost and no other was.
+check=${CHECK:-0}
+detect_wait=8
+[ "$check" = 1 ] && detect_wait=600
 ulimit -n 65536 2> /dev/null || ulimit -n "$(ulimit -Hn)"
 tmp=$(mktemp -d /tmp/evosig-swarm.XXXXXX)
 pids=()
@@ -36,6 +41,12 @@ cleanup() {
   [ "${KEEP:-0}" = 1 ] && echo "kept $tmp" || rm -rf "$tmp"
 }
 trap cleanup EXIT
+
+any_alive() {
+  local p
+  for p; do kill -0 "$p" 2> /dev/null && return 0; done
+  return 1
+}
 
 # Samples the master's CPU time and resident memory every 0.2 s: "epoch cpu_seconds rss_kib".
 sample() {
@@ -75,11 +86,20 @@ for n in "${sizes[@]}"; do
     s=$(( (silent_total + processes - 1) / processes ))
     s=$(( s < left_silent ? s : left_silent ))
     "${swarm_cpus[@]}" "$swarm" --endpoint-file "$dir/master.endpoint" --master-key "$dir/keys/master.pub" --key "$dir/keys/swarm.key" \
-      --connections "$c" --measure "$measure" --silent "$s" --detect-wait 8 --name "swarm$i" \
+      --connections "$c" --measure "$measure" --silent "$s" --detect-wait "$detect_wait" --stop-file "$dir.detected" --name "swarm$i" \
       > "$dir.swarm$i.json" 2> "$dir.swarm$i.err" &
     swarm_pids+=($!)
     left=$((left - c))
     left_silent=$((left_silent - s))
+  done
+  # The swarms end when the master has declared every frozen connection lost (or after detect_wait).
+  while any_alive "${swarm_pids[@]}"; do
+    declared=$(grep -c 'silent past its liveness' "$dir/log/master.log" 2> /dev/null || true)
+    if [ "${declared:-0}" -ge "$silent_total" ]; then
+      touch "$dir.detected"
+      break
+    fi
+    sleep 0.2
   done
   for p in "${swarm_pids[@]}"; do wait "$p"; done
   for f in "$dir".swarm*.json; do
@@ -88,9 +108,10 @@ for n in "${sizes[@]}"; do
   kill -TERM "$mpid"
   wait "$mpid" || true
   wait "$spid" 2> /dev/null || true
-  /usr/bin/python3 - "$dir" "$n" "$silent_total" << 'EOF'
+  /usr/bin/python3 - "$dir" "$n" "$silent_total" "$check" << 'EOF'
 import glob, json, re, sys, datetime
-d, n, silent = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+d, n, silent, check = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4] == "1"
+
 files = sorted(glob.glob(d + ".swarm*.json"))
 runs = [json.load(open(f)) for f in files]
 silenced = {re.search(r"\.(swarm\d+)\.json$", f).group(1): r for f, r in zip(files, runs)}
@@ -119,6 +140,9 @@ lost_ok = len(lost) == silent and others == 0
 detect = f"{max(lost):.2f} s ({len(lost)}/{silent}; bound 6 s)" if lost else f"none of {silent}"
 if not lost_ok:
     detect += f" MISMATCH ({others} other losses)"
+ok = lost_ok and rate > 0
 print(f"| {n} | {rate:,.0f} | {hb_in:,.0f}, {hb_out:,.0f} | {100 * cpu:.0f} % | {rss:.0f} MiB | {connect:.2f} s | {detect} |")
+if check and not ok:
+    sys.exit(f"swarm check failed at {n} connections: {rate:.0f} evals/s, {len(lost)} of {silent} frozen declared lost, {others} others lost")
 EOF
 done

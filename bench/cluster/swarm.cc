@@ -55,7 +55,7 @@ std::string ReadEndpoint(const std::string& file) {
 
 int main(int argc, char** argv) {
   CLI::App app{"evosig-swarm: many synthetic workers in one process (benchmark)"};
-  std::string endpoint_file, master_key_file, key_file, name = "swarm";
+  std::string endpoint_file, master_key_file, key_file, name = "swarm", stop_file;
   int connections = 100, capacity = 2, silent = 0;
   double measure_seconds = 10, detect_wait_seconds = 10;
   app.add_option("--endpoint-file", endpoint_file, "The master's rendezvous file")->required();
@@ -65,7 +65,8 @@ int main(int argc, char** argv) {
   app.add_option("--capacity", capacity, "Tasks each connection holds")->check(CLI::Range(1, 64));
   app.add_option("--measure", measure_seconds, "Seconds of steady state to measure after all are welcomed");
   app.add_option("--silent", silent, "Connections that then go silent (to time the master's detection)");
-  app.add_option("--detect-wait", detect_wait_seconds, "Seconds to keep the others running after that");
+  app.add_option("--detect-wait", detect_wait_seconds, "Seconds to keep the others running after that (at most)");
+  app.add_option("--stop-file", stop_file, "End the wait as soon as this file exists (the caller saw the detection)");
   app.add_option("--name", name, "Host name the connections report (then -INDEX)");
   CLI11_PARSE(app, argc, argv);
 
@@ -196,7 +197,8 @@ int main(int argc, char** argv) {
       silence_end = now + std::chrono::duration_cast<Clock::duration>(
                               std::chrono::duration<double>(silent > 0 ? detect_wait_seconds : 0));
       phase = Phase::kDetecting;
-    } else if (phase == Phase::kDetecting && now >= silence_end) {
+    } else if (phase == Phase::kDetecting &&
+               (now >= silence_end || (!stop_file.empty() && access(stop_file.c_str(), F_OK) == 0))) {
       phase = Phase::kDone;
     }
   }
