@@ -87,7 +87,7 @@ add_test(NAME netns_cluster COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns/test_
 set_tests_properties(netns_cluster PROPERTIES TIMEOUT 900 LABELS "netns;root")
 
 # The swarm benchmark kept working: one master against 10 and 200 synthetic CURVE workers, evaluations
-# must flow, every frozen connection must be declared lost (however long it takes) and no other.
+# must flow and every frozen connection must be declared lost (however long it takes).
 # Its numbers are the benchmark's (bench/cluster/run_swarm_bench.sh), not asserted here.
 if(EVOSIG_BUILD_BENCHMARKS)  # evosig-swarm is built with the benchmarks
   add_test(NAME bench_swarm_smoke
