@@ -66,7 +66,7 @@ newer_checkpoint() { [ "$(newest_checkpoint "$1")" -gt "$2" ]; }
 count() { grep -c -- "$2" "$1" 2> /dev/null || true; }
 at_least() { [ "$(count "$1" "$2")" -ge "$3" ]; }
 evaluations() { sed -n 's/.*all stages finished: \([0-9]*\) evaluations.*/\1/p' "$1" | tail -1; }
-rate() { sed -n 's/.*evaluations (\([0-9]*\) failed); this session [0-9]* in [0-9.]* s (\([0-9.]*\) evals\/s).*/\2/p' "$1" | tail -1; }
+rate() { sed -n 's/.*all stages finished: .*; this session [0-9]* in [0-9.]* s (\([0-9.]*\) evals\/s).*/\1/p' "$1" | tail -1; }
 
 compare() {  # compare NAME DIR
   local name=$1 dir=$2
