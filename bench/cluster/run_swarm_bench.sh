@@ -8,7 +8,7 @@
 # Each size: a master (bench/cluster/swarm.textproto, --curve on loopback, no local workers) and
 # SWARM_PROCESSES (default 2) swarm processes sharing the connections; MEASURE seconds (default 10)
 # of steady state once all are welcomed; then 1 % of the connections (at least 2) freeze and the
-# rest run on until the master must have noticed (liveness x interval + 3 s). Everything shares this
+# rest run on until the master's log shows them all declared lost (at most 8 s). Everything shares this
 # machine's cores, so the master's numbers are with the swarm's CURVE work beside it; PIN=1 gives the
 # master CPU 0 to itself and the swarm processes the other CPUs (as if they ran on other machines).
 set -euo pipefail
