@@ -76,6 +76,13 @@ set_tests_properties(report_demo_browser PROPERTIES TIMEOUT 300)
 add_test(NAME install_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(install_smoke PROPERTIES TIMEOUT 600)
 
+# The master really allocates with jemalloc (EVOSIG_MASTER_JEMALLOC): jemalloc prints its statistics
+# at exit when MALLOC_CONF asks it to, glibc's malloc ignores MALLOC_CONF.
+if(EVOSIG_MASTER_JEMALLOC)
+  add_test(NAME master_allocator COMMAND sh -c
+    "MALLOC_CONF=stats_print:true \"$1\" --help 2>&1 | grep -q 'Begin jemalloc statistics'" sh $<TARGET_FILE:evosig-master>)
+endif()
+
 # The house style (.clang-format), checked on every C++ file.
 add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${PROJECT_SOURCE_DIR})
 
