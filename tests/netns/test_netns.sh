@@ -14,7 +14,8 @@
 #   master-move the master SIGKILLed after a checkpoint and resumed on another host (another
 #               address); workers started with --endpoint-file follow the rendezvous file.
 # Waits for events (files, log lines), never for fixed times; the only sleeps are the link-down
-# durations the scenarios are about. EVOSIG_NETNS_KEEP=1 keeps the temp dir.
+# durations the scenarios are about. EVOSIG_NETNS_KEEP=1 keeps the temp dir; EVOSIG_NETNS_CONFIG adds
+# config lines (below).
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=$(realpath -m "${1:?usage: test_netns.sh BUILD_DIR SCENARIO...}")
@@ -46,6 +47,9 @@ cat > "$config" << 'EOF'
 preset: "smoke"
 cluster { heartbeat_interval_ms: 250 liveness: 6 }
 EOF
+# EVOSIG_NETNS_CONFIG: more config lines, by hand (e.g. 'replicates: 4', more jobs at once for the
+# delay scenario's throughput).
+[ -z "${EVOSIG_NETNS_CONFIG:-}" ] || echo "$EVOSIG_NETNS_CONFIG" >> "$config"
 
 wait_for() {  # wait_for LIMIT_S CMD...: until CMD succeeds; the limit only catches a hung test
   local limit=$1 t0
