@@ -25,6 +25,6 @@ target_link_libraries(evosig_eval PUBLIC evosig_sim evosig_control fmt::fmt)
 add_library(evosig_util STATIC util/proto_io.cc util/atomic_file.cc)
 target_link_libraries(evosig_util PUBLIC protobuf::libprotobuf)
 
-add_library(evosig_transport STATIC transport/protocol.cc transport/curve_keys.cc)
+add_library(evosig_transport STATIC transport/protocol.cc transport/curve_keys.cc transport/endpoint_file.cc)
 target_link_libraries(evosig_transport PUBLIC evosig_proto cppzmq)
 target_compile_definitions(evosig_transport PRIVATE EVOSIG_BUILD_ID="${EVOSIG_GIT_HASH}")

@@ -8,12 +8,12 @@
 #include <chrono>
 #include <csignal>
 #include <deque>
-#include <fstream>
 #include <random>
 #include <thread>
 
 #include "common/sim/settings.h"
 #include "common/transport/curve_keys.h"
+#include "common/transport/endpoint_file.h"
 #include "common/transport/protocol.h"
 #include "common/util/host_name.h"
 #include "worker/evaluator_thread.h"
@@ -26,15 +26,6 @@ using std::chrono::milliseconds;
 
 std::atomic<bool> g_signalled{false};
 void OnSignal(int) { g_signalled = true; }
-
-// The first line of the rendezvous file, or "" while it is missing or empty (the master rewrites it
-// atomically, so a partial line is never seen).
-std::string ReadEndpointFile(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  return line;
-}
 
 // Paranoid-Pirate style reconnection: a fresh socket (and routing id) per attempt, with backoff.
 class MasterConnection {

@@ -13,7 +13,6 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <string>
 #include <thread>
@@ -22,6 +21,7 @@
 
 #include "common/sim/settings.h"
 #include "common/transport/curve_keys.h"
+#include "common/transport/endpoint_file.h"
 #include "common/transport/protocol.h"
 #include "common/util/contact_bits.h"
 
@@ -42,13 +42,6 @@ struct Counters {
 
 double WallSeconds() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
-std::string ReadEndpoint(const std::string& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  return line;
 }
 
 }  // namespace
@@ -74,7 +67,8 @@ int main(int argc, char** argv) {
   const std::string secret = evosig::ReadKeyFile(key_file);
   const std::string public_key = evosig::PublicKeyOf(secret);
   std::string endpoint;
-  while ((endpoint = ReadEndpoint(endpoint_file)).empty()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  while ((endpoint = evosig::ReadEndpointFile(endpoint_file)).empty())
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
 
   zmq::context_t context(1);
   context.set(zmq::ctxopt::max_sockets, connections + 16);

@@ -72,7 +72,7 @@ bool Scheduler::StartBatch(std::size_t index, std::vector<v1::PartialResult> par
     for (std::size_t i = 0; i < batch.size(); ++i) have[i] = running.results[i].has_value();
     ReusePlan plan = PlanReuse(batch, job.KnownResults(), have);
     if (plan.collisions > 0)
-      spdlog::warn("{}: {} evaluation-identity hash collisions (evaluated)", job.key(), plan.collisions);
+      spdlog::warn("{}: {} evaluation-identity hash collisions (evaluated)", key, plan.collisions);
     for (std::size_t i = 0; i < batch.size(); ++i) {
       running.reused_at[i] = plan.known[i].has_value() || plan.copy_of[i].has_value();
       if (plan.known[i]) {
