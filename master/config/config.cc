@@ -30,7 +30,7 @@ v1::ExperimentConfig PaperPreset() {
   d->set_crossover_probability(direct.crossover_probability);
   d->set_crossover_eta(direct.crossover_eta);
   d->set_sbx_equal_genes(
-      v1::SBX_EQUAL_GENES_ZERO);  // the 2014 sferes2's (docs/fidelity.md); the generic core is textbook
+      v1::SBX_EQUAL_GENES_HALF);  // the 2014 sferes2's (docs/fidelity.md); the generic core is textbook
   const evolution::CppnMutationSettings cppn;
   auto* n = c.mutable_cppn_variation();
   n->set_weight_probability(cppn.weight_probability);
@@ -178,8 +178,10 @@ void ValidateConfig(const v1::ExperimentConfig& c) {
   Probability(d.crossover_probability(), "direct_variation.crossover_probability");
   Positive(d.mutation_eta(), "direct_variation.mutation_eta");
   Positive(d.crossover_eta(), "direct_variation.crossover_eta");
-  if (d.sbx_equal_genes() != v1::SBX_EQUAL_GENES_ZERO && d.sbx_equal_genes() != v1::SBX_EQUAL_GENES_INHERIT)
-    Bad("direct_variation.sbx_equal_genes", "must be SBX_EQUAL_GENES_ZERO or SBX_EQUAL_GENES_INHERIT");
+  if (d.sbx_equal_genes() != v1::SBX_EQUAL_GENES_HALF && d.sbx_equal_genes() != v1::SBX_EQUAL_GENES_ZERO &&
+      d.sbx_equal_genes() != v1::SBX_EQUAL_GENES_INHERIT)
+    Bad("direct_variation.sbx_equal_genes",
+        "must be SBX_EQUAL_GENES_HALF, SBX_EQUAL_GENES_ZERO or SBX_EQUAL_GENES_INHERIT");
   const auto reading = c.mutation_intensity().reading();
   if (reading != v1::INTENSITY_SCALES_STEP && reading != v1::INTENSITY_DIVIDES_ETA)
     Bad("mutation_intensity.reading", "must be INTENSITY_SCALES_STEP or INTENSITY_DIVIDES_ETA");
@@ -250,9 +252,17 @@ evolution::GenomeVariationSettings VariationSettings(const v1::ExperimentConfig&
   v.direct.mutation_eta = c.direct_variation().mutation_eta();
   v.direct.crossover_probability = c.direct_variation().crossover_probability();
   v.direct.crossover_eta = c.direct_variation().crossover_eta();
-  v.direct.equal_genes = c.direct_variation().sbx_equal_genes() == v1::SBX_EQUAL_GENES_INHERIT
-                             ? evolution::SbxEqualGenes::kInherit
-                             : evolution::SbxEqualGenes::kZero;
+  switch (c.direct_variation().sbx_equal_genes()) {
+    case v1::SBX_EQUAL_GENES_INHERIT:
+      v.direct.equal_genes = evolution::SbxEqualGenes::kInherit;
+      break;
+    case v1::SBX_EQUAL_GENES_ZERO:
+      v.direct.equal_genes = evolution::SbxEqualGenes::kZero;
+      break;
+    default:
+      v.direct.equal_genes = evolution::SbxEqualGenes::kHalf;
+      break;
+  }
   const auto reading = c.mutation_intensity().reading() == v1::INTENSITY_DIVIDES_ETA
                            ? evolution::IntensityReading::kDividesEta
                            : evolution::IntensityReading::kScalesStep;

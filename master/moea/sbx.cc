@@ -27,9 +27,9 @@ std::pair<double, double> SbxChildren(double y1, double y2, double lo, double hi
 void SbxCrossGene(double& a, double& b, double lo, double hi, double eta, SbxEqualGenes equal_genes, Rng& rng) {
   const double y1 = std::min(a, b);
   const double y2 = std::max(a, b);
-  if (equal_genes == SbxEqualGenes::kZero) {
+  if (equal_genes == SbxEqualGenes::kZero || equal_genes == SbxEqualGenes::kHalf) {
     if (y2 - y1 <= std::numeric_limits<float>::epsilon()) {
-      a = b = 0.0;
+      a = b = equal_genes == SbxEqualGenes::kHalf ? 0.5 : 0.0;  // the fresh child's gene, never written
       return;
     }
   } else if (y2 - y1 <= kSbxEqualTolerance) {

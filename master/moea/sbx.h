@@ -2,8 +2,10 @@
 // p. 113; sferes2's cross_over_sbx after its 2018 fix; DEAP's cxSimulatedBinaryBounded):
 //   y1 = min, y2 = max of the parents' genes; if y2 - y1 <= kSbxEqualTolerance both children
 //   inherit the parents' genes unchanged (SbxEqualGenes::kInherit), or, as the 2014 sferes2 of the
-//   paper's era did (kZero: its children were fresh genomes and the equal-gene branch wrote
-//   nothing into them), both get 0 when |y2 - y1| <= FLT_EPSILON (docs/fidelity.md). Otherwise, for
+//   paper's era did (kHalf: its children were fresh genomes, whose genes gen::Float's constructor
+//   fills with 0.5f, and the equal-gene branch wrote nothing into them), both get 0.5 when
+//   |y2 - y1| <= FLT_EPSILON (docs/fidelity.md; kZero: 0 instead, evosig's earlier reading of that
+//   code, which took the fresh genes for zeros). Otherwise, for
 //   one u in [0, 1):
 //     beta = 1 + 2 (y1 - lo)/(y2 - y1), alpha = 2 - beta^-(eta+1),
 //     beta_q = (u alpha)^(1/(eta+1)) if u <= 1/alpha else (1/(2 - u alpha))^(1/(eta+1)),
@@ -20,7 +22,7 @@ namespace evosig::evolution {
 
 inline constexpr double kSbxEqualTolerance = 1e-14;
 
-enum class SbxEqualGenes { kInherit, kZero };
+enum class SbxEqualGenes { kInherit, kZero, kHalf };
 
 // The (c1, c2) pair for a given u, before clipping and the coin; requires y1 < y2.
 std::pair<double, double> SbxChildren(double y1, double y2, double lo, double hi, double eta, double u);

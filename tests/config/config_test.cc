@@ -38,7 +38,7 @@ TEST(Config, EveryPresetIsValidAndThePaperPresetHasTheSpecNumbers) {
     EXPECT_EQ(c.simulation().cpg_reset_order(), v1::CPG_RESET_AFTER_INTEGRATION) << name;
     EXPECT_EQ(c.simulation().settle_drift_check(), v1::SETTLE_DRIFT_AT_END) << name;
     EXPECT_TRUE(c.cppn_variation().add_connection_duplicates()) << name;
-    EXPECT_EQ(c.direct_variation().sbx_equal_genes(), v1::SBX_EQUAL_GENES_ZERO) << name;
+    EXPECT_EQ(c.direct_variation().sbx_equal_genes(), v1::SBX_EQUAL_GENES_HALF) << name;
     EXPECT_EQ(c.mutation_intensity().reading(), v1::INTENSITY_SCALES_STEP) << name;
     EXPECT_TRUE(c.cluster().reuse_evaluations()) << name;
   }
@@ -113,7 +113,10 @@ mutation_intensity { reading: INTENSITY_DIVIDES_ETA })",
   EXPECT_EQ(v.direct.intensity_reading, evolution::IntensityReading::kDividesEta);
   EXPECT_EQ(v.cppn.intensity_reading, evolution::IntensityReading::kDividesEta);
   EXPECT_TRUE(VariationSettings(Preset("paper")).cppn.add_connection_duplicates);
-  EXPECT_EQ(VariationSettings(Preset("paper")).direct.equal_genes, evolution::SbxEqualGenes::kZero);
+  EXPECT_EQ(VariationSettings(Preset("paper")).direct.equal_genes, evolution::SbxEqualGenes::kHalf);
+  EXPECT_EQ(VariationSettings(ConfigFromText("direct_variation { sbx_equal_genes: SBX_EQUAL_GENES_ZERO }", "z"))
+                .direct.equal_genes,
+            evolution::SbxEqualGenes::kZero);
 }
 
 }  // namespace

@@ -44,7 +44,25 @@ TEST(Sbx, EqualGenesAreInheritedWithoutDrawing) {
   EXPECT_EQ(rng.state(), before);
 }
 
-TEST(Sbx, EqualGenesAreZeroedAsThe2014Sferes2DidWithoutDrawing) {
+TEST(Sbx, EqualGenesAreHalvedAsThe2014Sferes2DidWithoutDrawing) {
+  // sferes2-2014: the children are fresh genomes (gen::Float() fills 0.5f) and the equal-gene branch
+  // of CrossOver_f<sbx> writes nothing (bench/original/operator_compare.py measured it on their code).
+  Rng rng(1);
+  const Rng::State before = rng.state();
+  for (double delta : {0.0, 1e-8, 1.1e-7}) {
+    double a = 0.3, b = 0.3 + delta;
+    SbxCrossGene(a, b, 0.0, 1.0, 10.0, SbxEqualGenes::kHalf, rng);
+    EXPECT_EQ(a, 0.5);
+    EXPECT_EQ(b, 0.5);
+  }
+  EXPECT_EQ(rng.state(), before);
+  double a = 0.3, b = 0.3 + 1e-6;
+  SbxCrossGene(a, b, 0.0, 1.0, 10.0, SbxEqualGenes::kHalf, rng);
+  EXPECT_GT(std::min(a, b), 0.29);
+  EXPECT_LT(std::max(a, b), 0.31);
+}
+
+TEST(Sbx, EqualGenesAreZeroedByTheEarlierReadingWithoutDrawing) {
   Rng rng(1);
   const Rng::State before = rng.state();
   for (double delta : {0.0, 1e-8, 1.1e-7}) {  // within FLT_EPSILON (1.19e-7) of each other
