@@ -101,3 +101,17 @@ if(EVOSIG_BUILD_BENCHMARKS)  # evosig-swarm is built with the benchmarks
     COMMAND bash ${PROJECT_SOURCE_DIR}/bench/cluster/run_swarm_bench.sh ${CMAKE_BINARY_DIR} 10 200)
   set_tests_properties(bench_swarm_smoke PROPERTIES ENVIRONMENT "CHECK=1;MEASURE=2" TIMEOUT 900)
 endif()
+
+# evosig's variation operators against the authors' distributions, exported from their own genome
+# classes by bench/original/operator_compare.py (tests/data/original_operators); it also checks that
+# two options known to differ from the authors' code are told apart. The tool is a benchmark binary.
+if(EVOSIG_BUILD_BENCHMARKS)
+  add_test(NAME original_operators
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hexapod/original_operators_test.py
+      --walks $<TARGET_FILE:evosig-operator-walks> --data ${CMAKE_CURRENT_SOURCE_DIR}/data/original_operators
+      "--must-differ=direct:direct_variation { sbx_equal_genes: SBX_EQUAL_GENES_ZERO }"
+      "--must-differ=cppn:cppn_variation { add_connection_duplicates: false }")
+  set_tests_properties(original_operators PROPERTIES TIMEOUT 600)
+else()
+  message(WARNING "CTest original_operators needs evosig-operator-walks (EVOSIG_BUILD_BENCHMARKS=ON)")
+endif()

@@ -14,7 +14,7 @@
 #   bin/original-driver-current-angle   fidelity build, servo reads the current hinge angle (one line)
 #   bin/original-driver-release         the authors' release flags, servo unmodified (for timing)
 #   bin/original-driver-release-current-angle
-#   (VARIANTS="fidelity ..." builds only those)
+#   (VARIANTS="fidelity ..." builds only those; VARIANTS=none only extracts and patches)
 #   src/                                the extracted and patched sources; src/PATCHES.txt lists the patches
 #
 # Requires (Debian 12): g++, libode-dev (0.16, double precision), libeigen3-dev, libboost-dev.
@@ -193,6 +193,7 @@ for v in $VARIANTS; do
     current-angle) build_variant "-current-angle" "$SRC/robdyn-current-angle" "$FID_ROBDYN" "$FID_EXP" ;;
     release) build_variant "-release" "$SRC/robdyn" "$REL_ROBDYN" "$REL_EXP" ;;
     release-current-angle) build_variant "-release-current-angle" "$SRC/robdyn-current-angle" "$REL_ROBDYN" "$REL_EXP" ;;
+    none) ;;  # extract and patch only (build_original_programs.sh compiles the rest)
     *) echo "unknown variant $v" >&2; exit 2 ;;
   esac
 done

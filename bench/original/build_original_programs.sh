@@ -1,0 +1,96 @@
+#!/usr/bin/env bash
+# Builds, from the same public snapshots as build_original.sh (which it calls to extract and patch them):
+#   bin/operator-oracle       bench/original/operator_oracle.cpp over the authors' genome classes
+#                             (nn2 DnnFF in gen::Hnn with the SUPG Params, sferes2-2014 EvoFloat)
+#   bin/hexa_supg_hyperneat   the authors' full SUPG program (sferes2-2014 NSGA-II), for the evolution oracle
+#
+#   bench/original/build_original_programs.sh [--work DIR] [--robdyn-sferes GITDIR] [--robdyn GITDIR] [--nn2 GITDIR]
+#   (ONLY="oracle" or ONLY="supg" builds one; ORIGINAL_NB_GEN, default 200, is the generation count)
+#
+# Patches on top of build_original.sh's (each listed in WORK/src/PATCHES.txt):
+#   7. params_only.hpp: the verbatim lines 'struct Params' .. its closing '};' of hexa_supg_hyperneat.cpp
+#      (the oracle needs no robot, globals or init_simu)
+#   8. hexa_supg_hyperneat.cpp: Params::pop::nb_gen 10001 -> ORIGINAL_NB_GEN (the only change to the run)
+#   9. pareto_front_constrsort.hpp: one call added at the end of ParetoFrontConstraintSort::refresh,
+#      evosig_log_population(ea) (bench/original/evosig_population_log.hpp): writes the parents' objectives,
+#      positions and CPPN sizes to RESDIR/population.dat after every epoch; it reads, never writes
+# Build: -DNO_PARALLEL (sferes2-2014's parallel.hpp needs TBB's task_scheduler_init, which Debian 12's
+# oneTBB no longer has; eval::Eval then evaluates one individual after another, as eval::Parallel's
+# p_for would in a single thread), -DNO_OSG -DNO_MPI -DEIGEN3_ENABLED -DNDEBUG, the fidelity flags of
+# build_original.sh (-O2 -ffp-contract=off). Requires, beyond build_original.sh's packages, Debian 12's
+# libboost-{serialization,filesystem,program-options,system,thread}1.74-dev and libtbb-dev (one header,
+# tbb/parallel_reduce.h, is included unconditionally by hexa_supg_hyperneat.cpp; nothing of it is used).
+set -euo pipefail
+HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+WORK=${EVOSIG_ORIGINAL_WORK:-/tmp/evosig-original}
+PASS=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --work) WORK=$2; PASS+=("$1" "$2"); shift 2 ;;
+    --robdyn-sferes|--robdyn|--nn2) PASS+=("$1" "$2"); shift 2 ;;
+    -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
+    *) echo "unknown argument $1" >&2; exit 2 ;;
+  esac
+done
+NB_GEN=${ORIGINAL_NB_GEN:-200}
+ONLY=${ONLY:-oracle supg}
+VARIANTS=none "$HERE/build_original.sh" --work "$WORK" "${PASS[@]}" > /dev/null
+WORK=$(cd "$WORK" && pwd)
+SRC=$WORK/src
+EXP=$SRC/sferes2/exp/hexa_supg_hyperneat
+PATCHES=$SRC/PATCHES.txt
+
+patch_sed() {  # $1 = file, $2 = sed expression, $3 = reason; fails if the file does not change
+  local file=$1 expr=$2 why=$3 before
+  before=$(md5sum < "$file")
+  sed -i -e "$expr" "$file"
+  [ "$(md5sum < "$file")" != "$before" ] || { echo "patch did not apply: $file: $expr" >&2; exit 1; }
+  printf '%s: %s  -- %s\n' "${file#$SRC/}" "$expr" "$why" >> "$PATCHES"
+}
+
+# 7. Params alone.
+sed -n '/^struct Params$/,/^};$/p' "$EXP/hexa_supg_hyperneat.cpp" > "$EXP/params_only.hpp"
+grep -q 'm_rate_add_conn' "$EXP/params_only.hpp" || { echo "Params not found" >&2; exit 1; }
+echo "exp/hexa_supg_hyperneat/params_only.hpp: verbatim lines 'struct Params' .. '};' of hexa_supg_hyperneat.cpp" >> "$PATCHES"
+
+# 8. Generation count (the only parameter changed for the evolution oracle).
+patch_sed "$EXP/hexa_supg_hyperneat.cpp" \
+  "s|static constexpr unsigned nb_gen = 10001; //10001;|static constexpr unsigned nb_gen = $NB_GEN; // evosig bench: was 10001|" \
+  "generation count $NB_GEN instead of 10001 (evolution oracle)"
+# 9. The observer.
+cp "$HERE/evosig_population_log.hpp" "$EXP/"
+patch_sed "$EXP/pareto_front_constrsort.hpp" \
+  's|show_all(\*(this->_log_file), ea.gen());|{ show_all(*(this->_log_file), ea.gen()); evosig_log_population(ea); }|' \
+  "evosig observer: write the parent population to population.dat after every epoch (reads only)"
+patch_sed "$EXP/pareto_front_constrsort.hpp" 's|#define ANGLE_THRESHOLD 1.0 //DEGREES|#include "evosig_population_log.hpp"\n#define ANGLE_THRESHOLD 1.0 //DEGREES|' \
+  "include of the observer"
+
+ODE_CFLAGS=$(pkg-config --cflags ode 2>/dev/null || true)
+ODE_LIBS=$(pkg-config --libs ode 2>/dev/null || echo -lode)
+DEFS="-DNO_OSG -DNO_MPI -DNO_PARALLEL -DEIGEN3_ENABLED -DNDEBUG"
+FLAGS="-std=c++14 -O2 -ffp-contract=off $DEFS -w"
+INC="-I$SRC/robdyn/src -I$SRC/sferes2 -I$EXP -I/usr/include/eigen3 $ODE_CFLAGS"
+CXX=${CXX:-g++}
+mkdir -p "$WORK/bin" "$WORK/obj/programs"
+OBJ=$WORK/obj/programs
+for what in $ONLY; do
+  case $what in
+    oracle)
+      $CXX $FLAGS -I$SRC/sferes2 -I$EXP -I/usr/include/eigen3 "$HERE/operator_oracle.cpp" -o "$WORK/bin/operator-oracle"
+      echo "built $WORK/bin/operator-oracle" ;;
+    supg)
+      pids=()
+      for f in motor servo object environment environment_hexa; do
+        $CXX $FLAGS -I$SRC/robdyn/src -I/usr/include/eigen3 $ODE_CFLAGS -c "$SRC/robdyn/src/ode/$f.cc" -o "$OBJ/$f.o" & pids+=($!)
+      done
+      for p in "${pids[@]}"; do wait "$p"; done
+      $CXX $FLAGS $INC -c "$EXP/hexapod.cc" -o "$OBJ/hexapod.o"
+      # sferes2's wscript defines VERSION (its git commit); the snapshot's commit stands in for it
+      $CXX $FLAGS $INC '-DVERSION="0.robdyn-sferes-a89a0f5"' -c "$EXP/hexa_supg_hyperneat.cpp" -o "$OBJ/hexa_supg_hyperneat.o"
+      $CXX $FLAGS -o "$WORK/bin/hexa_supg_hyperneat" "$OBJ/hexa_supg_hyperneat.o" "$OBJ/hexapod.o" \
+        "$OBJ"/{motor,servo,object,environment,environment_hexa}.o $ODE_LIBS \
+        -lboost_serialization -lboost_filesystem -lboost_program_options -lboost_system -lboost_thread -lpthread
+      echo "built $WORK/bin/hexa_supg_hyperneat (nb_gen $NB_GEN)" ;;
+    *) echo "unknown ONLY entry $what" >&2; exit 2 ;;
+  esac
+done

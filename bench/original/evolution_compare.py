@@ -1,0 +1,179 @@
+#!/usr/bin/python3
+"""The evolution oracle's comparison: the authors' hexa_supg_hyperneat against evosig, per generation.
+
+    /usr/bin/python3 bench/original/evolution_compare.py [--out /work/oracle-runs] [--every 50]
+        [--plot timeline.png] [--markdown table.md] [--proto-dir proto]
+
+Reads what bench/original/evolution_oracle.sh leaves in OUT:
+  original/repNN/<resdir>/population.dat  (bench/original/evosig_population_log.hpp: the parents after
+      every epoch; sferes2's gen g is the population after g + 1 generations of children)
+  evosig/repNN/run/results/{evolution.csv | parts/evolution_supg_r00.csv} and its checkpoints
+      (every 50 generations; the parents' CPPN sizes, decoded with protoc --decode)
+At each generation G in {1, 50, 100, ...} reached by both sides (finished or not; n says how many
+replicates each side has there): best obj0, the champion's forward displacement (evosig's champion
+rule: the living parent with the best obj0 among those with |angle| <= 1 degree, else the living one
+with the smallest angle), mean obj2 over the living parents, and the parents' mean CPPN neurons and
+connections. Each is compared over replicates by a two-sided Mann-Whitney U test.
+"""
+import argparse
+import glob
+import os
+import re
+import subprocess
+import sys
+
+import numpy as np
+from scipy import stats
+
+HEADER = 28  # master/checkpoint/checkpoint_file.cc: magic, version, length, checksum
+
+
+def original_replicates(out):
+    reps = {}
+    for path in sorted(glob.glob(os.path.join(out, "original", "rep*", "*", "population.dat"))):
+        rep = path.split(os.sep)[-3]
+        by_gen = {}
+        for line in open(path):
+            f = line.split()
+            if len(f) != 11:
+                continue  # a line being written
+            g = int(f[0]) + 1  # evosig's numbering: generations of children completed
+            by_gen.setdefault(g, []).append(
+                {"obj0": float(f[2]), "obj1": float(f[3]), "obj2": float(f[4]), "dead": f[5] == "1",
+                 "y": float(f[7]), "neurons": int(f[9]), "connections": int(f[10])})
+        reps[rep] = {g: metrics_of(pop) for g, pop in by_gen.items() if len(pop) == 100}
+    return reps
+
+
+def metrics_of(pop):
+    living = [p for p in pop if not p["dead"]]
+    best_obj0 = max(p["obj0"] for p in pop)
+    ok = [i for i, p in enumerate(pop) if not p["dead"] and p["obj1"] >= -1.0]
+    if ok:
+        champ = max(ok, key=lambda i: (pop[i]["obj0"], -i))
+    elif living:
+        champ = min((i for i, p in enumerate(pop) if not p["dead"]), key=lambda i: (-pop[i]["obj1"], -pop[i]["obj0"], i))
+    else:
+        champ = 0
+    return {"best_obj0": best_obj0, "champion_y": pop[champ]["y"],
+            "mean_obj2": float(np.mean([p["obj2"] for p in living])) if living else 0.0,
+            "cppn_neurons": float(np.mean([p["neurons"] for p in pop])),
+            "cppn_connections": float(np.mean([p["connections"] for p in pop]))}
+
+
+def decode_checkpoint(path, proto_dir):
+    payload = open(path, "rb").read()[HEADER:]
+    text = subprocess.run(["protoc", "--decode=evosig.v1.Checkpoint", "-I", proto_dir,
+                           os.path.join(proto_dir, "checkpoint.proto")],
+                          input=payload, capture_output=True, check=True).stdout.decode()
+    # Walk the text format: algorithm { generation: G parents { genome { cppn { neurons {..} connections {..} } } } }
+    gen, parents, stack, cur = None, [], [], None
+    for line in text.splitlines():
+        s = line.strip()
+        if s.endswith("{"):
+            name = s[:-1].strip()
+            stack.append(name)
+            if stack[-2:] == ["algorithm", "parents"]:
+                cur = {"neurons": 0, "connections": 0}
+                parents.append(cur)
+            elif cur is not None and stack[-4:-1] == ["parents", "genome", "cppn"]:
+                cur[name] = cur.get(name, 0) + 1
+        elif s == "}":
+            if stack[-2:] == ["algorithm", "parents"]:
+                cur = None
+            stack.pop()
+        elif s.startswith("generation:") and stack[-1:] == ["algorithm"]:
+            gen = int(s.split(":")[1])
+    return gen, parents
+
+
+def evosig_replicates(out, proto_dir):
+    reps = {}
+    for run in sorted(glob.glob(os.path.join(out, "evosig", "rep*", "run"))):
+        rep = run.split(os.sep)[-2]
+        rows = os.path.join(run, "results", "evolution.csv")
+        if not os.path.exists(rows):
+            rows = os.path.join(run, "results", "parts", "evolution_supg_r00.csv")
+        if not os.path.exists(rows):
+            continue
+        m = {}
+        for line in open(rows):
+            f = line.strip().split(",")
+            if len(f) != 8 or f[0] != "supg":
+                continue
+            m[int(f[2])] = {"best_obj0": float(f[5]), "champion_y": float(f[3]), "mean_obj2": float(f[6])}
+        for ck in sorted(glob.glob(os.path.join(run, "checkpoint", "ckpt-*.pb"))):
+            try:
+                g, parents = decode_checkpoint(ck, proto_dir)
+            except subprocess.CalledProcessError:
+                continue
+            if g in m and len(parents) == 100:
+                m[g]["cppn_neurons"] = float(np.mean([p["neurons"] for p in parents]))
+                m[g]["cppn_connections"] = float(np.mean([p["connections"] for p in parents]))
+        reps[rep] = m
+    return reps
+
+
+METRICS = ("best_obj0", "champion_y", "mean_obj2", "cppn_neurons", "cppn_connections")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--out", default="/work/oracle-runs")
+    ap.add_argument("--every", type=int, default=50)
+    ap.add_argument("--plot", default=None)
+    ap.add_argument("--markdown", default=None)
+    ap.add_argument("--proto-dir", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "proto"))
+    args = ap.parse_args()
+    orig = original_replicates(args.out)
+    evo = evosig_replicates(args.out, args.proto_dir)
+    gens = sorted({1} | set(range(args.every, 100001, args.every)))
+    lines = ["| generation | metric | authors (median, n) | evosig (median, n) | Mann-Whitney U | p |",
+             "|---|---|---|---|---|---|"]
+    for g in gens:
+        a_reps = [r[g] for r in orig.values() if g in r]
+        b_reps = [r[g] for r in evo.values() if g in r]
+        if not a_reps and not b_reps:
+            continue
+        for k in METRICS:
+            a = [x[k] for x in a_reps if k in x]
+            b = [x[k] for x in b_reps if k in x]
+            if len(a) >= 1 and len(b) >= 1:
+                u = stats.mannwhitneyu(a, b, alternative="two-sided")
+                test = "%.1f | %.3g" % (u.statistic, u.pvalue)
+            else:
+                test = "- | -"
+            fa = "%.3f (%d)" % (np.median(a), len(a)) if a else "- (0)"
+            fb = "%.3f (%d)" % (np.median(b), len(b)) if b else "- (0)"
+            lines.append("| %d | %s | %s | %s | %s |" % (g, k, fa, fb, test))
+    text = "\n".join(lines)
+    print("replicates: authors %s; evosig %s" % (
+        {k: max(v) if v else 0 for k, v in orig.items()}, {k: max(v) if v else 0 for k, v in evo.items()}))
+    print(text)
+    if args.markdown:
+        open(args.markdown, "w").write(text + "\n")
+    if args.plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, axes = plt.subplots(1, 4, figsize=(16, 3.6))
+        for ax, k in zip(axes, ("best_obj0", "champion_y", "mean_obj2", "cppn_neurons")):
+            for reps, colour, label in ((orig, "tab:red", "authors (sferes2-2014)"), (evo, "tab:blue", "evosig")):
+                first = True
+                for r in reps.values():
+                    xs = sorted(g for g in r if k in r[g])
+                    if xs:
+                        ax.plot(xs, [r[g][k] for g in xs], color=colour, alpha=0.6, lw=1,
+                                marker="o" if k.startswith("cppn") else None, ms=3,
+                                label=label if first else None)
+                        first = False
+            ax.set_title(k)
+            ax.set_xlabel("generation")
+        axes[0].legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(args.plot, dpi=90)
+        print("wrote", args.plot)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

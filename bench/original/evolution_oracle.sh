@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# The evolution oracle: the authors' full SUPG program (hexa_supg_hyperneat, sferes2-2014 NSGA-II,
+# built by build_original_programs.sh with nb_gen = 200) and evosig on the same experiment, R
+# replicates each, population 100, 200 generations, everything in OUT (outside the repository).
+#
+#   bench/original/evolution_oracle.sh [--work /tmp/evosig-original] [--build build] [--out /work/oracle-runs]
+#       [--replicates 5] [--parallel 1] [original|evosig|both]
+#
+# Resumable: a finished replicate has OUT/SIDE/repNN/DONE and is skipped. sferes2-2014 cannot resume a
+# run (its dumps hold only the Pareto front, no population or random state), so an unfinished original
+# replicate starts again from scratch (a fresh seed: sferes2 seeds srand with time(0) + pid and prints
+# it to its log); an unfinished evosig replicate is resumed from its newest checkpoint
+# (`evosig-master resume`), bit-identical to an uninterrupted run.
+#
+# evosig side: one run per replicate (seed = replicate number), config below: preset paper, SUPG only,
+# 200 generations, signature and recovery off, a checkpoint every 50 generations kept (the compare
+# script reads the population's CPPN sizes from them). Everything runs under nice -n 15.
+# Compare: /usr/bin/python3 bench/original/evolution_compare.py --out OUT
+set -euo pipefail
+HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+WORK=${EVOSIG_ORIGINAL_WORK:-/tmp/evosig-original}
+BUILD=build
+OUT=/work/oracle-runs
+R=5
+P=1
+SIDE=both
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --work) WORK=$2; shift 2 ;;
+    --build) BUILD=$2; shift 2 ;;
+    --out) OUT=$2; shift 2 ;;
+    --replicates) R=$2; shift 2 ;;
+    --parallel) P=$2; shift 2 ;;
+    original|evosig|both) SIDE=$1; shift ;;
+    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
+    *) echo "unknown argument $1" >&2; exit 2 ;;
+  esac
+done
+case "$(cd "$(dirname "$OUT")" && pwd)/" in "$(cd "$HERE/../.." && pwd)/"*) echo "OUT must be outside the repository" >&2; exit 2 ;; esac
+WORK=$(cd "$WORK" && pwd)
+BUILD=$(cd "$BUILD" && pwd)
+mkdir -p "$OUT"
+OUT=$(cd "$OUT" && pwd)
+ORIGINAL=$WORK/bin/hexa_supg_hyperneat
+MASTER=$BUILD/master/evosig-master
+
+run_original() {  # $1 = replicate number
+  local dir; dir=$(printf '%s/original/rep%02d' "$OUT" "$1")
+  [ -f "$dir/DONE" ] && return 0
+  rm -rf "$dir"; mkdir -p "$dir"
+  cp "$WORK/src/PATCHES.txt" "$dir/"
+  (cd "$dir" && nice -n 15 "$ORIGINAL" > log.txt 2>&1) && touch "$dir/DONE"
+}
+
+run_evosig() {
+  local dir; dir=$(printf '%s/evosig/rep%02d' "$OUT" "$1")
+  [ -f "$dir/DONE" ] && return 0
+  mkdir -p "$dir"
+  if [ -f "$dir/run/config.textproto" ]; then
+    nice -n 15 "$MASTER" resume "$dir/run" --local-workers 1 >> "$dir/log.txt" 2>&1
+  else
+    cat > "$dir/experiment.textproto" <<EOF
+preset: "paper"
+name: "oracle-supg-r$1"
+seed: $1
+encodings: ENCODING_SUPG
+replicates: 1
+evolution { population_size: 100 generations: 200 }
+signature { enabled: false }
+recovery { enabled: false }
+checkpoint { interval_seconds: 1000000 interval_batches: 50 keep: 100 }
+EOF
+    nice -n 15 "$MASTER" run --config "$dir/experiment.textproto" --out "$dir/run" --local-workers 1 > "$dir/log.txt" 2>&1
+  fi
+  touch "$dir/DONE"
+}
+
+export -f run_original run_evosig
+export OUT WORK ORIGINAL MASTER
+jobs=()
+for r in $(seq 1 "$R"); do
+  case $SIDE in
+    original) jobs+=("run_original $r") ;;
+    evosig) jobs+=("run_evosig $r") ;;
+    both) jobs+=("run_original $r" "run_evosig $r") ;;
+  esac
+done
+printf '%s\n' "${jobs[@]}" | xargs -P "$P" -I{} bash -c '{}'
+echo "oracle runs in $OUT:"
+ls -d "$OUT"/*/rep*/DONE 2>/dev/null || true
