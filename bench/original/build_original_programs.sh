@@ -5,11 +5,15 @@
 #   bin/hexa_supg_hyperneat   the authors' full SUPG program (sferes2-2014 NSGA-II), for the evolution oracle
 #
 #   bench/original/build_original_programs.sh [--work DIR] [--robdyn-sferes GITDIR] [--robdyn GITDIR] [--nn2 GITDIR]
+#       [--gecco GITDIR]   (resibots/tarapore_2016_gecco, or TARAPORE_GECCO_GIT; cloned when absent)
 #   (ONLY="oracle" or ONLY="supg" builds one; ORIGINAL_NB_GEN, default 200, is the generation count)
 #
 # Patches on top of build_original.sh's (each listed in WORK/src/PATCHES.txt):
 #   7. params_only.hpp: the verbatim lines 'struct Params' .. its closing '};' of hexa_supg_hyperneat.cpp
-#      (the oracle needs no robot, globals or init_simu)
+#      (the oracle needs no robot, globals or init_simu); direct_params.hpp: the same lines of the
+#      authors' Direct experiment (tarapore_2016_gecco@2819c9b exp/hexa_coupledcpg_direct/
+#      hexa_coupledcpg_direct.cpp), renamed DirectParams, 'static const float' -> 'static constexpr float'
+#      (C++11 refuses an in-class float initialiser without constexpr; g++ 4.x accepted it)
 #   8. hexa_supg_hyperneat.cpp: Params::pop::nb_gen 10001 -> ORIGINAL_NB_GEN (the only change to the run)
 #   9. pareto_front_constrsort.hpp: one call added at the end of ParetoFrontConstraintSort::refresh,
 #      evosig_log_population(ea) (bench/original/evosig_population_log.hpp): writes the parents' objectives,
@@ -24,10 +28,13 @@ set -euo pipefail
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 WORK=${EVOSIG_ORIGINAL_WORK:-/tmp/evosig-original}
 PASS=()
+GECCO_GIT=${TARAPORE_GECCO_GIT:-}
+GECCO_COMMIT=2819c9bf8871d4e5491c05dedec8d4b7449d501a  # "added the exp": the Direct experiment (removed by later commits)
 while [ $# -gt 0 ]; do
   case "$1" in
     --work) WORK=$2; PASS+=("$1" "$2"); shift 2 ;;
     --robdyn-sferes|--robdyn|--nn2) PASS+=("$1" "$2"); shift 2 ;;
+    --gecco) GECCO_GIT=$2; shift 2 ;;
     -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
     *) echo "unknown argument $1" >&2; exit 2 ;;
   esac
@@ -52,6 +59,18 @@ patch_sed() {  # $1 = file, $2 = sed expression, $3 = reason; fails if the file 
 sed -n '/^struct Params$/,/^};$/p' "$EXP/hexa_supg_hyperneat.cpp" > "$EXP/params_only.hpp"
 grep -q 'm_rate_add_conn' "$EXP/params_only.hpp" || { echo "Params not found" >&2; exit 1; }
 echo "exp/hexa_supg_hyperneat/params_only.hpp: verbatim lines 'struct Params' .. '};' of hexa_supg_hyperneat.cpp" >> "$PATCHES"
+if [ -z "$GECCO_GIT" ]; then
+  [ -d "$WORK/git/tarapore_2016_gecco.git" ] || git clone --bare --quiet https://github.com/resibots/tarapore_2016_gecco "$WORK/git/tarapore_2016_gecco.git"
+  GECCO_GIT=$WORK/git/tarapore_2016_gecco.git
+fi
+[ -d "$GECCO_GIT/.git" ] && GECCO_GIT=$GECCO_GIT/.git
+git --git-dir="$GECCO_GIT" show "$GECCO_COMMIT:exp/hexa_coupledcpg_direct/hexa_coupledcpg_direct.cpp" \
+  | sed -n '/^struct Params$/,/^};$/p' \
+  | sed -e 's/^struct Params$/struct DirectParams/' -e 's/static const float /static constexpr float /' \
+        -e 's/static const mutation_t /static constexpr mutation_t /' -e 's/static const cross_over_t /static constexpr cross_over_t /' \
+  > "$EXP/direct_params.hpp"
+grep -q 'eta_c = 10.0f' "$EXP/direct_params.hpp" || { echo "Direct Params not found" >&2; exit 1; }
+echo "exp/hexa_supg_hyperneat/direct_params.hpp: verbatim lines 'struct Params' .. '};' of tarapore_2016_gecco@$GECCO_COMMIT exp/hexa_coupledcpg_direct/hexa_coupledcpg_direct.cpp, renamed DirectParams, static const -> static constexpr for float and enum members" >> "$PATCHES"
 
 # 8. Generation count (the only parameter changed for the evolution oracle).
 patch_sed "$EXP/hexa_supg_hyperneat.cpp" \

@@ -8,7 +8,7 @@ Reads what bench/original/evolution_oracle.sh leaves in OUT:
   original/repNN/<resdir>/population.dat  (bench/original/evosig_population_log.hpp: the parents after
       every epoch; sferes2's gen g is the population after g + 1 generations of children)
   evosig/repNN/run/results/{evolution.csv | parts/evolution_supg_r00.csv} and its checkpoints
-      (every 50 generations; the parents' CPPN sizes, decoded with protoc --decode)
+      (every 50 generations, give or take 2; the parents' CPPN sizes, decoded with protoc --decode)
 At each generation G in {1, 50, 100, ...} reached by both sides (finished or not; n says how many
 replicates each side has there): best obj0, the champion's forward displacement (evosig's champion
 rule: the living parent with the best obj0 among those with |angle| <= 1 degree, else the living one
@@ -107,9 +107,14 @@ def evosig_replicates(out, proto_dir):
                 g, parents = decode_checkpoint(ck, proto_dir)
             except subprocess.CalledProcessError:
                 continue
-            if g in m and len(parents) == 100:
-                m[g]["cppn_neurons"] = float(np.mean([p["neurons"] for p in parents]))
-                m[g]["cppn_connections"] = float(np.mean([p["connections"] for p in parents]))
+            # A checkpoint is taken after at least interval_batches generations, so it may hold
+            # generation 51 for 50: it stands for the nearest multiple of 50 within 2 generations.
+            if g is None or len(parents) != 100:
+                continue
+            target = int(round(g / 50.0)) * 50
+            if abs(g - target) <= 2 and target in m and "cppn_neurons" not in m[target]:
+                m[target]["cppn_neurons"] = float(np.mean([p["neurons"] for p in parents]))
+                m[target]["cppn_connections"] = float(np.mean([p["connections"] for p in parents]))
         reps[rep] = m
     return reps
 

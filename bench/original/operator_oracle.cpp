@@ -4,8 +4,9 @@
 // What runs is theirs: the SUPG experiment's Params (cut verbatim from hexa_supg_hyperneat.cpp),
 // gen::Hnn (gen_hnn.hpp: random() and mutate() -> nn2 DnnFF::mutate) over an nn2 DnnFF whose weights
 // are sferes2-2014 phen::Parameters<EvoFloat<1>> genes and whose activations are af_cppn.hpp's
-// AfParams (a Sampled gene); for Direct, sferes2-2014's gen::EvoFloat<23> with the same evo_float
-// parameters (random(), cross() with SBX, mutate() with the polynomial mutation). Their random stream
+// AfParams (a Sampled gene); for Direct, sferes2-2014's gen::EvoFloat<23> with the Params of their
+// Direct experiment (GECCO16@2819c9b hexa_coupledcpg_direct.cpp: random(), cross() with SBX, mutate()
+// with the polynomial mutation). Their random stream
 // is ::rand() (sferes/misc/rand.hpp), seeded here with srand(--seed).
 //
 // evosig's counterpart is evosig-operator-walks (bench/evolution/operator_walks_main.cc); both write
@@ -52,7 +53,8 @@
 using namespace sferes;
 using namespace sferes::gen::dnn;
 using namespace sferes::gen::evo_float;
-#include "params_only.hpp"  // struct Params of hexa_supg_hyperneat.cpp, verbatim
+#include "direct_params.hpp"  // struct Params of GECCO16@2819c9b hexa_coupledcpg_direct.cpp, as DirectParams
+#include "params_only.hpp"    // struct Params of hexa_supg_hyperneat.cpp, verbatim
 
 namespace {
 
@@ -62,10 +64,9 @@ typedef gen_t::cppn_t cppn_t;
 typedef cppn_t::vertex_desc_t vertex_t;
 typedef cppn_t::graph_t graph_t;
 
-// Direct: their evo_float parameters (no Direct experiment is public; docs/fidelity.md says why these).
-struct DirectParams {
-  typedef Params::cppn::evo_float evo_float;
-};
+// Their Direct genome is EvoFloat<NumOsc + 17 = 29, Params>, of which the controller reads 23 genes; the
+// operators act on each gene independently (EvoFloat::mutate per gene, CrossOver_f<sbx> per gene once
+// the pair is crossed), so 23 genes give the same per-gene distributions.
 typedef gen::EvoFloat<23, DirectParams> direct_t;
 
 [[noreturn]] void Fail(const std::string& what) {
