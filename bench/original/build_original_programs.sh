@@ -3,6 +3,8 @@
 #   bin/operator-oracle       bench/original/operator_oracle.cpp over the authors' genome classes
 #                             (nn2 DnnFF in gen::Hnn with the SUPG Params, sferes2-2014 EvoFloat)
 #   bin/hexa_supg_hyperneat   the authors' full SUPG program (sferes2-2014 NSGA-II), for the evolution oracle
+#   bin/hexa_coupledcpgwithfb_hyperneat   (ONLY=cpgfb) the authors' CPG-f/b program of GECCO16 @ 5ff35cf, with
+#                             its own pins: sferes2 f731bfb (--sferes2 GITDIR), nn2 c1cadd9, robdyn d997dac
 #
 #   bench/original/build_original_programs.sh [--work DIR] [--robdyn-sferes GITDIR] [--robdyn GITDIR] [--nn2 GITDIR]
 #       [--gecco GITDIR]   (resibots/tarapore_2016_gecco, or TARAPORE_GECCO_GIT; cloned when absent)
@@ -29,12 +31,16 @@ HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 WORK=${EVOSIG_ORIGINAL_WORK:-/tmp/evosig-original}
 PASS=()
 GECCO_GIT=${TARAPORE_GECCO_GIT:-}
+SFERES2_GIT=${SFERES2_GIT:-}
 GECCO_COMMIT=2819c9bf8871d4e5491c05dedec8d4b7449d501a  # "added the exp": the Direct experiment (removed by later commits)
 while [ $# -gt 0 ]; do
   case "$1" in
     --work) WORK=$2; PASS+=("$1" "$2"); shift 2 ;;
-    --robdyn-sferes|--robdyn|--nn2) PASS+=("$1" "$2"); shift 2 ;;
+    --robdyn-sferes) PASS+=("$1" "$2"); shift 2 ;;
+    --robdyn) ROBDYN_GITDIR=$2; PASS+=("$1" "$2"); shift 2 ;;
+    --nn2) NN2_GITDIR=$2; PASS+=("$1" "$2"); shift 2 ;;
     --gecco) GECCO_GIT=$2; shift 2 ;;
+    --sferes2) SFERES2_GIT=$2; shift 2 ;;
     -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
     *) echo "unknown argument $1" >&2; exit 2 ;;
   esac
@@ -91,6 +97,60 @@ FLAGS="-std=c++14 -O2 -ffp-contract=off $DEFS -w"
 INC="-I$SRC/robdyn/src -I$SRC/sferes2 -I$EXP -I/usr/include/eigen3 $ODE_CFLAGS"
 CXX=${CXX:-g++}
 mkdir -p "$WORK/bin" "$WORK/obj/programs"
+
+# The CPG-f/b program of GECCO16 (resibots/tarapore_2016_gecco @ 5ff35cf), with the commits it pins.
+# Patches (listed in WORK/src-cpgfb/PATCHES.txt): the ODE 0.16 AMotor one of build_original.sh (robdyn
+# d997dac's mx28.hh has the same set_axis call), boost/tr1 -> boost/tuple, nb_gen, the observer, VERSION.
+# robdyn d997dac's contacts are the paper-era ones already (mu 0.8, slip 0.01; checked, not changed).
+build_cpgfb() {
+  local GECCO_HEAD S=$WORK/src-cpgfb
+  NN2_GITDIR=${NN2_GITDIR:-${NN2_GIT:-$WORK/git/nn2.git}}; [ -d "$NN2_GITDIR/.git" ] && NN2_GITDIR=$NN2_GITDIR/.git
+  ROBDYN_GITDIR=${ROBDYN_GITDIR:-${ROBDYN_GIT:-$WORK/git/robdyn.git}}; [ -d "$ROBDYN_GITDIR/.git" ] && ROBDYN_GITDIR=$ROBDYN_GITDIR/.git
+  [ -n "$SFERES2_GIT" ] || { [ -d "$WORK/git/sferes2.git" ] || git clone --bare --quiet https://github.com/sferes2/sferes2 "$WORK/git/sferes2.git"; SFERES2_GIT=$WORK/git/sferes2.git; }
+  [ -d "$SFERES2_GIT/.git" ] && SFERES2_GIT=$SFERES2_GIT/.git
+  GECCO_HEAD=$(git --git-dir="$GECCO_GIT" rev-parse 5ff35cf)
+  local sf nn rd
+  sf=$(git --git-dir="$GECCO_GIT" ls-tree "$GECCO_HEAD" sferes2 | awk '{print $3}')
+  nn=$(git --git-dir="$GECCO_GIT" ls-tree "$GECCO_HEAD" modules/nn2 | awk '{print $3}')
+  rd=$(git --git-dir="$GECCO_GIT" ls-tree "$GECCO_HEAD" robdyn | awk '{print $3}')
+  rm -rf "$S"; mkdir -p "$S/robdyn" "$S/sferes2"
+  git --git-dir="$SFERES2_GIT" archive "$sf" | tar -x -C "$S/sferes2"
+  mkdir -p "$S/sferes2/modules/nn2" "$S/sferes2/exp"
+  git --git-dir="$NN2_GITDIR" archive "$nn" | tar -x -C "$S/sferes2/modules/nn2"
+  git --git-dir="$ROBDYN_GITDIR" archive "$rd" src | tar -x -C "$S/robdyn"
+  git --git-dir="$GECCO_GIT" archive "$GECCO_HEAD" exp/hexa_coupledcpgwithfb_hyperneat | tar -x -C "$S/sferes2"
+  local X=$S/sferes2/exp/hexa_coupledcpgwithfb_hyperneat P=$S/PATCHES.txt
+  echo "GECCO16 $GECCO_HEAD: sferes2 $sf, nn2 $nn, robdyn $rd" > "$P"
+  local PATCHES=$P SRC=$S
+  patch_sed "$S/robdyn/src/ode/mx28.hh" 's|dJointSetAMotorAxis(_amotor, 2, 1, \(.*\));|{ dJointSetAMotorMode(_amotor, dAMotorUser); dJointSetAMotorAxis(_amotor, 2, 1, \1); dJointSetAMotorMode(_amotor, dAMotorEuler); }|' \
+    "ODE 0.16 asserts on an Euler AMotor's axis 2 relative to body 1 (build_original.sh patch 2)"
+  patch_sed "$X/gen_hnn.hpp" 's|#include <boost/tr1/tuple.hpp>|#include <boost/tuple/tuple.hpp>|' "boost/tr1 no longer exists"
+  patch_sed "$X/hexa_coupledcpgwithfb_hyperneat.cpp" \
+    "s|static constexpr unsigned nb_gen = 10001; //10001;\$|static constexpr unsigned nb_gen = $NB_GEN; // evosig bench: was 10001|" \
+    "generation count $NB_GEN instead of 10001 (evolution oracle)"
+  cp "$HERE/evosig_population_log.hpp" "$X/"
+  patch_sed "$X/pareto_front_constrsort.hpp" \
+    's|show_all(\*(this->_log_file), ea.gen());|{ show_all(*(this->_log_file), ea.gen()); evosig_log_population(ea); }|' "evosig observer"
+  patch_sed "$X/pareto_front_constrsort.hpp" 's|#define ANGLE_THRESHOLD 1.0 //DEGREES|#include "evosig_population_log.hpp"\n#define ANGLE_THRESHOLD 1.0 //DEGREES|' "include of the observer"
+  # C++11 and later refuse an in-class float initialiser without constexpr (g++ 4.x accepted it).
+  local f
+  # Headers only: a function-local 'static const float' (servo.cc) is fine and may not be constant.
+  for f in $(grep -rl --include='*.hh' --include='*.hpp' 'static const \(float\|double\) [a-z_]* *=' "$S/robdyn/src/ode" "$X" || true); do
+    patch_sed "$f" 's/static const \(float\|double\) \([a-z_]* *=\)/static constexpr \1 \2/g' "in-class float constant: constexpr (C++11)"
+  done
+  grep -q 'surface.mu = 0.8;' "$S/robdyn/src/ode/environment_hexa.cc" || { echo "robdyn $rd: unexpected contacts" >&2; exit 1; }
+  local O=$WORK/obj/cpgfb inc="-I$S/robdyn/src -I$S/sferes2 -I$X -I/usr/include/eigen3 $ODE_CFLAGS" pids=()
+  mkdir -p "$O"
+  for f in motor servo object environment environment_hexa; do
+    $CXX $FLAGS -I$S/robdyn/src -I/usr/include/eigen3 $ODE_CFLAGS -c "$S/robdyn/src/ode/$f.cc" -o "$O/$f.o" & pids+=($!)
+  done
+  for p in "${pids[@]}"; do wait "$p"; done
+  for f in hexapod.cc simu.cpp controllerPhase.cpp; do $CXX $FLAGS $inc -c "$X/$f" -o "$O/${f%.*}.o"; done
+  $CXX $FLAGS $inc '-DVERSION="0.tarapore_2016_gecco-5ff35cf"' -c "$X/hexa_coupledcpgwithfb_hyperneat.cpp" -o "$O/main.o"
+  $CXX $FLAGS -o "$WORK/bin/hexa_coupledcpgwithfb_hyperneat" "$O"/{main,hexapod,simu,controllerPhase,motor,servo,object,environment,environment_hexa}.o \
+    $ODE_LIBS -lboost_serialization -lboost_filesystem -lboost_program_options -lboost_system -lboost_thread -lpthread
+  echo "built $WORK/bin/hexa_coupledcpgwithfb_hyperneat (nb_gen $NB_GEN)"
+}
 OBJ=$WORK/obj/programs
 for what in $ONLY; do
   case $what in
@@ -110,6 +170,7 @@ for what in $ONLY; do
         "$OBJ"/{motor,servo,object,environment,environment_hexa}.o $ODE_LIBS \
         -lboost_serialization -lboost_filesystem -lboost_program_options -lboost_system -lboost_thread -lpthread
       echo "built $WORK/bin/hexa_supg_hyperneat (nb_gen $NB_GEN)" ;;
+    cpgfb) build_cpgfb ;;
     *) echo "unknown ONLY entry $what" >&2; exit 2 ;;
   esac
 done

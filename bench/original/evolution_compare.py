@@ -2,7 +2,7 @@
 """The evolution oracle's comparison: the authors' hexa_supg_hyperneat against evosig, per generation.
 
     /usr/bin/python3 bench/original/evolution_compare.py [--out /work/oracle-runs] [--every 50]
-        [--plot timeline.png] [--markdown table.md] [--proto-dir proto]
+        [--plot timeline.png] [--markdown table.md] [--proto-dir proto] [--program supg|cpgfb]
 
 Reads what bench/original/evolution_oracle.sh leaves in OUT:
   original/repNN/<resdir>/population.dat  (bench/original/evosig_population_log.hpp: the parents after
@@ -28,9 +28,9 @@ from scipy import stats
 HEADER = 28  # master/checkpoint/checkpoint_file.cc: magic, version, length, checksum
 
 
-def original_replicates(out):
+def original_replicates(out, suffix=""):
     reps = {}
-    for path in sorted(glob.glob(os.path.join(out, "original", "rep*", "*", "population.dat"))):
+    for path in sorted(glob.glob(os.path.join(out, "original" + suffix, "rep*", "*", "population.dat"))):
         rep = path.split(os.sep)[-3]
         by_gen = {}
         for line in open(path):
@@ -87,19 +87,19 @@ def decode_checkpoint(path, proto_dir):
     return gen, parents
 
 
-def evosig_replicates(out, proto_dir):
+def evosig_replicates(out, proto_dir, suffix="", encoding="supg"):
     reps = {}
-    for run in sorted(glob.glob(os.path.join(out, "evosig", "rep*", "run"))):
+    for run in sorted(glob.glob(os.path.join(out, "evosig" + suffix, "rep*", "run"))):
         rep = run.split(os.sep)[-2]
         rows = os.path.join(run, "results", "evolution.csv")
         if not os.path.exists(rows):
-            rows = os.path.join(run, "results", "parts", "evolution_supg_r00.csv")
+            rows = os.path.join(run, "results", "parts", "evolution_%s_r00.csv" % encoding)
         if not os.path.exists(rows):
             continue
         m = {}
         for line in open(rows):
             f = line.strip().split(",")
-            if len(f) != 8 or f[0] != "supg":
+            if len(f) != 8 or f[0] != encoding:
                 continue
             m[int(f[2])] = {"best_obj0": float(f[5]), "champion_y": float(f[3]), "mean_obj2": float(f[6])}
         for ck in sorted(glob.glob(os.path.join(run, "checkpoint", "ckpt-*.pb"))):
@@ -128,10 +128,12 @@ def main():
     ap.add_argument("--every", type=int, default=50)
     ap.add_argument("--plot", default=None)
     ap.add_argument("--markdown", default=None)
+    ap.add_argument("--program", default="supg", choices=("supg", "cpgfb"))
     ap.add_argument("--proto-dir", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "proto"))
     args = ap.parse_args()
-    orig = original_replicates(args.out)
-    evo = evosig_replicates(args.out, args.proto_dir)
+    suffix = "" if args.program == "supg" else "-cpgfb"
+    orig = original_replicates(args.out, suffix)
+    evo = evosig_replicates(args.out, args.proto_dir, suffix, "supg" if args.program == "supg" else "cpg-fb")
     gens = sorted({1} | set(range(args.every, 100001, args.every)))
     lines = ["| generation | metric | authors (median, n) | evosig (median, n) | Mann-Whitney U | p |",
              "|---|---|---|---|---|---|"]

@@ -4,7 +4,12 @@
 # replicates each, population 100, 200 generations, everything in OUT (outside the repository).
 #
 #   bench/original/evolution_oracle.sh [--work /tmp/evosig-original] [--build build] [--out /work/oracle-runs]
-#       [--replicates 5] [--parallel 1] [original|evosig|both]
+#       [--replicates 5] [--parallel 1] [--program supg|cpgfb] [--population 100] [original|evosig|both]
+#
+# --program cpgfb runs GECCO16's hexa_coupledcpgwithfb_hyperneat (ONLY=cpgfb build_original_programs.sh)
+# and evosig's ENCODING_CPG_FB, in OUT/original-cpgfb and OUT/evosig-cpgfb. --population changes only
+# evosig's side: the authors' population is compiled in (Params::pop::size = 100; a smaller one needs a
+# patch of theirs too, not made).
 #
 # Resumable: a finished replicate has OUT/SIDE/repNN/DONE and is skipped. sferes2-2014 cannot resume a
 # run (its dumps hold only the Pareto front, no population or random state), so an unfinished original
@@ -24,6 +29,8 @@ OUT=/work/oracle-runs
 R=5
 P=1
 SIDE=both
+PROGRAM=supg
+POP=100
 while [ $# -gt 0 ]; do
   case "$1" in
     --work) WORK=$2; shift 2 ;;
@@ -31,6 +38,8 @@ while [ $# -gt 0 ]; do
     --out) OUT=$2; shift 2 ;;
     --replicates) R=$2; shift 2 ;;
     --parallel) P=$2; shift 2 ;;
+    --program) PROGRAM=$2; shift 2 ;;
+    --population) POP=$2; shift 2 ;;
     original|evosig|both) SIDE=$1; shift ;;
     -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
     *) echo "unknown argument $1" >&2; exit 2 ;;
@@ -41,19 +50,24 @@ WORK=$(cd "$WORK" && pwd)
 BUILD=$(cd "$BUILD" && pwd)
 mkdir -p "$OUT"
 OUT=$(cd "$OUT" && pwd)
-ORIGINAL=$WORK/bin/hexa_supg_hyperneat
+case $PROGRAM in
+  supg) ORIGINAL=$WORK/bin/hexa_supg_hyperneat; ENCODING=ENCODING_SUPG; SUFFIX="" ;;
+  cpgfb) ORIGINAL=$WORK/bin/hexa_coupledcpgwithfb_hyperneat; ENCODING=ENCODING_CPG_FB; SUFFIX=-cpgfb ;;
+  *) echo "unknown program $PROGRAM" >&2; exit 2 ;;
+esac
 MASTER=$BUILD/master/evosig-master
 
 run_original() {  # $1 = replicate number
-  local dir; dir=$(printf '%s/original/rep%02d' "$OUT" "$1")
+  local dir; dir=$(printf '%s/original%s/rep%02d' "$OUT" "$SUFFIX" "$1")
   [ -f "$dir/DONE" ] && return 0
   rm -rf "$dir"; mkdir -p "$dir"
   cp "$WORK/src/PATCHES.txt" "$dir/"
+  [ "$PROGRAM" = cpgfb ] && cp "$WORK/src-cpgfb/PATCHES.txt" "$dir/PATCHES-cpgfb.txt"
   (cd "$dir" && nice -n 15 "$ORIGINAL" > log.txt 2>&1) && touch "$dir/DONE"
 }
 
 run_evosig() {
-  local dir; dir=$(printf '%s/evosig/rep%02d' "$OUT" "$1")
+  local dir; dir=$(printf '%s/evosig%s/rep%02d' "$OUT" "$SUFFIX" "$1")
   [ -f "$dir/DONE" ] && return 0
   mkdir -p "$dir"
   if [ -f "$dir/run/config.textproto" ]; then
@@ -61,11 +75,11 @@ run_evosig() {
   else
     cat > "$dir/experiment.textproto" <<EOF
 preset: "paper"
-name: "oracle-supg-r$1"
+name: "oracle-$PROGRAM-r$1"
 seed: $1
-encodings: ENCODING_SUPG
+encodings: $ENCODING
 replicates: 1
-evolution { population_size: 100 generations: 200 }
+evolution { population_size: $POP generations: 200 }
 signature { enabled: false }
 recovery { enabled: false }
 checkpoint { interval_seconds: 1000000 interval_batches: 50 keep: 100 }
@@ -76,7 +90,7 @@ EOF
 }
 
 export -f run_original run_evosig
-export OUT WORK ORIGINAL MASTER
+export OUT WORK ORIGINAL MASTER PROGRAM ENCODING SUFFIX POP
 jobs=()
 for r in $(seq 1 "$R"); do
   case $SIDE in
