@@ -5,7 +5,7 @@
 #   util: protobuf file I/O
 add_library(evosig_random STATIC random/rng.cc)
 
-add_library(evosig_genome STATIC genome/encoding.cc genome/validate.cc genome/random_genome.cc)
+add_library(evosig_genome STATIC genome/encoding.cc genome/genome_identity.cc genome/validate.cc genome/random_genome.cc)
 target_link_libraries(evosig_genome PUBLIC evosig_proto evosig_random)
 
 add_library(evosig_control STATIC control/cppn.cc control/cpg_network.cc control/cpg_controller.cc

@@ -49,13 +49,19 @@ target_compile_definitions(system_tests PRIVATE EVOSIG_MASTER_BIN="$<TARGET_FILE
 add_dependencies(system_tests evosig-master evosig-worker)
 # ReplayTest: replays of each kind, the trace format, the report in headless Chromium (one smoke run);
 # StatusTest: `status` and partial reports on a running, stopped and killed master.
-foreach(suite Cluster ResumeTest ReplayTest StatusTest)
+# RedrawResumeTest: a resume in the middle of a signature.unchanged_mutants REDRAW signature.
+foreach(suite Cluster ResumeTest RedrawResumeTest ReplayTest StatusTest)
   add_test(NAME system_${suite} COMMAND system_tests --gtest_filter=${suite}.*)
   set_tests_properties(system_${suite} PROPERTIES TIMEOUT 1200)
 endforeach()
 # PlanTest: `plan` against a finished smoke run; alone, since it compares CPU times.
 add_test(NAME system_PlanTest COMMAND system_tests --gtest_filter=PlanTest.*)
 set_tests_properties(system_PlanTest PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+
+# signature.unchanged_mutants KEEP (the default) leaves the smoke run's results byte-identical to the
+# ones made before issue 21 (tests/data/smoke_results.sha256), once its added columns are cut.
+add_test(NAME keep_identity COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/system/test_keep_identity.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(keep_identity PROPERTIES TIMEOUT 600)
 
 # Deployment: the Kubernetes manifests and Dockerfile checked statically (no cluster or Docker engine
 # here), and a real single-node Slurm (started by the test as root) running the smoke experiment.

@@ -23,8 +23,15 @@ inline constexpr std::string_view kEncoding = "encoding", kReplicate = "replicat
 // evolution.csv: per run and generation (protocol §6.1)
 inline constexpr std::string_view kChampionDisplacement = "champion_displacement", kChampionAngle = "champion_angle",
                                   kBestObj0 = "best_obj0", kMeanObj2 = "mean_obj2";
+// evolution.csv: genome size (issue 21; 0 for Direct, which has no CPPN), the champion's and the
+// population's lower median
+inline constexpr std::string_view kChampionCppnNeurons = "champion_cppn_neurons",
+                                  kChampionCppnConnections = "champion_cppn_connections",
+                                  kMedianCppnNeurons = "median_cppn_neurons",
+                                  kMedianCppnConnections = "median_cppn_connections";
 // champions.csv (protocol §6.2)
-inline constexpr std::string_view kDisplacement = "displacement", kAngle = "angle", kGait = "gait";
+inline constexpr std::string_view kDisplacement = "displacement", kAngle = "angle", kGait = "gait",
+                                  kCppnNeurons = "cppn_neurons", kCppnConnections = "cppn_connections";
 // gait_frequency.csv (protocol §7)
 inline constexpr std::string_view kGaitFrequency = "gait_frequency_hz", kGaitFrequencyMax = "gait_frequency_max_hz",
                                   kGaitFrequencyDft = "gait_frequency_dft_hz";
@@ -33,6 +40,14 @@ inline constexpr std::string_view kIntensity = "intensity", kMutant = "mutant",
                                   kParentDisplacement = "parent_displacement",
                                   kMutantDisplacement = "mutant_displacement", kF1 = "f1", kF2 = "f2",
                                   kMutantDead = "mutant_dead", kParentGait = "parent_gait", kMutantGait = "mutant_gait";
+// signature.csv (issue 21): the mutant's genome is the champion's; the operator calls behind it (1 unless
+// REDRAW); the closed-form chance that one call changes nothing (master/hexapod/unchanged_probability.h)
+inline constexpr std::string_view kGenomeUnchanged = "genome_unchanged", kDraws = "draws",
+                                  kPredictedUnchanged = "predicted_unchanged";
+// stats/unchanged_mutants.csv and stats/signature_medians.csv
+inline constexpr std::string_view kBehaviourUnchanged = "behaviour_unchanged", kSubset = "subset",
+                                  kF1Median = "f1_median", kF1Q1 = "f1_q1", kF1Q3 = "f1_q3", kF2Median = "f2_median",
+                                  kF2Q1 = "f2_q1", kF2Q3 = "f2_q3";
 // recovery.csv and recovery_summary.csv (protocol §6.4, §7)
 inline constexpr std::string_view kBestDisplacement = "best_displacement", kProportion = "proportion",
                                   kGenerationsTo85 = "generations_to_85", kFinalProportion = "final_proportion";
@@ -52,14 +67,36 @@ inline constexpr std::string_view kEncodingA = "encoding_a", kEncodingB = "encod
 
 namespace detail {
 using namespace column;
-inline constexpr std::string_view kEvolution[] = {kEncoding,      kReplicate, kGeneration, kChampionDisplacement,
-                                                  kChampionAngle, kBestObj0,  kMeanObj2,   kEvaluations};
-inline constexpr std::string_view kChampions[] = {kEncoding, kReplicate, kDisplacement, kAngle, kGait};
+inline constexpr std::string_view kEvolution[] = {kEncoding,
+                                                  kReplicate,
+                                                  kGeneration,
+                                                  kChampionDisplacement,
+                                                  kChampionAngle,
+                                                  kBestObj0,
+                                                  kMeanObj2,
+                                                  kEvaluations,
+                                                  kChampionCppnNeurons,
+                                                  kChampionCppnConnections,
+                                                  kMedianCppnNeurons,
+                                                  kMedianCppnConnections};
+inline constexpr std::string_view kChampions[] = {kEncoding, kReplicate,   kDisplacement,   kAngle,
+                                                  kGait,     kCppnNeurons, kCppnConnections};
 inline constexpr std::string_view kGaitFrequencies[] = {kEncoding, kReplicate, kGaitFrequency, kGaitFrequencyMax,
                                                         kGaitFrequencyDft};
-inline constexpr std::string_view kSignature[] = {kEncoding,           kReplicate,          kIntensity, kMutant,
-                                                  kParentDisplacement, kMutantDisplacement, kF1,        kF2,
-                                                  kMutantDead,         kParentGait,         kMutantGait};
+inline constexpr std::string_view kSignature[] = {kEncoding,
+                                                  kReplicate,
+                                                  kIntensity,
+                                                  kMutant,
+                                                  kParentDisplacement,
+                                                  kMutantDisplacement,
+                                                  kF1,
+                                                  kF2,
+                                                  kMutantDead,
+                                                  kParentGait,
+                                                  kMutantGait,
+                                                  kGenomeUnchanged,
+                                                  kDraws,
+                                                  kPredictedUnchanged};
 inline constexpr std::string_view kRecovery[] = {kEncoding,   kReplicate,        kScenario,
                                                  kGeneration, kBestDisplacement, kProportion};
 inline constexpr std::string_view kRecoverySummary[] = {kEncoding, kReplicate, kScenario, kGenerationsTo85,
@@ -76,6 +113,10 @@ inline constexpr std::string_view kBeneficial[] = {
 inline constexpr std::string_view kKdeSummary[] = {kEncoding,    kIntensity, kPoints,  kSkippedNonFinite,
                                                    kRegularised, kCovF2F2,   kCovF2F1, kCovF1F1};
 inline constexpr std::string_view kKdeGrid[] = {kF2, kF1, kDensity};
+inline constexpr std::string_view kUnchangedMutants[] = {
+    kEncoding, kReplicate, kIntensity, kMutants, kGenomeUnchanged, kBehaviourUnchanged, kPredictedUnchanged, kDraws};
+inline constexpr std::string_view kSignatureMedians[] = {kEncoding, kIntensity, kSubset,   kN,    kF1Median,
+                                                         kF1Q1,     kF1Q3,      kF2Median, kF2Q1, kF2Q3};
 inline constexpr std::string_view kRecoveryTimeline[] = {kEncoding, kScenario, kGeneration, kN, kMedian, kQ1, kQ3};
 }  // namespace detail
 
@@ -99,6 +140,11 @@ inline constexpr Table kScale{"stats/scale.csv", detail::kScale};
 inline constexpr Table kBeneficial{"beneficial.csv", detail::kBeneficial};
 inline constexpr Table kKdeSummary{"kde/summary.csv", detail::kKdeSummary};
 inline constexpr Table kKdeGrid{"kde/signature_*.csv", detail::kKdeGrid};
+// Unchanged mutants (docs/analysis.md): per champion and intensity, the mutants equal to their champion
+// (genome; gait and displacement), the predicted share and the operator calls; and the signature
+// medians pooled per encoding and intensity over all mutants and over the changed ones.
+inline constexpr Table kUnchangedMutants{"stats/unchanged_mutants.csv", detail::kUnchangedMutants};
+inline constexpr Table kSignatureMedians{"stats/signature_medians.csv", detail::kSignatureMedians};
 
 inline constexpr const Table* kTables[] = {&kEvolution,
                                            &kChampions,
@@ -117,7 +163,9 @@ inline constexpr const Table* kTables[] = {&kEvolution,
                                            &kScale,
                                            &kBeneficial,
                                            &kKdeSummary,
-                                           &kKdeGrid};
+                                           &kKdeGrid,
+                                           &kUnchangedMutants,
+                                           &kSignatureMedians};
 
 // "encoding,replicate,...": the CSV header line, without the newline.
 std::string HeaderLine(const Table& table);

@@ -50,10 +50,17 @@ EvolutionTable ReadEvolution(const std::filesystem::path& csv) {
 
 SignatureTable ReadSignature(const std::filesystem::path& csv) {
   CsvReader reader(
-      csv, {column::kEncoding, column::kReplicate, column::kIntensity, column::kF1, column::kF2, column::kMutantDead});
+      csv, {column::kEncoding, column::kReplicate, column::kIntensity, column::kF1, column::kF2, column::kMutantDead,
+            column::kParentDisplacement, column::kMutantDisplacement, column::kParentGait, column::kMutantGait,
+            column::kGenomeUnchanged, column::kDraws, column::kPredictedUnchanged});
   const std::size_t encoding = reader.Column(column::kEncoding), replicate = reader.Column(column::kReplicate),
                     intensity = reader.Column(column::kIntensity), f1 = reader.Column(column::kF1),
-                    f2 = reader.Column(column::kF2), dead = reader.Column(column::kMutantDead);
+                    f2 = reader.Column(column::kF2), dead = reader.Column(column::kMutantDead),
+                    parent_displacement = reader.Column(column::kParentDisplacement),
+                    mutant_displacement = reader.Column(column::kMutantDisplacement),
+                    parent_gait = reader.Column(column::kParentGait), mutant_gait = reader.Column(column::kMutantGait),
+                    genome_unchanged = reader.Column(column::kGenomeUnchanged), draws = reader.Column(column::kDraws),
+                    predicted = reader.Column(column::kPredictedUnchanged);
   SignatureTable table;
   while (reader.Next()) {
     ReplicateSignature& s =
@@ -62,6 +69,15 @@ SignatureTable ReadSignature(const std::filesystem::path& csv) {
     s.counts.Add(x, y, ReadFlag(reader, dead));
     s.f1.push_back(x);
     s.f2.push_back(y);
+    s.genome_unchanged.push_back(ReadFlag(reader, genome_unchanged));
+    // The same walk: the displacement and every contact bit as the champion's (equal numbers print equal).
+    s.behaviour_unchanged += reader.Number(parent_displacement) == reader.Number(mutant_displacement) &&
+                             reader.Text(parent_gait) == reader.Text(mutant_gait);
+    const long long calls = reader.Integer(draws);
+    if (calls < 1)
+      throw CsvError(fmt::format("{}:{}: draws must be >= 1, got {}", reader.path().string(), reader.line(), calls));
+    s.draws += static_cast<std::uint64_t>(calls);
+    s.predicted_unchanged = reader.Number(predicted);
   }
   return table;
 }

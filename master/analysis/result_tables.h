@@ -42,6 +42,10 @@ struct ReplicateSignature {
   BeneficialCounts counts;
   std::vector<double> f1;  // raw, as stored
   std::vector<double> f2;
+  std::vector<bool> genome_unchanged;   // the mutant's genome is the champion's
+  std::size_t behaviour_unchanged = 0;  // mutants whose gait and displacement equal the champion's
+  double predicted_unchanged = 0.0;     // the champion's (the same on every row)
+  std::uint64_t draws = 0;              // operator calls behind all its mutants
 };
 struct SignatureTable {
   // (encoding, intensity, replicate), in file-row order within a replicate.

@@ -205,6 +205,51 @@ void AddSignature(const SignatureTable& t, const StatisticsOptions& options, Out
   out["kde/summary.csv"] = kde_summary;
 }
 
+// ---- signature.csv: unchanged mutants (docs/analysis.md), per champion and intensity, and the signature
+// medians pooled per encoding and intensity over all mutants and over the changed ones (genome differs).
+void AddUnchangedMutants(const SignatureTable& t, Outputs& out) {
+  std::map<std::tuple<EncodingKey, long long, double>, const ReplicateSignature*> by_run;
+  for (const auto& [key, s] : t.by_replicate) by_run[{std::get<0>(key), std::get<2>(key), std::get<1>(key)}] = &s;
+  std::string unchanged = Header(schema::kUnchangedMutants);
+  for (const auto& [key, s] : by_run)
+    unchanged +=
+        fmt::format("{},{},{},{},{},{},{},{}\n", std::get<0>(key).name, std::get<1>(key), Num(std::get<2>(key)),
+                    s->f1.size(), std::count(s->genome_unchanged.begin(), s->genome_unchanged.end(), true),
+                    s->behaviour_unchanged, Num(s->predicted_unchanged), s->draws);
+  out["stats/unchanged_mutants.csv"] = unchanged;
+
+  struct Pooled {
+    std::vector<double> f1, f2, changed_f1, changed_f2;
+  };
+  std::map<std::pair<EncodingKey, double>, Pooled> pooled;
+  for (const auto& [key, s] : t.by_replicate) {
+    Pooled& p = pooled[{std::get<0>(key), std::get<1>(key)}];
+    for (std::size_t i = 0; i < s.f1.size(); ++i) {
+      p.f1.push_back(s.f1[i]);
+      p.f2.push_back(s.f2[i]);
+      if (s.genome_unchanged[i]) continue;
+      p.changed_f1.push_back(s.f1[i]);
+      p.changed_f2.push_back(s.f2[i]);
+    }
+  }
+  std::string medians = Header(schema::kSignatureMedians);
+  const auto row = [&](const EncodingKey& encoding, double k, const char* subset, const std::vector<double>& f1,
+                       const std::vector<double>& f2) {
+    if (f1.empty()) {
+      medians += fmt::format("{},{},{},0,,,,,,\n", encoding.name, Num(k), subset);
+      return;
+    }
+    const Summary a = Summarize(f1), b = Summarize(f2);
+    medians += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", encoding.name, Num(k), subset, a.n, Num(a.median),
+                           Num(a.q1), Num(a.q3), Num(b.median), Num(b.q1), Num(b.q3));
+  };
+  for (const auto& [key, p] : pooled) {
+    row(key.first, key.second, "all", p.f1, p.f2);
+    row(key.first, key.second, "changed", p.changed_f1, p.changed_f2);
+  }
+  out["stats/signature_medians.csv"] = medians;
+}
+
 // ---- recovery.csv: the recovery timeline.
 void AddRecoveryTimeline(const RecoveryTable& t, Outputs& out) {
   std::string timeline = Header(schema::kRecoveryTimeline);
@@ -293,8 +338,10 @@ void WriteStatistics(const fs::path& run_dir, const StatisticsOptions& options) 
   EvolutionTable evolution;
   if (ReadIfPresent(results / "evolution.csv", ReadEvolution, evolution)) AddEvolution(evolution, out, quantities);
   SignatureTable signature;
-  if (ReadIfPresent(results / "signature.csv", ReadSignature, signature))
+  if (ReadIfPresent(results / "signature.csv", ReadSignature, signature)) {
     AddSignature(signature, options, out, quantities);
+    AddUnchangedMutants(signature, out);
+  }
   RecoveryTable recovery;
   if (ReadIfPresent(results / "recovery.csv", ReadRecovery, recovery)) AddRecoveryTimeline(recovery, out);
   RecoverySummaryTable summary;

@@ -56,6 +56,7 @@ v1::ExperimentConfig PaperPreset() {
   s->set_enabled(true);
   s->set_mutants(1000);
   for (double k : {0.25, 1.0, 4.0}) s->add_intensities(k);
+  s->set_unchanged_mutants(v1::UNCHANGED_MUTANTS_KEEP);
   auto* r = c.mutable_recovery();
   r->set_enabled(true);
   r->set_generations(10000);
@@ -211,6 +212,8 @@ void ValidateConfig(const v1::ExperimentConfig& c) {
     if (s.mutants() < 1 || s.mutants() > 1000000) Bad("signature.mutants", "must be in [1, 1e6]");
     if (s.intensities_size() == 0) Bad("signature.intensities", "is empty");
     for (double k : s.intensities()) Positive(k, "signature.intensities");
+    if (s.unchanged_mutants() != v1::UNCHANGED_MUTANTS_KEEP && s.unchanged_mutants() != v1::UNCHANGED_MUTANTS_REDRAW)
+      Bad("signature.unchanged_mutants", "must be UNCHANGED_MUTANTS_KEEP or UNCHANGED_MUTANTS_REDRAW");
   }
   const auto& r = c.recovery();
   if (r.enabled()) {

@@ -51,7 +51,10 @@ bool StageHasFinishedRun(const v1::Checkpoint& checkpoint, v1::JobState::KindCas
 }  // namespace
 
 std::vector<std::string> ResumeConfigChanges(const v1::Checkpoint& checkpoint, const v1::ExperimentConfig& wanted) {
-  const v1::ExperimentConfig& saved = checkpoint.config();
+  v1::ExperimentConfig saved = checkpoint.config();
+  // A run checkpointed before signature.unchanged_mutants existed made its mutants as KEEP does.
+  if (!saved.signature().has_unchanged_mutants())
+    saved.mutable_signature()->set_unchanged_mutants(v1::UNCHANGED_MUTANTS_KEEP);
   MessageDifferencer differencer;
   PathCollector collector;
   differencer.ReportDifferencesTo(&collector);

@@ -4,5 +4,6 @@ add_library(evosig_hexapod STATIC
   champion.cc
   cppn_mutation.cc
   genome_variation.cc
-  hexapod_objectives.cc)
+  hexapod_objectives.cc
+  unchanged_probability.cc)
 target_link_libraries(evosig_hexapod PUBLIC evosig_moea evosig_genome)

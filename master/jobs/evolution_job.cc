@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "common/genome/encoding.h"
 #include "common/util/proto_io.h"
 #include "master/jobs/algorithm_state.h"
@@ -18,6 +20,14 @@ std::vector<const v1::EvaluationResult*> Outcomes(const HexapodNsga2& ea) {
   for (const auto& individual : ea.population()) out.push_back(&individual.outcome);
   return out;
 }
+
+// The lower median (an element, so a whole number) of a population's sizes.
+int MedianOf(std::vector<int> values) {
+  if (values.empty()) return 0;
+  const auto middle = values.begin() + static_cast<std::ptrdiff_t>((values.size() - 1) / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  return *middle;
+}
 }  // namespace
 
 namespace {
@@ -29,9 +39,11 @@ std::filesystem::path RowsPath(const ExperimentContext& context, v1::Encoding en
 }
 }  // namespace
 
-std::string ChampionRow(v1::Encoding encoding, std::uint32_t replicate, const v1::EvaluationResult& champion) {
-  return fmt::format("{},{},{},{},{}", EncodingName(encoding), replicate, champion.forward_displacement(),
-                     champion.angle_degrees(), ToHex(champion.contacts()));
+std::string ChampionRow(v1::Encoding encoding, std::uint32_t replicate, const v1::EvaluationResult& champion,
+                        const v1::Genome& genome) {
+  return fmt::format("{},{},{},{},{},{},{}", EncodingName(encoding), replicate, champion.forward_displacement(),
+                     champion.angle_degrees(), ToHex(champion.contacts()), genome.cppn().neurons_size(),
+                     genome.cppn().connections_size());
 }
 
 EvolutionJob::EvolutionJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding,
@@ -66,10 +78,18 @@ void EvolutionJob::RecordGeneration() {
       ++living;
     }
   }
+  // Genome size (the authors' fitness recorded cppn_nodes and cppn_conns): 0 for Direct, which has no CPPN.
+  std::vector<int> neurons, connections;
+  for (const auto& individual : ea_.population()) {
+    neurons.push_back(individual.genome.cppn().neurons_size());
+    connections.push_back(individual.genome.cppn().connections_size());
+  }
+  const auto& champion_cppn = ea_.population()[champion.index].genome.cppn();
   // mean_obj2 averages the living (the dead carry the dead value, not a diversity).
-  rows_.AppendLine(fmt::format("{},{},{},{},{},{},{},{}", EncodingName(encoding_), replicate_, ea_.generation(),
-                               best.forward_displacement(), best.angle_degrees(), best_obj0,
-                               living ? obj2_sum / living : 0.0, progress_.evaluations));
+  rows_.AppendLine(fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}", EncodingName(encoding_), replicate_,
+                               ea_.generation(), best.forward_displacement(), best.angle_degrees(), best_obj0,
+                               living ? obj2_sum / living : 0.0, progress_.evaluations, champion_cppn.neurons_size(),
+                               champion_cppn.connections_size(), MedianOf(neurons), MedianOf(connections)));
 }
 
 std::vector<std::unique_ptr<Job>> EvolutionJob::FollowUps() {
@@ -82,7 +102,7 @@ std::vector<std::unique_ptr<Job>> EvolutionJob::FollowUps() {
   WriteJsonFile((context_->results_dir / "champions" / (label + ".result.json")).string(), individual.outcome);
   PartFile row(context_->parts_dir / fmt::format("champion_{}.csv", label));
   row.TruncateTo(0);
-  row.AppendLine(ChampionRow(encoding_, replicate_, individual.outcome));
+  row.AppendLine(ChampionRow(encoding_, replicate_, individual.outcome, individual.genome));
   row.Sync();
   rows_.Sync();
 

@@ -7,8 +7,9 @@
 
 namespace evosig {
 
-// The champions.csv row of a champion.
-std::string ChampionRow(v1::Encoding encoding, std::uint32_t replicate, const v1::EvaluationResult& champion);
+// The champions.csv row of a champion (its outcome and genome).
+std::string ChampionRow(v1::Encoding encoding, std::uint32_t replicate, const v1::EvaluationResult& champion,
+                        const v1::Genome& genome);
 
 class EvolutionJob : public Nsga2Job {
  public:

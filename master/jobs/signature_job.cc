@@ -2,12 +2,21 @@
 
 #include <fmt/format.h>
 
+#include <stdexcept>
+
 #include "common/genome/encoding.h"
+#include "common/genome/genome_identity.h"
 #include "master/analysis/signature_metrics.h"
 #include "master/hexapod/hexapod_objectives.h"
+#include "master/hexapod/unchanged_probability.h"
 #include "master/jobs/part_file.h"
 
 namespace evosig {
+
+namespace {
+// REDRAW gives up after this many calls: the operator's probabilities are then (near) zero.
+constexpr std::uint32_t kMaxRedraws = 1000000;
+}  // namespace
 
 SignatureJob::SignatureJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding,
                            std::uint32_t replicate, v1::Genome champion, v1::EvaluationResult champion_result,
@@ -21,13 +30,36 @@ SignatureJob::SignatureJob(std::shared_ptr<const ExperimentContext> context, v1:
   // One application of the mutation operator per mutant (protocol §6.3), from the job's own stream.
   Rng rng(context_->SeedFor(key()));
   const auto& signature = context_->config.signature();
-  for (double k : signature.intensities())
+  const bool redraw = signature.unchanged_mutants() == v1::UNCHANGED_MUTANTS_REDRAW;
+  const std::string champion_identity = GenomeIdentity(champion);
+  for (double k : signature.intensities()) {
+    predicted_unchanged_.push_back(evolution::UnchangedProbability(champion, context_->variation, k));
     for (std::uint32_t m = 0; m < signature.mutants(); ++m) {
       v1::Genome mutant = champion;
       evolution::MutateGenome(mutant, context_->variation, k, rng);
+      std::uint32_t draws = 1;
+      bool unchanged = GenomeIdentity(mutant) == champion_identity;
+      if (redraw && unchanged) {
+        // The mutant's own stream: the other mutants, and the job stream, stay as KEEP makes them.
+        Rng own(context_->SeedFor(fmt::format("{}/redraw/{}", key(), mutants_.size())));
+        while (unchanged) {
+          if (draws == kMaxRedraws)
+            throw std::runtime_error(fmt::format(
+                "{}: signature.unchanged_mutants REDRAW: {} calls of the mutation operator at k = {} all left the "
+                "champion unchanged; its mutation probabilities are (close to) zero",
+                key(), draws, k));
+          mutant = champion;
+          evolution::MutateGenome(mutant, context_->variation, k, own);
+          ++draws;
+          unchanged = GenomeIdentity(mutant) == champion_identity;
+        }
+      }
       mutants_.push_back(std::move(mutant));
       intensities_.push_back(k);
+      draws_.push_back(draws);
+      unchanged_.push_back(unchanged);
     }
+  }
 }
 
 void SignatureJob::Save(v1::JobState& state) {
@@ -70,10 +102,12 @@ std::string SignatureJob::Row(std::size_t i, std::uint32_t index, const v1::Eval
   const bool dead = !evolution::IsAlive(r);
   // A dead mutant performs like the original code's dead individuals: lethal (f1 far below -1).
   const double performance = dead ? context_->config.objectives().dead_value() : r.forward_displacement();
-  return fmt::format("{},{},{},{},{},{},{},{},{},{},{}", EncodingName(encoding_), replicate_, intensities_[i], index,
-                     parent, r.forward_displacement(), analysis::PerformanceChange(parent, performance),
+  const std::size_t intensity = i / context_->config.signature().mutants();
+  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}", EncodingName(encoding_), replicate_, intensities_[i],
+                     index, parent, r.forward_displacement(), analysis::PerformanceChange(parent, performance),
                      analysis::GaitDiversity(parent_.contacts(), r.contacts(), entries), dead ? 1 : 0,
-                     ToHex(parent_.contacts()), ToHex(r.contacts()));
+                     ToHex(parent_.contacts()), ToHex(r.contacts()), unchanged_[i] ? 1 : 0, draws_[i],
+                     predicted_unchanged_[intensity]);
 }
 
 }  // namespace evosig

@@ -1,5 +1,10 @@
 // Stage 3 (protocol §6.3): M mutants of a champion at each mutation intensity, evaluated on the intact
 // robot, giving the (f2, f1) points of its evolvability signature (protocol §7).
+// Mutant i is one call of the mutation operator on the champion, drawn from the job's stream in
+// order (KEEP, the default). With signature.unchanged_mutants REDRAW, a mutant that call left equal to
+// the champion is mutated again from the champion, from its own stream (the job seed and i), until
+// its genome differs; the calls are recorded (docs/analysis.md, "Unchanged mutants"). The other
+// mutants, and the job stream, are the same under both.
 #pragma once
 
 #include <memory>
@@ -29,6 +34,9 @@ class SignatureJob : public Job {
   // The mutants (intensity-major, in config order), regenerated from the job's seed, and their intensities.
   const std::vector<v1::Genome>& mutants() const { return mutants_; }
   const std::vector<double>& intensities() const { return intensities_; }
+  // Operator calls behind each mutant (1 under KEEP) and whether its genome is the champion's.
+  const std::vector<std::uint32_t>& draws() const { return draws_; }
+  const std::vector<bool>& unchanged() const { return unchanged_; }
   // The signature.csv row of mutant `i` (the `index`-th at its intensity) with result `r`.
   std::string Row(std::size_t i, std::uint32_t index, const v1::EvaluationResult& r) const;
 
@@ -40,6 +48,9 @@ class SignatureJob : public Job {
   v1::EvaluationResult parent_;
   std::vector<v1::Genome> mutants_;  // intensity-major, in config order
   std::vector<double> intensities_;  // of each mutant
+  std::vector<std::uint32_t> draws_;
+  std::vector<bool> unchanged_;
+  std::vector<double> predicted_unchanged_;  // per intensity in config order: P(one call changes nothing)
   bool done_ = false;
 };
 

@@ -77,7 +77,7 @@ void PlanChampion(const ExperimentContext& c, const ReplayTarget& t, ReplayPlan&
   const auto lines = CompleteLines(Required(plan.row_file, plan.description));
   if (lines.size() != 1) throw InvalidReplayTarget(plan.row_file.string() + " does not hold exactly one row");
   plan.stored_row = lines[0];
-  plan.row_of = [t](const v1::EvaluationResult& r) { return ChampionRow(t.encoding, t.replicate, r); };
+  plan.row_of = [t, g = genome](const v1::EvaluationResult& r) { return ChampionRow(t.encoding, t.replicate, r, g); };
   plan.result_file = c.results_dir / "champions" / (RunLabel(t) + ".result.json");
   plan.stored_result = std::move(result);
 }

@@ -58,6 +58,9 @@ PAPER_FINAL_DISPLACEMENT = {"direct": (1.92, 0.19), "cpg": (1.79, 0.08), "cpg-fb
 PAPER_SIGNATURE = {"direct": (11.9, 0.33), "cpg": (12.7, 0.36), "cpg-fb": (16.6, 0.74),
                    "ann": (78.9, 0.95), "supg": (43.1, 0.99)}  # (performance decrement %, f2)
 PAPER_SUPG_RECOVERY = {1: 373, 2: 957, 3: 8466.5}  # median generations to 85 %
+# The paper's signature section (docs/protocol.md §9): median gait diversity f2 at the low intensity
+# (k = 0.25); the paper states it for ANN and SUPG only.
+PAPER_F2_LOW_INTENSITY = {"ann": 0.94, "supg": 0.99}
 # The paper's Fig. 7: "contours encompass a 0.025 % or higher density of mutants" (per grid cell).
 CONTOUR_CELL_MASS = 0.00025
 
@@ -145,6 +148,10 @@ class Run:
         self.beneficial = table("beneficial.csv")
         self.kde_summary = table("kde/summary.csv")
         self.champions = table("champions.csv", ["encoding", "replicate", "gait"])
+        self.unchanged = table("stats/unchanged_mutants.csv")
+        self.signature_medians = table("stats/signature_medians.csv")
+        self.evolution = None  # read on demand (genome_size_figures): one row per run and generation
+        self.read_table = table
         self.pairwise = {}
         for name in ["s1_final_performance", "s2_beneficial_mutations",
                      "s2_beneficial_mutations_strict", "s3_recovery_scenario1",
@@ -484,7 +491,272 @@ def agreement(paper_value, run_stats):
     return '<span class="off">✗ outside IQR</span>'
 
 
+# ---------------------------------------------------------------------------------------------
+# Unchanged mutants and genome size (docs/analysis.md, "Unchanged mutants")
+
+
+def unchanged_by_encoding(run):
+    """(encoding, intensity) -> pooled counts over replicates from stats/unchanged_mutants.csv:
+    mutants, genome-equal, gait-and-displacement-equal, the predicted share (mean over champions),
+    the operator calls and the champions."""
+    pooled = {}
+    for r in run.unchanged or []:
+        c = pooled.setdefault((r["encoding"], num(r["intensity"])),
+                              {"mutants": 0, "genome": 0, "behaviour": 0, "predicted": 0.0, "draws": 0,
+                               "champions": 0})
+        c["mutants"] += int(r["mutants"])
+        c["genome"] += int(r["genome_unchanged"])
+        c["behaviour"] += int(r["behaviour_unchanged"])
+        c["predicted"] += num(r["predicted_unchanged"])
+        c["draws"] += int(r["draws"])
+        c["champions"] += 1
+    for c in pooled.values():
+        c["predicted"] /= max(c["champions"], 1)
+    return pooled
+
+
+def signature_medians(run):
+    """(encoding, intensity, subset) -> row of stats/signature_medians.csv (subset: all, changed)."""
+    return {(r["encoding"], num(r["intensity"]), r["subset"]): r for r in run.signature_medians or []}
+
+
+def pct(x):
+    return "–" if x is None or math.isnan(x) else f"{100 * x:.0f} %"
+
+
+def median_cell(row, name, scale=1.0, digits=2):
+    """'median ± IQR' of column NAME_median of a signature_medians row (× scale)."""
+    if not row or int(row["n"]) == 0:
+        return "–"
+    med, q1, q3 = (num(row[f"{name}_{part}"]) * scale for part in ("median", "q1", "q3"))
+    return f"{med:.{digits}f} ± {abs(q3 - q1):.{digits}f}"
+
+
+def unchanged_section(run):
+    """Per encoding and intensity: how many mutants are their champion again, predicted beside
+    measured, and the signature medians over all mutants and over the changed ones."""
+    pooled = unchanged_by_encoding(run)
+    medians = signature_medians(run)
+    if not pooled:
+        return missing("results/stats/unchanged_mutants.csv is absent (the signature stage did not run).")
+    rows = []
+    for (e, k) in sorted(pooled, key=lambda key: (ordered([x[0] for x in pooled]).index(key[0]), key[1])):
+        c = pooled[(e, k)]
+        every, changed = medians.get((e, k, "all")), medians.get((e, k, "changed"))
+        paper = PAPER_SIGNATURE.get(e) if k == 1.0 else None
+        paper_f2 = (paper[1] if paper else PAPER_F2_LOW_INTENSITY.get(e) if k == 0.25 else None)
+        rows.append([label(e), format(k, "g"), c["mutants"],
+                     pct(c["genome"] / c["mutants"]) if c["mutants"] else "–", pct(c["predicted"]),
+                     pct(c["behaviour"] / c["mutants"]) if c["mutants"] else "–",
+                     f"{c['draws'] / c['mutants']:.2f}" if c["mutants"] else "–",
+                     median_cell(every, "f1", -100.0, 1), median_cell(changed, "f1", -100.0, 1),
+                     f"{paper[0]} %" if paper else "",
+                     median_cell(every, "f2"), median_cell(changed, "f2"),
+                     f"{paper_f2:.2f}" if paper_f2 is not None else ""])
+    return ("<h3>Unchanged mutants (clones of their champion)</h3>\n"
+            "<p>A mutant is <i>unchanged</i> when one call of the mutation operator left its genome "
+            "byte-identical to the champion's (the identity exact evaluation reuse uses); it then walks like "
+            "the champion, so f<sub>1</sub> = f<sub>2</sub> = 0 and it pulls every median towards 0. "
+            "<i>Predicted</i> is the closed-form chance that one call changes nothing "
+            "(master/hexapod/unchanged_probability.h), averaged over the champions; <i>same walk</i> counts "
+            "mutants whose gait and displacement equal the champion's (genome-equal ones and those whose "
+            "change did not reach the walk); <i>calls</i> is the mean number of operator calls per mutant "
+            "(1 unless signature.unchanged_mutants is REDRAW). Medians ± IQR pooled over replicates; "
+            "<i>changed</i>: the mutants whose genome differs. The paper's values: its medians at k = 1 "
+            "(docs/protocol.md §9) and its low-intensity gait diversity for ANN and SUPG.</p>\n" +
+            table(["Encoding", "k", "Mutants", "Genome = champion", "Predicted", "Same walk", "Calls",
+                   "Decrement −100·f<sub>1</sub>, all", "… changed", "Paper",
+                   "Gait diversity f<sub>2</sub>, all", "… changed", "Paper"], rows))
+
+
+def genome_size_rows(run):
+    """encoding -> replicate -> [(generation, champion neurons, champion connections, population
+    median neurons, median connections)] from evolution.csv; None when the table is absent."""
+    if run.evolution is None:
+        run.evolution = run.read_table("evolution.csv", ["champion_cppn_neurons", "champion_cppn_connections",
+                                                         "median_cppn_neurons", "median_cppn_connections"])
+    if run.evolution is None:
+        return None
+    by = {}
+    for r in run.evolution:
+        by.setdefault(r["encoding"], {}).setdefault(int(r["replicate"]), []).append(
+            (int(r["generation"]), num(r["champion_cppn_neurons"]), num(r["champion_cppn_connections"]),
+             num(r["median_cppn_neurons"]), num(r["median_cppn_connections"])))
+    return by
+
+
+def draw_genome_size(run, encoding):
+    by = (genome_size_rows(run) or {}).get(encoding)
+    if not by:
+        return f"no {encoding} rows in results/evolution.csv"
+    fig, axes = plt.subplots(1, 2, figsize=(8.4, 2.9), squeeze=False)
+    for ax, (champion, population, what) in zip(axes[0], [(1, 3, "neurons"), (2, 4, "connections")]):
+        for i, (replicate, rows) in enumerate(sorted(by.items())):
+            data = np.array(sorted(rows))
+            ax.plot(data[:, 0], data[:, champion], color=COLOR.get(encoding, "k"), linewidth=1.2,
+                    label="champion" if i == 0 else None)
+            ax.plot(data[:, 0], data[:, population], color=COLOR.get(encoding, "k"), linewidth=0.8,
+                    linestyle=":", label="population median" if i == 0 else None)
+        ax.set_xlabel("generation")
+        ax.set_ylabel(f"CPPN {what}")
+        ax.grid(alpha=0.3)
+    axes[0][0].legend(frameon=False, fontsize=8)
+    fig.suptitle(f"{label(encoding)}: CPPN size over evolution (one line per replicate)", fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+def genome_size_section(run, figs):
+    """One figure per CPPN encoding, and the champions' sizes beside the predicted unchanged share."""
+    by = genome_size_rows(run)
+    if by is None:
+        return missing("results/evolution.csv is absent (evolution did not run).")
+    out = ["<h3>Genome size over evolution</h3>\n<p>Neurons (inputs and outputs included, as nn2's "
+           "<code>get_nb_neurons</code>, which the authors' fitness recorded as <code>cppn_nodes</code>) and "
+           "connections of each generation's champion and the population's median. A larger CPPN has more "
+           "genes a mutation can touch, so fewer of its mutants are left unchanged. Direct genomes are a "
+           "fixed 23 genes (recorded as 0 here).</p>\n"]
+    for e in ordered(list(by)):
+        if all(r[1] == 0 for rows in by[e].values() for r in rows):
+            continue  # Direct: no CPPN
+        out.append(figs.embed(f"fig-genome-size-{e}", f"{label(e)}: CPPN neurons and connections of the "
+                              "champion (solid) and the population median (dotted) per generation.",
+                              lambda e=e: draw_genome_size(run, e)))
+    if run.champions and "cppn_neurons" in run.champions[0]:
+        pooled = unchanged_by_encoding(run)
+        rows = []
+        for c in sorted(run.champions, key=lambda r: (ordered([x["encoding"] for x in run.champions]).index(
+                r["encoding"]), int(r["replicate"]))):
+            predicted = [f"{pct(num(u['predicted_unchanged']))} (k = {format(num(u['intensity']), 'g')})"
+                         for u in run.unchanged or []
+                         if u["encoding"] == c["encoding"] and u["replicate"] == c["replicate"]]
+            rows.append([label(c["encoding"]), c["replicate"], c["cppn_neurons"], c["cppn_connections"],
+                         ", ".join(predicted) or "–"])
+        out.append("<p>The champions' sizes and the predicted unchanged share of their signature mutants.</p>\n" +
+                   table(["Encoding", "Replicate", "CPPN neurons", "CPPN connections",
+                          "Predicted unchanged"], rows))
+    return "".join(out)
+
+
+# ---------------------------------------------------------------------------------------------
+# The answer first: this run against the paper, per encoding, with one sentence of reading per part
+
+
+def kruskal_p(run, quantity):
+    for r in run.kruskal or []:
+        if r["quantity"] == quantity:
+            return num(r["p_value"])
+    return float("nan")
+
+
+def significance(run, quantity):
+    """'Kruskal–Wallis p = …' or 'not significant at n = …'."""
+    p = kruskal_p(run, quantity)
+    ns = sorted({int(run.median[(q, e)]["n"]) for (q, e) in run.median if q == quantity})
+    n = "–".join(str(x) for x in ns) if ns else "?"
+    if math.isnan(p):
+        return f"no test (n = {n} per encoding)"
+    if p < 0.05:
+        return f"differences across encodings are significant (Kruskal–Wallis p = {fmt_p(p)}, n = {n})"
+    return f"not significant at n = {n} (Kruskal–Wallis p = {fmt_p(p)})"
+
+
+def extreme(run, quantity, encodings, highest=True):
+    values = [(num(run.median[(quantity, e)]["median"]), e) for e in encodings if (quantity, e) in run.median]
+    values = [v for v in values if not math.isnan(v[0])]
+    if not values:
+        return None
+    return (max if highest else min)(values)
+
+
+def headline_cell(mine, paper, digits=2):
+    text = "–" if mine is None or math.isnan(mine) else f"{mine:.{digits}f}"
+    return text if paper is None else f"{text} <span class=\"paper\">({paper})</span>"
+
+
 def headline_section(run):
+    """The first screen: per encoding, this run beside the paper (in brackets), then one plain
+    sentence of reading per part."""
+    encodings = ordered({e for (q, e) in run.median} | set(ENCODINGS)) if run.median else list(ENCODINGS)
+    pooled, medians = unchanged_by_encoding(run), signature_medians(run)
+    scenarios = run.scenarios() or [1, 2, 3]
+    rows = []
+    for e in encodings:
+        disp = median_iqr(run, "final_displacement", e)
+        paper_disp = PAPER_FINAL_DISPLACEMENT.get(e)
+        every, changed = medians.get((e, 1.0, "all")), medians.get((e, 1.0, "changed"))
+        paper_sig = PAPER_SIGNATURE.get(e)
+        c = pooled.get((e, 1.0))
+        benefit = median_iqr(run, "beneficial_k1", e)
+        freq = median_iqr(run, "gait_frequency_hz", e)
+        row = [label(e),
+               headline_cell(disp[0] if disp else None, f"{paper_disp[0]:.2f}" if paper_disp else None),
+               headline_cell(-100 * num(every["f1_median"]) if every else None,
+                             f"{paper_sig[0]}" if paper_sig else None, 1),
+               headline_cell(-100 * num(changed["f1_median"]) if changed and int(changed["n"]) else None, None, 1),
+               headline_cell(num(every["f2_median"]) if every else None, f"{paper_sig[1]:.2f}" if paper_sig else None),
+               headline_cell(num(changed["f2_median"]) if changed and int(changed["n"]) else None, None),
+               (f"{pct(c['genome'] / c['mutants'])} <span class=\"paper\">(predicted {pct(c['predicted'])})</span>"
+                if c and c["mutants"] else "–"),
+               headline_cell(100 * benefit[0] if benefit else None, None, 0) + (" %" if benefit else "")]
+        for s in scenarios:
+            g = median_iqr(run, f"generations_to_85_scenario{s}", e)
+            paper_g = PAPER_SUPG_RECOVERY.get(s) if e == "supg" else None
+            row.append(headline_cell(g[0] if g else None, fmt(paper_g, 5) if paper_g else None, 0))
+        paper_f = PAPER_GAIT_FREQUENCY.get(e, "")
+        row.append(headline_cell(freq[0] if freq else None, paper_f.split(" (")[0] if paper_f else None))
+        rows.append(row)
+    headers = (["Encoding", "Final displacement (m)", "Decrement % all", "… changed", "Gait diversity f<sub>2</sub> all",
+                "… changed", "Clones (k = 1)", "Beneficial (k = 1)"] +
+               [f"Gen. to 85 %, scen. {s}" for s in scenarios] + ["Gait freq. (Hz)"])
+    return ("<p>This run's medians per encoding, the paper's in brackets (Tarapore &amp; Mouret 2015; "
+            "docs/protocol.md §9). Signature at k = 1 over all mutants and over the changed ones (genome "
+            "differs from the champion's); clones: mutants whose genome is the champion's, beside the "
+            "share the closed form predicts. Details and tests in the sections below.</p>\n" +
+            table(headers, rows, "headline") + headline_readings(run, encodings, pooled, medians, scenarios))
+
+
+def headline_readings(run, encodings, pooled, medians, scenarios):
+    """One plain sentence per part of the headline table."""
+    out = []
+    best = extreme(run, "final_displacement", encodings)
+    if best:
+        out.append(f"<b>Final displacement</b>: {label(best[1])} walks furthest ({best[0]:.2f} m); "
+                   f"{significance(run, 'final_displacement')}.")
+    changed_f2 = [(num(medians[(e, 1.0, 'changed')]["f2_median"]), e) for e in encodings
+                  if (e, 1.0, "changed") in medians and int(medians[(e, 1.0, "changed")]["n"])]
+    all_f2 = [(num(medians[(e, 1.0, 'all')]["f2_median"]), e) for e in encodings if (e, 1.0, "all") in medians]
+    if all_f2:
+        top_all, top_changed = max(all_f2), max(changed_f2) if changed_f2 else None
+        out.append(f"<b>Signature</b>: the most diverse gaits at k = 1 are {label(top_all[1])}'s "
+                   f"(f<sub>2</sub> {top_all[0]:.2f} over all mutants" +
+                   (f"; among the changed, {label(top_changed[1])}'s {top_changed[0]:.2f})" if top_changed else ")") +
+                   "; clones sit at f<sub>1</sub> = f<sub>2</sub> = 0 and pull the all-mutant medians down.")
+    shares = [(pooled[(e, 1.0)]["genome"] / pooled[(e, 1.0)]["mutants"], pooled[(e, 1.0)]["predicted"], e)
+              for e in encodings if (e, 1.0) in pooled and pooled[(e, 1.0)]["mutants"]]
+    if shares:
+        most = max(shares)
+        out.append(f"<b>Clones</b>: at k = 1 up to {pct(most[0])} of the mutants are their champion again "
+                   f"({label(most[2])}, predicted {pct(most[1])}); the paper's medians near 1 for ANN and SUPG "
+                   "are out of reach when clones are this common.")
+    best = extreme(run, "beneficial_k1", encodings)
+    if best:
+        out.append(f"<b>Beneficial mutations</b>: {label(best[1])} has the largest share ({100 * best[0]:.0f} %); "
+                   f"{significance(run, 'beneficial_k1')}.")
+    for s in scenarios:
+        fastest = extreme(run, f"generations_to_85_scenario{s}", encodings, highest=False)
+        if fastest:
+            out.append(f"<b>Recovery, scenario {s}</b>: {label(fastest[1])} recovers fastest "
+                       f"({fastest[0]:.0f} generations to 85 %); {significance(run, f'generations_to_85_scenario{s}')}.")
+    best = extreme(run, "gait_frequency_hz", encodings)
+    if best:
+        out.append(f"<b>Gait frequency</b>: {label(best[1])} steps fastest ({best[0]:.2f} Hz); "
+                   f"{significance(run, 'gait_frequency_hz')}.")
+    return "<ul class=\"readings\">" + "".join(f"<li>{sentence}</li>" for sentence in out) + "</ul>\n"
+
+
+def paper_comparison_section(run):
+    """The paper's headline numbers beside this run, with agreement marks (was the report's section 2)."""
     rows = []
     for e in ENCODINGS:
         paper = PAPER_FINAL_DISPLACEMENT[e]
@@ -510,16 +782,19 @@ def headline_section(run):
             "run's. “✓” marks a paper median inside this run's interquartile range. The median "
             "signature is the median over all pooled mutants at intensity 1 (decrement = "
             "−100·f<sub>1</sub>).</p>\n" +
-            table(["Quantity", "Encoding", "Paper", "This run", "Agreement"], rows, "headline"))
+            table(["Quantity", "Encoding", "Paper", "This run", "Agreement"], rows, "agreement"))
+
+
+def config_section(run):
+    """The verbatim config, collapsed: it is there to check a run against, not to read first."""
+    if run.config is None:
+        return missing("config.textproto is absent from the run directory.")
+    return ("<details class=\"config\"><summary>Configuration (config.textproto, verbatim; "
+            f"{len(run.config.splitlines())} lines)</summary>\n<pre>" + esc(run.config) + "</pre></details>\n")
 
 
 def scale_section(run):
     out = []
-    if run.config is not None:
-        out.append("<h3>Configuration (config.textproto, verbatim)</h3>\n<pre>" +
-                   esc(run.config) + "</pre>\n")
-    else:
-        out.append(missing("config.textproto is absent from the run directory."))
     if run.scale:
         rows = []
         total = 0.0
@@ -629,7 +904,9 @@ h1 { font-size: 1.6em; } h2 { border-bottom: 1px solid #ccc; padding-bottom: .2e
 table { border-collapse: collapse; margin: .6em 0 1.2em; font-size: .86em; }
 th, td { border: 1px solid #ccc; padding: .25em .6em; text-align: right; }
 th { background: #f2f2f2; } td:first-child, th:first-child { text-align: left; }
-table.headline td:nth-child(2) { text-align: left; }
+table.agreement td:nth-child(2) { text-align: left; }
+table.headline .paper { color: #777; font-size: .9em; }
+ul.readings { font-size: .92em; } details.config summary { cursor: pointer; font-weight: bold; }
 pre { background: #f7f7f7; padding: .8em; overflow-x: auto; font-size: .85em; }
 figure { margin: 1em 0; } figure img { max-width: 100%; }
 figcaption { font-size: .85em; color: #555; }
@@ -670,10 +947,11 @@ def build(run, out_dir, traces_dir=None, partial=None):
                      f'python3-matplotlib and rerun <code>evosig-master report</code> for the '
                      f'figures.</p>\n')
 
-    parts.append("<h2>1. Experiment</h2>\n" + scale_section(run))
-    parts.append("<h2>2. The paper's headline numbers beside this run</h2>\n" + headline_section(run))
+    parts.append("<h2>1. This run against the paper</h2>\n" + headline_section(run))
+    parts.append("<h2>2. The paper's headline numbers beside this run</h2>\n" + paper_comparison_section(run))
+    parts.append("<h2>3. Experiment</h2>\n" + scale_section(run))
 
-    parts.append("<h2>3. Performance</h2>\n")
+    parts.append("<h2>4. Performance</h2>\n")
     parts.append(figs.embed("fig-performance-timeline",
                             "Performance timeline: median champion forward displacement per "
                             "generation (band: interquartile range).",
@@ -686,7 +964,9 @@ def build(run, out_dir, traces_dir=None, partial=None):
     parts.append(kruskal_line(run, "final_displacement"))
     parts.append(pairwise_section(run, "s1_final_performance", "Table S1 — final performance"))
 
-    parts.append("<h2>4. Evolvability signatures</h2>\n")
+    parts.append("<h2>5. Evolvability signatures</h2>\n")
+    parts.append(unchanged_section(run))
+    parts.append(genome_size_section(run, figs))
     parts.append(figs.embed("fig-signature-density",
                             "Evolvability signature per encoding (intensity 1): Gaussian kernel "
                             "density of the pooled mutants (f2, f1), Scott's bandwidth, 100 × 100 "
@@ -715,7 +995,7 @@ def build(run, out_dir, traces_dir=None, partial=None):
                             "the grid cells holding at least 0.025 % of the mutants each.",
                             lambda: draw_signature_intensities(run)))
 
-    parts.append("<h2>5. Damage recovery</h2>\n")
+    parts.append("<h2>6. Damage recovery</h2>\n")
     parts.append(figs.embed("fig-recovery-timeline",
                             "Recovery timeline: median proportion of the intact displacement per "
                             "generation after damage (band: IQR; dotted: 85 %).",
@@ -738,7 +1018,7 @@ def build(run, out_dir, traces_dir=None, partial=None):
             parts.append(pairwise_section(run, key, f"Table {SUPPLEMENT_TABLE[s]} — generations "
                                           f"to recover 85 %, {SCENARIO[s].lower()}"))
 
-    parts.append("<h2>6. Gaits of the champions</h2>\n")
+    parts.append("<h2>7. Gaits of the champions</h2>\n")
     parts.append(figs.embed("fig-champion-gaits",
                             "Contact diagrams of the champions (first replicate of each "
                             "encoding): legs × control steps, black = foot on the ground.",
@@ -746,15 +1026,16 @@ def build(run, out_dir, traces_dir=None, partial=None):
 
     parts.append(gait_frequency_section(run))
 
-    parts.append("<h2>7. The champions walking (3-D replays)</h2>\n")
+    parts.append("<h2>8. The champions walking (3-D replays)</h2>\n")
     parts.append(replay_section(run, traces_dir))
 
-    parts.append("<h2>8. All statistics</h2>\n<h3>Kruskal–Wallis tests across encodings</h3>\n")
+    parts.append("<h2>9. All statistics</h2>\n<h3>Kruskal–Wallis tests across encodings</h3>\n")
     parts.append(kruskal_section(run))
     parts.append("<h3>Medians ± IQR of every reported quantity</h3>\n"
                  "<p>Quantiles by linear interpolation (numpy's default). signature_* are pooled "
                  "over all mutants; replicate_median_* are per-replicate medians.</p>\n")
     parts.append(medians_section(run))
+    parts.append("<h2>10. Configuration</h2>\n" + config_section(run))
     parts.append("</body></html>\n")
     return "".join(parts)
 

@@ -1,10 +1,9 @@
 #include "master/run/evaluation_reuse.h"
 
-#include <google/protobuf/io/coded_stream.h>
-#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
-
 #include <algorithm>
 #include <functional>
+
+#include "common/genome/genome_identity.h"
 
 namespace evosig {
 
@@ -12,13 +11,7 @@ bool ReuseIsExact(const v1::SimulationSettings& settings) { return settings.step
 
 std::string EvaluationIdentity(const v1::Genome& genome, std::span<const std::uint32_t> removed_legs,
                                bool record_joint_targets) {
-  std::string bytes;
-  {
-    google::protobuf::io::StringOutputStream stream(&bytes);
-    google::protobuf::io::CodedOutputStream coded(&stream);
-    coded.SetSerializationDeterministic(true);
-    genome.SerializeToCodedStream(&coded);
-  }
+  const std::string bytes = GenomeIdentity(genome);
   std::vector<std::uint32_t> legs(removed_legs.begin(), removed_legs.end());
   std::sort(legs.begin(), legs.end());
   // The genome's length first, so no genome's bytes can run into the legs'.

@@ -39,6 +39,11 @@ const char* StateName(v1::RunState state) {
   }
 }
 
+// Seconds with a tenth under a minute, then as FormatDuration writes them.
+std::string FormatHeardAge(double seconds) {
+  return seconds < 60 ? fmt::format("{:.1f} s", seconds) : FormatDuration(seconds);
+}
+
 }  // namespace
 
 bool StatusIsStale(const v1::RunStatus& s, double now_unix) {
@@ -90,10 +95,12 @@ std::string FormatStatus(const v1::RunStatus& s, double now) {
       out += st.runs_started() == 0 ? "  waiting" : "";
     out += '\n';
   }
-  out += fmt::format("workers:     {}\n", s.workers_size());
+  // last_heard_seconds is as of the status write: the age a reader needs is from now.
+  out += fmt::format("workers:     {}{}\n", s.workers_size(),
+                     s.state() == v1::RUN_STATE_RUNNING || s.workers_size() == 0 ? "" : " (when the master stopped)");
   for (const auto& w : s.workers())
-    out += fmt::format("  {:<32} {}/{} in flight, heard {:.1f} s ago\n", w.host(), w.in_flight(), w.capacity(),
-                       w.last_heard_seconds());
+    out += fmt::format("  {:<32} {}/{} in flight, heard {} ago\n", w.host(), w.in_flight(), w.capacity(),
+                       FormatHeardAge(w.last_heard_seconds() + std::max(0.0, age)));
   const auto& b = s.broker();
   out += fmt::format("tasks:       {} outstanding ({} queued); {} resent, {} workers lost, {} refused, {} malformed\n",
                      b.outstanding(), b.queued(), b.resent(), b.workers_lost(), b.refused(), b.malformed());

@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 const char* const kFigureIds[] = {"fig-performance-timeline", "fig-final-performance",   "fig-signature-density",
                                   "fig-beneficial",           "fig-beneficial-strict",   "fig-signature-intensities",
                                   "fig-recovery-timeline",    "fig-recovery-proportion", "fig-recovery-generations",
-                                  "fig-champion-gaits"};
+                                  "fig-champion-gaits",       "fig-genome-size-cpg",     "fig-genome-size-cpg-fb",
+                                  "fig-genome-size-ann",      "fig-genome-size-supg"};
 
 std::size_t Count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
@@ -59,6 +60,16 @@ TEST_F(ReportTest, FullRunHasEveryFigureTableAndTheHeadlineComparison) {
   EXPECT_NE(html.find("78.9 %"), std::string::npos);
   EXPECT_NE(html.find("matplotlib"), std::string::npos);
   EXPECT_EQ(html.find("Traceback"), std::string::npos);
+  // The answer first: the headline table is the page's first table, the verbatim config a collapsed
+  // block after every result; the unchanged mutants with their predicted share.
+  EXPECT_EQ(html.find("<table"), html.find("<table class=\"headline\">"));
+  EXPECT_LT(html.find("class=\"readings\""), html.find("<h2>2."));
+  for (const char* reading : {"<b>Final displacement</b>: ", "<b>Clones</b>: ", "<b>Recovery, scenario 3</b>: ",
+                              "Kruskal–Wallis p = "})
+    EXPECT_NE(html.find(reading), std::string::npos) << reading;
+  EXPECT_GT(html.find("<details class=\"config\">"), html.find("<h2>9."));
+  EXPECT_NE(html.find("Unchanged mutants (clones of their champion)"), std::string::npos);
+  EXPECT_NE(html.find("(predicted 40 %)"), std::string::npos);  // Direct at k = 1 (synthetic: 0.4 / k / (1 + e))
   // No traces were given: the replay section says so. The density heat map is a raster in its SVG.
   EXPECT_NE(html.find("No 3-D replays"), std::string::npos);
   EXPECT_NE(ReadText(dir.path() / "report/figures/fig-signature-density.svg").find("<image"), std::string::npos);
@@ -86,7 +97,7 @@ TEST_F(ReportTest, MissingStagesAreNotedNotFatal) {
   fs::remove(dir.path() / "config.textproto");
   ASSERT_EQ(RunReport(dir.path(), EVOSIG_TEST_PYTHON), 0);
   const std::string html = ReadText(dir.path() / "report/index.html");
-  EXPECT_EQ(Count(html, "<img "), 2u);  // the performance timeline and box plot
+  EXPECT_EQ(Count(html, "<img "), 6u);  // the performance timeline, box plot and 4 genome-size figures
   EXPECT_NE(html.find("id=\"fig-final-performance\""), std::string::npos);
   EXPECT_GE(Count(html, "class=\"missing\""), 5u);
   EXPECT_EQ(html.find("Traceback"), std::string::npos);

@@ -85,14 +85,14 @@ TEST(WriteStatistics, BeneficialProportionsOfAHandMadeSignature) {
   const TempDir dir;
   WriteText(dir.path() / "results/signature.csv",
             "encoding,replicate,intensity,mutant,parent_displacement,mutant_displacement,f1,f2,"
-            "mutant_dead,parent_gait,mutant_gait\n"
-            "supg,1,1,0,2,1.6,-0.2,0.7,0,00,00\n"  // beneficial and strictly
-            "supg,1,1,1,2,0.6,-0.7,0.6,0,00,00\n"  // beneficial only
-            "supg,1,1,2,2,-1,-1.5,0.9,0,00,00\n"   // lethal
-            "supg,1,1,3,2,1.8,-0.1,0.9,1,00,00\n"  // dead
-            "supg,1,1,4,2,2.2,0.1,0.4,0,00,00\n"   // similar gait
-            "direct,0,1,0,2,2,0,0,0,00,00\n"
-            "direct,0,0.25,0,2,2,0,0.8,0,00,00\n");
+            "mutant_dead,parent_gait,mutant_gait,genome_unchanged,draws,predicted_unchanged\n"
+            "supg,1,1,0,2,1.6,-0.2,0.7,0,00,00,0,1,0.2\n"  // beneficial and strictly
+            "supg,1,1,1,2,0.6,-0.7,0.6,0,00,00,0,1,0.2\n"  // beneficial only
+            "supg,1,1,2,2,-1,-1.5,0.9,0,00,00,0,1,0.2\n"   // lethal
+            "supg,1,1,3,2,1.8,-0.1,0.9,1,00,00,0,1,0.2\n"  // dead
+            "supg,1,1,4,2,2.2,0.1,0.4,0,00,00,0,1,0.2\n"   // similar gait
+            "direct,0,1,0,2,2,0,0,0,00,00,0,1,0.5\n"
+            "direct,0,0.25,0,2,2,0,0.8,0,00,00,0,1,0.8\n");
   WriteStatistics(dir.path(), SmallGrid());
   const auto lines = Lines(ReadText(dir.path() / "results/beneficial.csv"));
   ASSERT_EQ(lines.size(), 4u);
@@ -109,11 +109,41 @@ TEST(WriteStatistics, BeneficialProportionsOfAHandMadeSignature) {
   EXPECT_NE(medians.find("beneficial_k1,supg,1,0.4,"), std::string::npos) << medians;
 }
 
+TEST(WriteStatistics, UnchangedMutantsAndTheMediansWithoutThem) {
+  // Two champions of supg at k = 1: 2 of 5 mutants are clones (genome equal); one more walks like its
+  // champion with a changed genome; a REDRAW row records 3 operator calls.
+  const TempDir dir;
+  WriteText(dir.path() / "results/signature.csv",
+            "encoding,replicate,intensity,mutant,parent_displacement,mutant_displacement,f1,f2,"
+            "mutant_dead,parent_gait,mutant_gait,genome_unchanged,draws,predicted_unchanged\n"
+            "supg,0,1,0,2,2,0,0,0,0f,0f,1,1,0.25\n"  // clone
+            "supg,0,1,1,2,2,0,0,0,0f,0f,1,1,0.25\n"  // clone
+            "supg,0,1,2,2,2,0,0,0,0f,0f,0,1,0.25\n"  // changed genome, same walk
+            "supg,0,1,3,2,1,-0.5,0.75,0,0f,0e,0,1,0.25\n"
+            "supg,0,1,4,2,0.5,-0.75,0.5,0,0f,0c,0,1,0.25\n"
+            "supg,1,1,0,2,1.5,-0.25,1,0,0f,0a,0,3,0.5\n"
+            "supg,1,1,1,2,2,0,0,0,0f,0e,0,1,0.5\n");  // same displacement, other gait: changed
+  WriteStatistics(dir.path(), SmallGrid());
+  const auto unchanged = Lines(ReadText(dir.path() / "results/stats/unchanged_mutants.csv"));
+  ASSERT_EQ(unchanged.size(), 3u);
+  EXPECT_EQ(unchanged[0],
+            "encoding,replicate,intensity,mutants,genome_unchanged,behaviour_unchanged,predicted_unchanged,draws");
+  EXPECT_EQ(unchanged[1], "supg,0,1,5,2,3,0.25,5");
+  EXPECT_EQ(unchanged[2], "supg,1,1,2,0,0,0.5,4");
+  const auto medians = Lines(ReadText(dir.path() / "results/stats/signature_medians.csv"));
+  ASSERT_EQ(medians.size(), 3u);
+  EXPECT_EQ(medians[0], "encoding,intensity,subset,n,f1_median,f1_q1,f1_q3,f2_median,f2_q1,f2_q3");
+  // All 7: f1 {-0.75,-0.5,-0.25,0,0,0,0}, f2 {0,0,0,0,0.5,0.75,1}; changed 5: f1 {-0.75,-0.5,-0.25,0,0},
+  // f2 {0,0,0.5,0.75,1} (linear-interpolation quartiles).
+  EXPECT_EQ(medians[1], "supg,1,all,7,0,-0.375,0,0,0,0.625");
+  EXPECT_EQ(medians[2], "supg,1,changed,5,-0.25,-0.5,0,0.5,0,0.75");
+}
+
 TEST(WriteStatistics, MalformedCsvNamesFileAndLineAndWritesNothing) {
   const TempDir dir;
   WriteSyntheticRun(dir.path(), {.replicates = 2, .generations = 2, .mutants = 3});
   std::string evolution = ReadText(dir.path() / "results/evolution.csv");
-  evolution += "supg,0,3,not-a-number,0,0,0,400\n";
+  evolution += "supg,0,3,not-a-number,0,0,0,400,0,0,0,0\n";
   WriteText(dir.path() / "results/evolution.csv", evolution);
   const std::size_t bad_line = Lines(evolution).size();
   try {

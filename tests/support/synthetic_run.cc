@@ -76,11 +76,15 @@ void WriteSyntheticRun(const std::filesystem::path& run_dir, const SyntheticRunS
                 std::to_string(shape.replicates) + "\n");
 
   std::string evolution =
-      "encoding,replicate,generation,champion_displacement,champion_angle,best_obj0,mean_obj2,evaluations\n";
-  std::string champions = "encoding,replicate,displacement,angle,gait\n";
+      "encoding,replicate,generation,champion_displacement,champion_angle,best_obj0,mean_obj2,evaluations,"
+      "champion_cppn_neurons,champion_cppn_connections,median_cppn_neurons,median_cppn_connections\n";
+  std::string champions = "encoding,replicate,displacement,angle,gait,cppn_neurons,cppn_connections\n";
   std::string signature =
       "encoding,replicate,intensity,mutant,parent_displacement,mutant_displacement,f1,f2,mutant_dead,parent_gait,"
-      "mutant_gait\n";
+      "mutant_gait,genome_unchanged,draws,predicted_unchanged\n";
+  // Clones of the champion (an own stream, so every other number is as before they existed): fewer at
+  // larger k, none for the first encoding's second replicate.
+  std::mt19937_64 clones(7);
   std::string recovery = "encoding,replicate,scenario,generation,best_displacement,proportion\n";
   std::string summary = "encoding,replicate,scenario,generations_to_85,final_proportion\n";
   for (std::size_t e = 0; e < kEncodings.size(); ++e) {
@@ -89,11 +93,15 @@ void WriteSyntheticRun(const std::filesystem::path& run_dir, const SyntheticRunS
       const double final_displacement = 1.5 + 0.3 * static_cast<double>(e) + 0.2 * unit(rng);
       for (int g = 0; g <= shape.generations; ++g) {
         const double d = final_displacement * (g + 1.0) / (shape.generations + 1.0);
-        evolution += fmt::format("{},{},{},{:.6f},{:.3f},{:.2f},{:.3f},{}\n", encoding, r, g, d, 0.5 * unit(rng),
-                                 -(25 - d), 300 + 10 * unit(rng), 100 * (g + 1));
+        const int neurons = e == 0 ? 0 : 8 + g / 2, connections = e == 0 ? 0 : 15 + g;
+        evolution +=
+            fmt::format("{},{},{},{:.6f},{:.3f},{:.2f},{:.3f},{},{},{},{},{}\n", encoding, r, g, d, 0.5 * unit(rng),
+                        -(25 - d), 300 + 10 * unit(rng), 100 * (g + 1), neurons, connections, neurons, connections - 1);
       }
       const std::string parent_gait = Gait(r, 0, rng);
-      champions += fmt::format("{},{},{:.6f},0.2,{}\n", encoding, r, final_displacement, HexFromPacked(parent_gait));
+      champions +=
+          fmt::format("{},{},{:.6f},0.2,{},{},{}\n", encoding, r, final_displacement, HexFromPacked(parent_gait),
+                      e == 0 ? 0 : 8 + shape.generations / 2, e == 0 ? 0 : 15 + shape.generations);
       for (double k : {0.25, 1.0, 4.0}) {
         for (int m = 0; m < shape.mutants; ++m) {
           // Generative encodings (larger e) change the gait more, as in the paper.
@@ -101,11 +109,16 @@ void WriteSyntheticRun(const std::filesystem::path& run_dir, const SyntheticRunS
           const std::string mutant_gait = Gait(r + (unit(rng) < 0.1 * e ? 3 : 0), flips, rng);
           const bool dead = unit(rng) < 0.05;
           const double mutant_displacement = final_displacement * (1.2 - 2.5 * k * unit(rng) * unit(rng));
-          signature +=
-              fmt::format("{},{},{},{},{:.6f},{:.6f},{:.17g},{:.17g},{},{},{}\n", encoding, r, k, m, final_displacement,
-                          mutant_displacement, PerformanceChange(final_displacement, mutant_displacement),
-                          GaitDiversity(parent_gait, mutant_gait, kEntries), dead ? 1 : 0, HexFromPacked(parent_gait),
-                          HexFromPacked(mutant_gait));
+          const double predicted = 0.4 / k / (1 + static_cast<double>(e));
+          const bool clone = !(e == 0 && r == 1) && unit(clones) < predicted;
+          signature += clone ? fmt::format("{},{},{},{},{:.6f},{:.6f},0,0,0,{},{},1,1,{}\n", encoding, r, k, m,
+                                           final_displacement, final_displacement, HexFromPacked(parent_gait),
+                                           HexFromPacked(parent_gait), predicted)
+                             : fmt::format("{},{},{},{},{:.6f},{:.6f},{:.17g},{:.17g},{},{},{},0,1,{}\n", encoding, r,
+                                           k, m, final_displacement, mutant_displacement,
+                                           PerformanceChange(final_displacement, mutant_displacement),
+                                           GaitDiversity(parent_gait, mutant_gait, kEntries), dead ? 1 : 0,
+                                           HexFromPacked(parent_gait), HexFromPacked(mutant_gait), predicted);
         }
       }
       for (int s = 1; s <= 3; ++s) {

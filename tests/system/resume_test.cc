@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <random>
+#include <sstream>
 
 #include "common/util/proto_io.h"
 #include "master/checkpoint/checkpoint_file.h"
@@ -253,6 +254,69 @@ TEST_F(ResumeTest, ChangedConfigIsRefusedUnlessTheChangeIsSafe) {
   Process finished(Resume(dir, 1), (dir / "finished.out").string());
   EXPECT_EQ(finished.Wait(std::chrono::seconds(60)), 0) << ReadFile(dir / "finished.out");
   ExpectSameResults(dir);
+}
+
+// signature.unchanged_mutants REDRAW: a run killed while a signature job is half done (some of its
+// mutants' results are in the checkpoint, the rest are not) resumes to the bytes of a run never
+// interrupted, and the redrawn mutants are really there (no clone, some mutants drawn twice or more).
+constexpr const char* kRedrawConfig =
+    "preset: \"smoke\"\nsignature { mutants: 30 unchanged_mutants: UNCHANGED_MUTANTS_REDRAW }\n";
+
+// Whether the newest checkpoint holds a signature job with some but not all of its results.
+bool SignatureHalfDone(const std::filesystem::path& dir) {
+  try {
+    for (const auto& job : LoadNewestCheckpoint(dir / "checkpoint").jobs())
+      if (job.has_signature() && !job.signature().done() && job.partial_size() > 0) return true;
+  } catch (const std::exception&) {
+  }
+  return false;
+}
+
+TEST(RedrawResumeTest, KilledInTheMiddleOfASignatureResumesToIdenticalResults) {
+  const Tree reference = RunSmoke("redraw_reference", 2, kRedrawConfig);
+  // The reference redrew: no mutant is its champion, and some took more than one call.
+  const std::string signature = ReadFile(RunDirFor("redraw_reference") / "results" / "signature.csv");
+  std::size_t rows = 0, redrawn = 0;
+  std::istringstream lines(signature);
+  std::string line;
+  std::getline(lines, line);
+  ASSERT_TRUE(line.ends_with(",genome_unchanged,draws,predicted_unchanged")) << line;
+  while (std::getline(lines, line)) {
+    std::vector<std::string> fields;
+    std::istringstream row(line);
+    for (std::string f; std::getline(row, f, ',');) fields.push_back(f);
+    ASSERT_EQ(fields.size(), 14u) << line;
+    EXPECT_EQ(fields[11], "0") << line;  // genome_unchanged
+    redrawn += fields[12] != "1";
+    ++rows;
+  }
+  EXPECT_EQ(rows, 5u * 3 * 30);
+  EXPECT_GT(redrawn, 0u);
+
+  const auto dir = FreshRunDir("redraw_killed");
+  std::filesystem::create_directories(dir);
+  const auto config = dir.parent_path() / (dir.filename().string() + ".textproto");
+  std::ofstream(config) << kRedrawConfig;
+  std::vector<std::string> run = MasterRun(dir, 2);
+  run[2] = "--config";
+  run[3] = config.string();
+  {
+    Process master(run, (dir / "master.out").string());
+    int code = -1;
+    while ((code = master.Wait(std::chrono::milliseconds(20))) == -1 && !SignatureHalfDone(dir)) {
+    }
+    ASSERT_EQ(code, -1) << "the run finished before a checkpoint caught a signature half done";
+    master.Signal(SIGKILL);
+    master.Wait(std::chrono::seconds(10));
+  }
+  Process resumed(Resume(dir, 2), (dir / "master.out").string());
+  ASSERT_EQ(resumed.Wait(std::chrono::seconds(240)), 0) << ReadFile(dir / "master.out");
+  const Tree actual = TreeContents(dir / "results");
+  ASSERT_EQ(actual.size(), reference.size());
+  for (std::size_t i = 0; i < actual.size(); ++i) {
+    EXPECT_EQ(actual[i].first, reference[i].first);
+    EXPECT_TRUE(actual[i].second == reference[i].second) << "differs: " << actual[i].first;
+  }
 }
 
 }  // namespace
