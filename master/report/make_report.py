@@ -37,6 +37,7 @@ try:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import matplotlib.ticker
 
     FIGURES_ERROR = None
 except Exception as error:  # ImportError, or a broken installation
@@ -528,7 +529,7 @@ def median_cell(row, name, scale=1.0, digits=2):
     """'median ± IQR' of column NAME_median of a signature_medians row (× scale)."""
     if not row or int(row["n"]) == 0:
         return "–"
-    med, q1, q3 = (num(row[f"{name}_{part}"]) * scale for part in ("median", "q1", "q3"))
+    med, q1, q3 = (num(row[f"{name}_{part}"]) * scale + 0.0 for part in ("median", "q1", "q3"))
     return f"{med:.{digits}f} ± {abs(q3 - q1):.{digits}f}"
 
 
@@ -599,6 +600,7 @@ def draw_genome_size(run, encoding):
                     linestyle=":", label="population median" if i == 0 else None)
         ax.set_xlabel("generation")
         ax.set_ylabel(f"CPPN {what}")
+        ax.yaxis.set_major_locator(matplotlib.ticker.MaxNLocator(integer=True))
         ax.grid(alpha=0.3)
     axes[0][0].legend(frameon=False, fontsize=8)
     fig.suptitle(f"{label(encoding)}: CPPN size over evolution (one line per replicate)", fontsize=9)
@@ -669,6 +671,11 @@ def extreme(run, quantity, encodings, highest=True):
     return (max if highest else min)(values)
 
 
+def decrement(f1_text):
+    """Performance decrement in % from an f1 cell (+ 0.0: a clone's f1 = 0 reads 0.0, not −0.0)."""
+    return -100.0 * num(f1_text) + 0.0
+
+
 def headline_cell(mine, paper, digits=2):
     text = "–" if mine is None or math.isnan(mine) else f"{mine:.{digits}f}"
     return text if paper is None else f"{text} <span class=\"paper\">({paper})</span>"
@@ -691,9 +698,9 @@ def headline_section(run):
         freq = median_iqr(run, "gait_frequency_hz", e)
         row = [label(e),
                headline_cell(disp[0] if disp else None, f"{paper_disp[0]:.2f}" if paper_disp else None),
-               headline_cell(-100 * num(every["f1_median"]) if every else None,
+               headline_cell(decrement(every["f1_median"]) if every else None,
                              f"{paper_sig[0]}" if paper_sig else None, 1),
-               headline_cell(-100 * num(changed["f1_median"]) if changed and int(changed["n"]) else None, None, 1),
+               headline_cell(decrement(changed["f1_median"]) if changed and int(changed["n"]) else None, None, 1),
                headline_cell(num(every["f2_median"]) if every else None, f"{paper_sig[1]:.2f}" if paper_sig else None),
                headline_cell(num(changed["f2_median"]) if changed and int(changed["n"]) else None, None),
                (f"{pct(c['genome'] / c['mutants'])} <span class=\"paper\">(predicted {pct(c['predicted'])})</span>"
@@ -732,13 +739,17 @@ def headline_readings(run, encodings, pooled, medians, scenarios):
                    f"(f<sub>2</sub> {top_all[0]:.2f} over all mutants" +
                    (f"; among the changed, {label(top_changed[1])}'s {top_changed[0]:.2f})" if top_changed else ")") +
                    "; clones sit at f<sub>1</sub> = f<sub>2</sub> = 0 and pull the all-mutant medians down.")
-    shares = [(pooled[(e, 1.0)]["genome"] / pooled[(e, 1.0)]["mutants"], pooled[(e, 1.0)]["predicted"], e)
-              for e in encodings if (e, 1.0) in pooled and pooled[(e, 1.0)]["mutants"]]
-    if shares:
-        most = max(shares)
-        out.append(f"<b>Clones</b>: at k = 1 up to {pct(most[0])} of the mutants are their champion again "
-                   f"({label(most[2])}, predicted {pct(most[1])}); the paper's medians near 1 for ANN and SUPG "
-                   "are out of reach when clones are this common.")
+    shares = {k: max(((pooled[(e, k)]["genome"] / pooled[(e, k)]["mutants"], pooled[(e, k)]["predicted"], e)
+                      for e in encodings if (e, k) in pooled and pooled[(e, k)]["mutants"]), default=None)
+              for k in (1.0, 0.25)}
+    if shares[1.0]:
+        share, predicted, e = shares[1.0]
+        low = shares[0.25]
+        out.append(f"<b>Clones</b>: at k = 1 up to {pct(share)} of an encoding's mutants are its champion again "
+                   f"({label(e)}; the closed form predicts {pct(predicted)})" +
+                   (f", at k = 0.25 up to {pct(low[0])} ({label(low[2])}, predicted {pct(low[1])})" if low else "") +
+                   "; above 50 % the all-mutant medians are 0 whatever the changed mutants do, so the paper's "
+                   "medians near 1 for ANN and SUPG imply few clones.")
     best = extreme(run, "beneficial_k1", encodings)
     if best:
         out.append(f"<b>Beneficial mutations</b>: {label(best[1])} has the largest share ({100 * best[0]:.0f} %); "

@@ -3,8 +3,10 @@
 
     check_report.py INDEX_HTML SCREENSHOT_PNG [--players N]
 
-Loads INDEX_HTML#t=2.5 (every player paused at 2.5 s) over the DevTools protocol and checks: no console
-error and no uncaught exception; a rendered replay canvas for every champion (N, when given); then
+Loads INDEX_HTML#t=2.5 (every player paused at 2.5 s) over the DevTools protocol and checks: the
+headline table (this run against the paper) lies within the first HEADLINE_PIXELS pixels of the page,
+so it is on the first screen; no console error and no uncaught exception; a rendered replay canvas
+for every champion (N, when given); then
 saves a screenshot of the first player and checks it loosely: not blank, and the robot's torso and leg
 colours are present. Exit 0 when every check passes, 1 otherwise (the reasons on stderr), 2 for bad
 usage or no browser. Needs Debian's chromium and python3-websocket; the network is never used.
@@ -26,6 +28,7 @@ CHROMIUM = os.environ.get("EVOSIG_CHROMIUM") or shutil.which("chromium") or "/us
 TIMEOUT = 90.0  # seconds for the page to load and draw; generous for a loaded 2-core machine
 TORSO_RGB = (0xE0, 0x70, 0x20)
 LEG_RGB = (0x20, 0x50, 0xA0)
+HEADLINE_PIXELS = 1000  # the headline table must end within this many CSS pixels of the page's top
 
 
 def fail(reasons):
@@ -153,6 +156,19 @@ def main(argv):
         reasons = []
         if ready is None:
             reasons.append(f"the replays did not start within {TIMEOUT:.0f} s")
+        headline = tools.evaluate("""(() => {
+            const t = document.querySelector('table.headline');
+            if (!t) return null;
+            const r = t.getBoundingClientRect();
+            return {top: r.top + window.scrollY, bottom: r.bottom + window.scrollY};
+        })()""")
+        if headline is None:
+            reasons.append("the report has no headline table (table.headline)")
+        else:
+            print(f"check_report: headline table at {headline['top']:.0f}-{headline['bottom']:.0f} px")
+            if headline["bottom"] > HEADLINE_PIXELS:
+                reasons.append(f"the headline table ends at {headline['bottom']:.0f} px, below the first "
+                               f"{HEADLINE_PIXELS} px")
         state = tools.evaluate("""(() => {
             const cards = [...document.querySelectorAll('.replay')];
             return {cards: cards.length,

@@ -68,5 +68,18 @@ TEST(Status, OldOrOrphanedStatusIsStale) {
   EXPECT_NE(FormatStatus(stopped, 99999).find("evosig-master resume /runs/demo"), std::string::npos);
 }
 
+TEST(Status, AWorkersAgeIsFromNowNotFromTheLastStatusWrite) {
+  // Heard 0.5 s before the status was written at 1000: read at 1002 it is 2.5 s ago; a finished run's
+  // workers, read an hour later, were heard an hour ago (not "0.5 s ago").
+  auto s = Running(1000, getpid());
+  s.mutable_workers(0)->set_last_heard_seconds(0.5);
+  EXPECT_NE(FormatStatus(s, 1002).find("heard 2.5 s ago"), std::string::npos) << FormatStatus(s, 1002);
+  s.set_state(v1::RUN_STATE_FINISHED);
+  const std::string text = FormatStatus(s, 1000 + 3600);
+  EXPECT_NE(text.find("workers:     1 (when the master stopped)"), std::string::npos) << text;
+  EXPECT_NE(text.find("heard 1h00m ago"), std::string::npos) << text;
+  EXPECT_EQ(text.find("0.5 s ago"), std::string::npos) << text;
+}
+
 }  // namespace
 }  // namespace evosig
