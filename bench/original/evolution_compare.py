@@ -112,9 +112,10 @@ def evosig_replicates(out, proto_dir, suffix="", encoding="supg"):
             if g is None or len(parents) != 100:
                 continue
             target = int(round(g / 50.0)) * 50
-            if abs(g - target) <= 2 and target in m and "cppn_neurons" not in m[target]:
-                m[target]["cppn_neurons"] = float(np.mean([p["neurons"] for p in parents]))
-                m[target]["cppn_connections"] = float(np.mean([p["connections"] for p in parents]))
+            key = target if target in m else g  # rows so far may end just before the target
+            if abs(g - target) <= 2 and key in m and "cppn_neurons" not in m[key]:
+                m[key]["cppn_neurons"] = float(np.mean([p["neurons"] for p in parents]))
+                m[key]["cppn_connections"] = float(np.mean([p["connections"] for p in parents]))
         reps[rep] = m
     return reps
 
