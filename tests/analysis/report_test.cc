@@ -64,8 +64,8 @@ TEST_F(ReportTest, FullRunHasEveryFigureTableAndTheHeadlineComparison) {
   // block after every result; the unchanged mutants with their predicted share.
   EXPECT_EQ(html.find("<table"), html.find("<table class=\"headline\">"));
   EXPECT_LT(html.find("class=\"readings\""), html.find("<h2>2."));
-  for (const char* reading : {"<b>Final displacement</b>: ", "<b>Clones</b>: ", "<b>Recovery, scenario 3</b>: ",
-                              "Kruskal–Wallis p = "})
+  for (const char* reading :
+       {"<b>Final displacement</b>: ", "<b>Clones</b>: ", "<b>Recovery, scenario 3</b>: ", "Kruskal–Wallis p = "})
     EXPECT_NE(html.find(reading), std::string::npos) << reading;
   EXPECT_GT(html.find("<details class=\"config\">"), html.find("<h2>9."));
   EXPECT_NE(html.find("Unchanged mutants (clones of their champion)"), std::string::npos);

@@ -121,9 +121,11 @@ TEST(ResultSchema, DeclaresEveryTableOnceAndWritesItsHeaderAndJson) {
     std::set<std::string_view> columns(t->columns.begin(), t->columns.end());
     EXPECT_EQ(columns.size(), t->columns.size()) << t->file << " names a column twice";
   }
-  EXPECT_EQ(schema::HeaderLine(schema::kChampions), "encoding,replicate,displacement,angle,gait");
+  EXPECT_EQ(schema::HeaderLine(schema::kChampions),
+            "encoding,replicate,displacement,angle,gait,cppn_neurons,cppn_connections");
   const std::string json = schema::SchemaJson();
-  EXPECT_NE(json.find("\"champions.csv\": [\"encoding\", \"replicate\", \"displacement\", \"angle\", \"gait\"]"),
+  EXPECT_NE(json.find("\"champions.csv\": [\"encoding\", \"replicate\", \"displacement\", \"angle\", \"gait\", "
+                      "\"cppn_neurons\", \"cppn_connections\"]"),
             std::string::npos)
       << json;
   EXPECT_EQ(json.front(), '{');

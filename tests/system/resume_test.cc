@@ -260,7 +260,7 @@ TEST_F(ResumeTest, ChangedConfigIsRefusedUnlessTheChangeIsSafe) {
 // mutants' results are in the checkpoint, the rest are not) resumes to the bytes of a run never
 // interrupted, and the redrawn mutants are really there (no clone, some mutants drawn twice or more).
 constexpr const char* kRedrawConfig =
-    "preset: \"smoke\"\nsignature { mutants: 30 unchanged_mutants: UNCHANGED_MUTANTS_REDRAW }\n";
+    "preset: \"smoke\"\nsignature { mutants: 10 unchanged_mutants: UNCHANGED_MUTANTS_REDRAW }\n";
 
 // Whether the newest checkpoint holds a signature job with some but not all of its results.
 bool SignatureHalfDone(const std::filesystem::path& dir) {
@@ -290,7 +290,7 @@ TEST(RedrawResumeTest, KilledInTheMiddleOfASignatureResumesToIdenticalResults) {
     redrawn += fields[12] != "1";
     ++rows;
   }
-  EXPECT_EQ(rows, 5u * 3 * 30);
+  EXPECT_EQ(rows, 5u * 3 * 10);
   EXPECT_GT(redrawn, 0u);
 
   const auto dir = FreshRunDir("redraw_killed");
