@@ -265,7 +265,8 @@ constexpr const char* kRedrawConfig =
 // Whether the newest checkpoint holds a signature job with some but not all of its results.
 bool SignatureHalfDone(const std::filesystem::path& dir) {
   try {
-    for (const auto& job : LoadNewestCheckpoint(dir / "checkpoint").jobs())
+    const v1::Checkpoint checkpoint = LoadNewestCheckpoint(dir / "checkpoint");  // alive for the loop
+    for (const auto& job : checkpoint.jobs())
       if (job.has_signature() && !job.signature().done() && job.partial_size() > 0) return true;
   } catch (const std::exception&) {
   }
