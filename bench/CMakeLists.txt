@@ -8,4 +8,4 @@ add_subdirectory(evolution)
 
 # Many synthetic workers over real CURVE connections from one process (bench/cluster/run_swarm_bench.sh).
 add_executable(evosig-swarm cluster/swarm.cc)
-target_link_libraries(evosig-swarm PRIVATE evosig_transport evosig_settings CLI11::CLI11)
+target_link_libraries(evosig-swarm PRIVATE evosig_transport evosig_eval CLI11::CLI11)

@@ -19,7 +19,7 @@ target_link_libraries(evosig_settings PUBLIC evosig_proto)
 add_library(evosig_sim STATIC sim/ode_runtime.cc sim/hexapod_world.cc sim/start_state.cc sim/flip_check.cc)
 target_link_libraries(evosig_sim PUBLIC evosig_settings PkgConfig::ODE PRIVATE spdlog::spdlog)
 
-add_library(evosig_eval STATIC eval/evaluate.cc eval/trace_csv.cc)
+add_library(evosig_eval STATIC eval/evaluate.cc eval/surrogate.cc eval/trace_csv.cc)
 target_link_libraries(evosig_eval PUBLIC evosig_sim evosig_control fmt::fmt)
 
 add_library(evosig_util STATIC util/proto_io.cc util/atomic_file.cc)

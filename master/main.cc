@@ -87,7 +87,17 @@ int main(int argc, char** argv) {
   run_source.AddOptions(run_cmd);
   run_cmd->add_option("--out", serve.out, "Run directory (must not hold a run yet)")->required();
   AddServeOptions(run_cmd, serve);
-  run_cmd->callback([&] { exit_code = Guarded([&] { return RunExperiment(run_source.Load(), serve); }); });
+  bool surrogate = false;
+  run_cmd->add_flag("--surrogate", surrogate,
+                    "Rehearsals only: answer every task with the surrogate evaluation (a hash of the genome), not "
+                    "physics; recorded in the config, status, usage, results and report");
+  run_cmd->callback([&] {
+    exit_code = Guarded([&] {
+      v1::ExperimentConfig config = run_source.Load();
+      if (surrogate) config.set_surrogate(true);
+      return RunExperiment(config, serve);
+    });
+  });
 
   std::string resume_config;
   CLI::App* resume_cmd = app.add_subcommand("resume", "Continue a run from its newest valid checkpoint");

@@ -6,6 +6,7 @@
 #include <exception>
 
 #include "common/eval/evaluate.h"
+#include "common/eval/surrogate.h"
 #include "common/sim/settings.h"
 #include "common/util/contact_bits.h"
 #include "proto/wire.pb.h"
@@ -13,11 +14,11 @@
 namespace evosig {
 namespace {
 
-v1::TaskOutcome EvaluateOne(const v1::EvaluationTask& task, StartStateCache& cache, bool synthetic) {
+v1::TaskOutcome EvaluateOne(const v1::EvaluationTask& task, StartStateCache& cache, EvaluatorMode mode) {
   v1::TaskOutcome outcome;
   const auto start = std::chrono::steady_clock::now();
   try {
-    if (synthetic) {
+    if (mode == EvaluatorMode::kSynthetic) {
       // A plausible living result without simulating, for measuring the master alone.
       auto* r = outcome.mutable_result();
       r->set_task_id(task.task_id());
@@ -27,6 +28,8 @@ v1::TaskOutcome EvaluateOne(const v1::EvaluationTask& task, StartStateCache& cac
       r->set_contacts(std::string(PackedBytes(static_cast<std::size_t>(rows) * 6), '\0'));
       r->set_y(0.01 * static_cast<double>(task.seed() % 100));
       r->set_forward_displacement(r->y());
+    } else if (mode == EvaluatorMode::kSurrogate) {
+      *outcome.mutable_result() = SurrogateEvaluate(task);
     } else {
       *outcome.mutable_result() = Evaluate(task, cache);
     }
@@ -41,7 +44,7 @@ v1::TaskOutcome EvaluateOne(const v1::EvaluationTask& task, StartStateCache& cac
 
 }  // namespace
 
-void RunEvaluator(zmq::context_t& context, const std::atomic<bool>& stop, bool synthetic) {
+void RunEvaluator(zmq::context_t& context, const std::atomic<bool>& stop, EvaluatorMode mode) {
   zmq::socket_t pipe(context, zmq::socket_type::pair);
   pipe.connect(kEvaluatorPipe);
   StartStateCache cache;
@@ -54,7 +57,7 @@ void RunEvaluator(zmq::context_t& context, const std::atomic<bool>& stop, bool s
     if (!task.ParseFromArray(frame.data(), static_cast<int>(frame.size()))) {
       outcome.mutable_failure()->set_message("the worker could not parse the task");
     } else {
-      outcome = EvaluateOne(task, cache, synthetic);
+      outcome = EvaluateOne(task, cache, mode);
     }
     if (stop) break;
     const std::string bytes = outcome.SerializeAsString();

@@ -10,7 +10,13 @@ namespace evosig {
 
 inline constexpr const char* kEvaluatorPipe = "inproc://evaluator";
 
+enum class EvaluatorMode {
+  kPhysics,    // the ODE hexapod (common/eval/evaluate.h)
+  kSurrogate,  // rehearsals: a deterministic made-up outcome per genome (common/eval/surrogate.h)
+  kSynthetic,  // benchmarks of the master alone: one fixed living result, at once
+};
+
 // Runs until an empty frame arrives or `stop` is set (checked between tasks).
-void RunEvaluator(zmq::context_t& context, const std::atomic<bool>& stop, bool synthetic);
+void RunEvaluator(zmq::context_t& context, const std::atomic<bool>& stop, EvaluatorMode mode);
 
 }  // namespace evosig

@@ -22,7 +22,12 @@ int main(int argc, char** argv) {
   app.add_option("--capacity", options.capacity, "Tasks held at once")->capture_default_str()->check(CLI::Range(1, 64));
   app.add_option("--max-silence", options.max_silence_seconds, "Exit after the master is silent this long (s)")
       ->capture_default_str();
-  app.add_flag("--synthetic", options.synthetic, "Benchmark only: answer tasks at once without simulating");
+  auto* synthetic =
+      app.add_flag("--synthetic", options.synthetic, "Benchmark only: answer tasks at once without simulating");
+  app.add_flag("--surrogate", options.surrogate,
+               "Rehearsals only: a deterministic made-up outcome per genome instead of physics; joins only a run "
+               "started with --surrogate")
+      ->excludes(synthetic);
   auto* master_key = app.add_option("--master-key", options.master_key_file, "CURVE: the master's public key file")
                          ->check(CLI::ExistingFile);
   auto* key =

@@ -11,7 +11,7 @@
 #include <random>
 #include <thread>
 
-#include "common/sim/settings.h"
+#include "common/eval/surrogate.h"
 #include "common/transport/curve_keys.h"
 #include "common/transport/endpoint_file.h"
 #include "common/transport/protocol.h"
@@ -72,7 +72,8 @@ class MasterConnection {
     auto hello = MakeEnvelope();
     auto* h = hello.mutable_hello();
     h->set_build_id(BuildId());
-    h->set_default_settings_hash(SimulationSettingsHash(DefaultSimulationSettings()));
+    h->set_default_settings_hash(EvaluatorSettingsHash(options_.surrogate));
+    h->set_surrogate(options_.surrogate);
     h->set_capacity(options_.capacity);
     h->set_host(HostName());
     h->set_pid(static_cast<std::uint32_t>(getpid()));
@@ -111,6 +112,13 @@ class MasterConnection {
 
 }  // namespace
 
+namespace {
+EvaluatorMode EvaluatorModeOf(const WorkerOptions& options) {
+  if (options.surrogate) return EvaluatorMode::kSurrogate;
+  return options.synthetic ? EvaluatorMode::kSynthetic : EvaluatorMode::kPhysics;
+}
+}  // namespace
+
 int RunWorker(const WorkerOptions& options) {
   std::signal(SIGTERM, OnSignal);
   std::signal(SIGINT, OnSignal);
@@ -118,7 +126,7 @@ int RunWorker(const WorkerOptions& options) {
   zmq::socket_t pipe(context, zmq::socket_type::pair);
   pipe.bind(kEvaluatorPipe);
   std::atomic<bool> stop{false};
-  std::thread evaluator([&] { RunEvaluator(context, stop, options.synthetic); });
+  std::thread evaluator([&] { RunEvaluator(context, stop, EvaluatorModeOf(options)); });
 
   MasterConnection master(context, options);
   // A worker started before its master waits for the rendezvous file.
@@ -134,7 +142,8 @@ int RunWorker(const WorkerOptions& options) {
     std::this_thread::sleep_for(milliseconds(100));
   }
   master.Open();
-  spdlog::info("worker {} connecting to {} (capacity {})", getpid(), master.endpoint(), options.capacity);
+  spdlog::info("worker {} connecting to {} (capacity {}){}", getpid(), master.endpoint(), options.capacity,
+               options.surrogate ? "; SURROGATE evaluation, not physics (rehearsals only)" : "");
   std::deque<v1::Envelope> unsent;  // outcomes finished while the master was away
   auto last_contact = Clock::now();
   milliseconds backoff(1000);

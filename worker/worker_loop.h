@@ -16,6 +16,7 @@ struct WorkerOptions {
   std::uint32_t capacity = 2;        // tasks held at once: one evaluating, one queued
   double max_silence_seconds = 600;  // exit when the master has been silent this long
   bool synthetic = false;            // benchmark only: answer at once without simulating
+  bool surrogate = false;            // rehearsal only: the surrogate evaluation (common/eval/surrogate.h)
   std::string master_key_file;       // CURVE: the master's public key (DIR/keys/master.pub)
   std::string key_file;              // CURVE: this worker's secret key (from `evosig-worker keygen`)
 };

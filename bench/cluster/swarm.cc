@@ -3,7 +3,8 @@
 // Each connection is a real worker as far as the master can tell: its own DEALER socket and
 // routing id, the real CURVE handshake with a real key, Hello/Welcome, heartbeats both ways, and an
 // outcome for every task. Only the evaluation is fake: a plausible living result at once (as
-// `evosig-worker --synthetic`). One zmq poll loop serves every socket.
+// `evosig-worker --synthetic`), or with --surrogate the surrogate evaluation (common/eval/surrogate.h,
+// as `evosig-worker --surrogate`: it joins only a surrogate run). One zmq poll loop serves every socket.
 //
 // Prints one JSON object: how long until every connection was welcomed, tasks answered per second
 // over the measuring window, heartbeats in and out per second, and when the --silent connections
@@ -19,6 +20,7 @@
 #include <vector>
 #include <zmq.hpp>
 
+#include "common/eval/surrogate.h"
 #include "common/sim/settings.h"
 #include "common/transport/curve_keys.h"
 #include "common/transport/endpoint_file.h"
@@ -51,6 +53,7 @@ int main(int argc, char** argv) {
   std::string endpoint_file, master_key_file, key_file, name = "swarm", stop_file;
   int connections = 100, capacity = 2, silent = 0;
   double measure_seconds = 10, detect_wait_seconds = 10;
+  bool surrogate = false;
   app.add_option("--endpoint-file", endpoint_file, "The master's rendezvous file")->required();
   app.add_option("--master-key", master_key_file, "CURVE: the master's public key")->required();
   app.add_option("--key", key_file, "CURVE: the workers' secret key (authorized at the master)")->required();
@@ -60,6 +63,7 @@ int main(int argc, char** argv) {
   app.add_option("--silent", silent, "Connections that then go silent (to time the master's detection)");
   app.add_option("--detect-wait", detect_wait_seconds, "Seconds to keep the others running after that (at most)");
   app.add_option("--stop-file", stop_file, "End the wait as soon as this file exists (the caller saw the detection)");
+  app.add_flag("--surrogate", surrogate, "Answer with the surrogate evaluation (joins only a surrogate run)");
   app.add_option("--name", name, "Host name the connections report (then -INDEX)");
   CLI11_PARSE(app, argc, argv);
 
@@ -87,7 +91,8 @@ int main(int argc, char** argv) {
     auto hello = evosig::MakeEnvelope();
     auto* h = hello.mutable_hello();
     h->set_build_id(evosig::BuildId());
-    h->set_default_settings_hash(evosig::SimulationSettingsHash(evosig::DefaultSimulationSettings()));
+    h->set_default_settings_hash(evosig::EvaluatorSettingsHash(surrogate));
+    h->set_surrogate(surrogate);
     h->set_capacity(capacity);
     h->set_host(name + "-" + std::to_string(i));
     h->set_pid(static_cast<std::uint32_t>(getpid()));
@@ -130,14 +135,23 @@ int main(int argc, char** argv) {
           case evosig::v1::Envelope::kTask: {
             const auto& task = envelope->task();
             auto outcome = evosig::MakeEnvelope();
-            auto* r = outcome.mutable_outcome()->mutable_result();
-            r->set_task_id(task.task_id());
-            const int rows = evosig::ControlSteps(task.settings());
-            r->set_contact_rows(rows);
-            r->set_contact_legs(6);
-            r->set_contacts(std::string(evosig::PackedBytes(static_cast<std::size_t>(rows) * 6), '\0'));
-            r->set_y(0.01 * static_cast<double>(task.seed() % 100));
-            r->set_forward_displacement(r->y());
+            if (surrogate) {
+              try {
+                *outcome.mutable_outcome()->mutable_result() = evosig::SurrogateEvaluate(task);
+              } catch (const std::exception& e) {
+                outcome.mutable_outcome()->mutable_failure()->set_task_id(task.task_id());
+                outcome.mutable_outcome()->mutable_failure()->set_message(e.what());
+              }
+            } else {
+              auto* r = outcome.mutable_outcome()->mutable_result();
+              r->set_task_id(task.task_id());
+              const int rows = evosig::ControlSteps(task.settings());
+              r->set_contact_rows(rows);
+              r->set_contact_legs(6);
+              r->set_contacts(std::string(evosig::PackedBytes(static_cast<std::size_t>(rows) * 6), '\0'));
+              r->set_y(0.01 * static_cast<double>(task.seed() % 100));
+              r->set_forward_displacement(r->y());
+            }
             c.socket->send(evosig::Pack(outcome), zmq::send_flags::dontwait);
             c.last_beat = now;  // any message counts as a sign of life
             ++counters.answered;

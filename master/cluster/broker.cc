@@ -159,6 +159,10 @@ void Broker::OnHello(const std::string& identity, const v1::Envelope& envelope) 
   std::string reason = VersionMismatch(envelope);
   if (reason.empty() && !settings_.expected_build_id.empty() && hello.build_id() != settings_.expected_build_id)
     reason = "worker build " + hello.build_id() + " differs from the master's build " + settings_.expected_build_id;
+  if (reason.empty() && settings_.expected_settings_hash != 0 && hello.surrogate() != settings_.surrogate)
+    reason = settings_.surrogate
+                 ? "this is a surrogate run (a rehearsal): only workers started with --surrogate join it"
+                 : "a surrogate worker (--surrogate) cannot join a physics run";
   if (reason.empty() && settings_.expected_settings_hash != 0 &&
       hello.default_settings_hash() != settings_.expected_settings_hash)
     reason = "worker's default simulation settings differ from the master's";

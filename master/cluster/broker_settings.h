@@ -22,6 +22,9 @@ struct BrokerSettings {
   std::uint32_t max_losses = 20;
   std::string expected_build_id;             // empty: accept any build
   std::uint64_t expected_settings_hash = 0;  // 0: accept any
+  // A surrogate run (common/eval/surrogate.h): only surrogate workers join it (their settings hash
+  // differs too); named in the refusal so neither kind is taken for the other.
+  bool surrogate = false;
   // Z85 CURVE secret key: the socket is a CURVE server and a ZapAuthenticator (zap_authenticator.h)
   // must already serve the context. Empty: no encryption or authentication.
   std::string curve_secret_key;

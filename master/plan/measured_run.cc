@@ -45,6 +45,7 @@ MeasuredRun MeasureRun(const std::filesystem::path& dir) {
                                        ? 0
                                        : std::filesystem::file_size(CheckpointFiles(dir / "checkpoint").back().second));
   }
+  if (checkpoint.config().surrogate()) run.usage.set_surrogate(true);  // also a run still going
   run.tallies = LoadTallies(run.usage.tallies());
   const auto results = dir / "results";
   if (!std::filesystem::is_directory(results)) throw std::runtime_error("no " + results.string());

@@ -23,6 +23,16 @@ int RunPlan(const v1::ExperimentConfig& config, const PlanOptions& options) {
     }
     if (!run->usage.finished())
       spdlog::warn("the run {} has not finished: its rates cover the stages it reached", options.run.string());
+    if (run->usage.surrogate()) {
+      // A rehearsal's sizes, checkpoint and memory are real; its evaluations are not: their steps
+      // are made up and its champions are a hash's, so the cost is calibrated on random genomes.
+      spdlog::warn(
+          "the run {} is a SURROGATE rehearsal: its disk, checkpoint and memory are used, not its "
+          "evaluation costs or champions",
+          options.run.string());
+      run->tallies.clear();
+      run->champions.clear();
+    }
   }
   std::vector<v1::Encoding> encodings;
   for (int e : config.encodings()) encodings.push_back(static_cast<v1::Encoding>(e));

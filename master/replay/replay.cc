@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "common/eval/surrogate.h"
 #include "common/eval/trace_csv.h"
 #include "common/genome/encoding.h"
 #include "common/util/proto_io.h"
@@ -163,6 +164,7 @@ ReplayPlan PlanReplay(const fs::path& run_dir, const ReplayTarget& target, const
     throw InvalidReplayTarget(fmt::format("{} is not a run directory: it has no config.textproto", run_dir.string()));
   auto context = std::make_shared<const ExperimentContext>(LoadConfigFile(config_file.string()), run_dir);
   ReplayPlan plan;
+  plan.surrogate = context->config.surrogate();
   if (target.kind == ReplayTarget::Kind::kGenomeFile) {
     plan.description = "the genome " + target.genome_file;
     plan.task = TaskOf({ReadJsonFile<v1::Genome>(target.genome_file), genome_file_task.removed_legs},
@@ -189,7 +191,7 @@ ReplayPlan PlanReplay(const fs::path& run_dir, const ReplayTarget& target, const
 ReplayOutcome RunReplay(const ReplayPlan& plan, TraceSink* trace) {
   StartStateCache cache;
   ReplayOutcome outcome;
-  outcome.result = Evaluate(plan.task, cache, trace);
+  outcome.result = plan.surrogate ? SurrogateEvaluate(plan.task, trace) : Evaluate(plan.task, cache, trace);
   if (plan.row_of) {
     outcome.replayed_row = plan.row_of(outcome.result);
     outcome.row_matches = outcome.replayed_row == plan.stored_row;
@@ -225,8 +227,9 @@ int ReplayCommand(const fs::path& run_dir, const std::string& what, const Replay
   trace.Close();
   WriteJsonFile(result_file.string(), outcome.result);
 
-  std::printf("replayed %s (seed %llu, %s)\n", plan.description.c_str(),
-              static_cast<unsigned long long>(plan.task.seed()), Legs(plan.task).c_str());
+  std::printf("replayed %s (seed %llu, %s)%s\n", plan.description.c_str(),
+              static_cast<unsigned long long>(plan.task.seed()), Legs(plan.task).c_str(),
+              plan.surrogate ? " with the SURROGATE evaluation, as the run was made (not physics)" : "");
   std::printf("  displacement %.6g m, angle %.4g deg, %s\n", outcome.result.forward_displacement(),
               outcome.result.angle_degrees(),
               outcome.result.dead() ? ("dead: " + outcome.result.death_detail()).c_str() : "alive");

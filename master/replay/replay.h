@@ -24,6 +24,9 @@ struct ReplayPlan {
   std::function<std::string(const v1::EvaluationResult&)> row_of;  // the row a result gives
   std::filesystem::path result_file;                               // empty when none is stored
   std::optional<v1::EvaluationResult> stored_result;
+  // The run's tasks were answered by the surrogate (config `surrogate`): so is the replay, never
+  // physics on a surrogate result.
+  bool surrogate = false;
 };
 
 // For a genome file: the removed legs and the seed (no stored row to compare with).

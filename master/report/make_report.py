@@ -27,6 +27,7 @@ import io
 import math
 import os
 import platform
+import re
 import sys
 
 EXIT_WITHOUT_FIGURES = 3
@@ -130,6 +131,7 @@ class Run:
         self.results = results
         config_path = os.path.join(run_dir, "config.textproto")
         self.config = open(config_path).read() if os.path.exists(config_path) else None
+        self.surrogate = is_surrogate(run_dir, self.config)
         # Every table through the schema the C++ wrote beside them (results/schema.json).
         schema = load_schema(results)
 
@@ -210,12 +212,44 @@ def table(headers, rows, cls=""):
     return "".join(out)
 
 
+# ---------------------------------------------------------------------------------------------
+# SURROGATE runs (rehearsals, common/eval/surrogate.h): every result is a hash of a genome, not
+# physics. The page says so in its title, in a banner, and on every figure (stamp and caption).
+
+SURROGATE = "SURROGATE"
+
+
+def is_surrogate(run_dir, config_text):
+    """The run's config says `surrogate: true`, or its results carry the SURROGATE.txt marker."""
+    marked = os.path.exists(os.path.join(run_dir, "results", "SURROGATE.txt"))
+    return marked or bool(config_text and re.search(r"^surrogate:\s*true\b", config_text, re.M))
+
+
+def surrogate_title(text, surrogate):
+    return f"{SURROGATE} — {text}" if surrogate else text
+
+
+def surrogate_banner():
+    return (f'<p class="banner"><b>{SURROGATE} run</b>: every number and figure on this page comes '
+            f'from the surrogate evaluation (a deterministic hash of each genome, used to rehearse a '
+            f'run\'s scale), not from physics. Nothing here is a result about hexapods.</p>\n')
+
+
+def stamp_surrogate(figure):
+    figure.text(0.5, 0.5, SURROGATE, transform=figure.transFigure, ha="center", va="center",
+                fontsize=40, color="#d00000", alpha=0.25, rotation=25, zorder=1000,
+                gid="surrogate-stamp")
+    figure.text(0.01, 0.99, f"{SURROGATE} (not physics)", transform=figure.transFigure, ha="left",
+                va="top", fontsize=9, color="#d00000", weight="bold")
+
+
 class Figures:
     """Renders matplotlib figures to embedded PNG (and SVG files); notes why when it cannot."""
 
-    def __init__(self, out_dir):
+    def __init__(self, out_dir, surrogate=False):
         self.dir = os.path.join(out_dir, "figures")
         self.count = 0
+        self.surrogate = surrogate
 
     def embed(self, fig_id, caption, draw):
         """draw() returns a matplotlib figure, or a string saying which input is missing."""
@@ -224,6 +258,9 @@ class Figures:
         result = draw()
         if isinstance(result, str):
             return missing(f"Figure “{caption}”: {result}")
+        if self.surrogate:
+            stamp_surrogate(result)
+            caption = f"{SURROGATE}: {caption}"
         os.makedirs(self.dir, exist_ok=True)
         svg_path = os.path.join(self.dir, fig_id + ".svg")
         result.savefig(svg_path + ".tmp", format="svg", bbox_inches="tight", dpi=150,
@@ -654,11 +691,13 @@ def replay_section(run, traces_dir):
 
 
 def build(run, out_dir, traces_dir=None, partial=None):
-    figs = Figures(out_dir)
+    figs = Figures(out_dir, run.surrogate)
+    name = esc(os.path.basename(os.path.abspath(run.dir)))
     parts = ["<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">",
-             f"<title>evosig report: {esc(os.path.basename(os.path.abspath(run.dir)))}</title>",
+             f"<title>{surrogate_title(f'evosig report: {name}', run.surrogate)}</title>",
              f"<style>{CSS}{REPLAY_CSS}</style></head><body>\n",
-             f"<h1>Evolvability signatures — run {esc(os.path.basename(os.path.abspath(run.dir)))}</h1>\n",
+             f"<h1>{surrogate_title(f'Evolvability signatures — run {name}', run.surrogate)}</h1>\n",
+             surrogate_banner() if run.surrogate else "",
              tools_line()]
     if partial:
         parts.append(f'<p class="partial"><b>Partial report</b>: the run has not finished ({esc(partial)}). '

@@ -78,6 +78,7 @@ v1::RunStatus ProgressReporter::Status(v1::RunState state) {
   s.set_format_version(1);
   s.set_state(state);
   s.set_experiment(config_.name());
+  s.set_surrogate(config_.surrogate());
   s.set_run_dir(std::filesystem::absolute(run_dir_).string());
   s.set_host(HostName());
   s.set_pid(getpid());

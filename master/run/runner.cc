@@ -9,6 +9,7 @@
 #include <deque>
 #include <fstream>
 
+#include "common/eval/surrogate.h"
 #include "common/sim/settings.h"
 #include "common/transport/curve_keys.h"
 #include "common/transport/protocol.h"
@@ -50,7 +51,7 @@ std::shared_ptr<ConsoleSink> SetUpLogging(const std::filesystem::path& log_dir) 
 
 // What this incarnation consumed, once its local workers are reaped (their CPU time is then known).
 void RecordUsage(const ServeOptions& options, const SchedulerProgress& before, const SchedulerProgress& p,
-                 bool finished, double incarnation_seconds, const Checkpointer& checkpointer) {
+                 bool finished, double incarnation_seconds, const Checkpointer& checkpointer, bool surrogate) {
   v1::RunUsage usage;
   usage.set_finished(finished);
   usage.set_evaluations_done(p.evaluations_done);
@@ -65,6 +66,7 @@ void RecordUsage(const ServeOptions& options, const SchedulerProgress& before, c
   usage.set_incarnation_seconds(incarnation_seconds);
   usage.set_checkpoint_bytes(checkpointer.last_bytes());
   usage.set_master_peak_rss_bytes(PeakResidentBytes());
+  usage.set_surrogate(surrogate);
   WriteUsage(options.out, usage);
 }
 
@@ -78,6 +80,7 @@ int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& 
   if (options.curve)
     worker_keys = {"--master-key", (out / "keys" / "master.pub").string(), "--key",
                    (out / "keys" / "local-worker.key").string()};
+  if (config.surrogate()) worker_keys.push_back("--surrogate");
   workers.Start(options.worker_binary, broker.endpoint(), options.local_workers, out / "log", worker_keys);
 
   const auto started = std::chrono::steady_clock::now();
@@ -99,7 +102,8 @@ int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& 
     spdlog::warn("stopped by a signal after a checkpoint; continue with `evosig-master resume {}`", out.string());
     workers.Stop();
     RecordUsage(options, before, scheduler.progress(), false,
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), checkpointer);
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), checkpointer,
+                config.surrogate());
     return 0;
   }
   MergeResults(*context);
@@ -113,7 +117,7 @@ int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& 
       (p.evaluations_done - done_before) / std::max(seconds, 1e-9), (out / "results").string());
   broker.ShutdownWorkers("the experiment is finished");
   workers.Stop();
-  RecordUsage(options, before, p, true, seconds, checkpointer);
+  RecordUsage(options, before, p, true, seconds, checkpointer, config.surrogate());
   if (!options.report) return 0;
   const int report = ReportCommand(out, options.python);
   if (report == 0) spdlog::info("report: {}", (out / "report" / "index.html").string());
@@ -151,7 +155,8 @@ Front StartFront(zmq::context_t& zmq_context, const v1::ExperimentConfig& config
   BrokerSettings settings = BrokerSettingsOf(config);
   settings.bind = options.bind;
   settings.expected_build_id = BuildId();
-  settings.expected_settings_hash = SimulationSettingsHash(DefaultSimulationSettings());
+  settings.expected_settings_hash = EvaluatorSettingsHash(config.surrogate());
+  settings.surrogate = config.surrogate();
   Front front;
   if (options.curve) {
     settings.curve_secret_key = EnsureCurveKeys(options.out / "keys");
@@ -162,6 +167,10 @@ Front StartFront(zmq::context_t& zmq_context, const v1::ExperimentConfig& config
   spdlog::info("experiment '{}' ({} encodings x {} replicates) in {}; workers connect to {}{}", config.name(),
                config.encodings_size(), config.replicates(), options.out.string(), front.broker->endpoint(),
                options.curve ? " with CURVE (master key: " + (options.out / "keys" / "master.pub").string() + ")" : "");
+  if (config.surrogate())
+    spdlog::warn(
+        "SURROGATE run: tasks are answered by the surrogate evaluation, not physics (rehearsals only); "
+        "only workers started with --surrogate may join");
   return front;
 }
 
@@ -184,6 +193,7 @@ int RunExperiment(const v1::ExperimentConfig& config, const ServeOptions& option
   auto console = SetUpLogging(out / "log");
   CatchStopSignals();
   WriteFileAtomically(out / "config.textproto", ConfigToText(config));
+  if (config.surrogate()) WriteFileAtomically(out / "results" / kSurrogateMarkerFile, kSurrogateMarkerText);
   auto context = std::make_shared<const ExperimentContext>(config, out);
   zmq::context_t zmq_context(1);
   auto front = StartFront(zmq_context, config, options);

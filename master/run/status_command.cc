@@ -54,6 +54,7 @@ std::string FormatStatus(const v1::RunStatus& s, double now) {
   const double age = now - s.updated_unix();
   const bool stale = StatusIsStale(s, now);
   out += fmt::format("experiment '{}' in {}\n", s.experiment(), s.run_dir());
+  if (s.surrogate()) out += "SURROGATE evaluation (a rehearsal): no result of this run is physics\n";
   if (stale)
     out += fmt::format(
         "state:       NOT RUNNING: the status says running but was last written {} ago ({}) by pid {} on {};\n"

@@ -205,6 +205,30 @@ TEST_F(BrokerTest, AHelloWithOtherDefaultSettingsIsRefused) {
   EXPECT_NE(reply.refuse().reason().find("settings"), std::string::npos) << reply.refuse().reason();
 }
 
+// The surrogate (rehearsals) and physics never mix: each refusal names which side is which.
+TEST_F(BrokerTest, ASurrogateWorkerIsRefusedByAPhysicsRunAndThePhysicsOneByASurrogateRun) {
+  for (const bool surrogate_run : {false, true}) {
+    auto settings = Quiet();
+    settings.expected_settings_hash = 1234;
+    settings.surrogate = surrogate_run;
+    Start(settings);
+    FakeWorker& w = Connect(surrogate_run ? "physics-worker" : "surrogate-worker");
+    auto e = MakeEnvelope();
+    e.mutable_hello()->set_build_id(BuildId());
+    e.mutable_hello()->set_capacity(1);
+    e.mutable_hello()->set_default_settings_hash(1234);  // even with the master's hash
+    e.mutable_hello()->set_surrogate(!surrogate_run);
+    w.Send(e);
+    const auto reply = Next(w);
+    ASSERT_TRUE(reply.has_refuse());
+    EXPECT_NE(reply.refuse().reason().find(surrogate_run ? "only workers started with --surrogate"
+                                                         : "surrogate worker (--surrogate) cannot join a physics run"),
+              std::string::npos)
+        << reply.refuse().reason();
+    EXPECT_EQ(broker_->worker_count(), 0u);
+  }
+}
+
 TEST_F(BrokerTest, TasksAreHandedOutUpToTheWorkersCredit) {
   Start();
   FakeWorker& w = Join("w", 2);
