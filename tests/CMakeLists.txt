@@ -85,6 +85,15 @@ if(EVOSIG_MASTER_JEMALLOC)
     "MALLOC_CONF=stats_print:true \"$1\" --help 2>&1 | grep -q 'Begin jemalloc statistics'" sh $<TARGET_FILE:evosig-master>)
 endif()
 
+# The paper-width rehearsal, narrow (bench/scale/run_rehearsal.sh, docs/deployment.md): 4 replicates,
+# 20 generations, surrogate workers; interrupted and resumed, its results must equal an uninterrupted
+# run's byte for byte, the master's peak RSS stay within RSS_BOUND_MIB, and the report be made and open.
+add_test(NAME bench_rehearsal_narrow
+  COMMAND bash ${PROJECT_SOURCE_DIR}/bench/scale/run_rehearsal.sh ${CMAKE_BINARY_DIR}
+    ${CMAKE_BINARY_DIR}/rehearsal-narrow/run ${PROJECT_SOURCE_DIR}/bench/scale/rehearsal_ci.textproto)
+set_tests_properties(bench_rehearsal_narrow PROPERTIES
+  ENVIRONMENT "CHECK=1;SAMPLE=1;INTERRUPT_AT=0.4;RSS_BOUND_MIB=400" TIMEOUT 1200)
+
 # The house style (.clang-format), checked on every C++ file.
 add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${PROJECT_SOURCE_DIR})
 

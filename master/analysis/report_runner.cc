@@ -2,9 +2,11 @@
 
 #include <spawn.h>
 #include <spdlog/spdlog.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
@@ -16,6 +18,12 @@ extern char** environ;
 
 namespace evosig::analysis {
 namespace {
+
+long MaxRssKib(int who) {
+  rusage usage{};
+  getrusage(who, &usage);
+  return usage.ru_maxrss;
+}
 
 // Runs argv[0] (searched on PATH) and waits. Returns the exit status, -1 if it could not be started
 // (errno in *spawn_error), or 128 + signal if it was killed.
@@ -54,6 +62,7 @@ std::filesystem::path ReportScriptPath() {
 
 int RunReport(const std::filesystem::path& run_dir, const std::string& python,
               const std::vector<std::string>& script_args) {
+  const auto t0 = std::chrono::steady_clock::now();
   try {
     WriteStatistics(run_dir);
   } catch (const std::exception& e) {
@@ -65,6 +74,10 @@ int RunReport(const std::filesystem::path& run_dir, const std::string& python,
     spdlog::error("report: script {} not found (set EVOSIG_REPORT_SCRIPT)", script.string());
     return 1;
   }
+  // Time and peak memory of each half, for the paper-width rehearsal (docs/deployment.md).
+  const auto t1 = std::chrono::steady_clock::now();
+  spdlog::info("report: statistics in {:.2f} s (this process's peak RSS {} MiB so far)",
+               std::chrono::duration<double>(t1 - t0).count(), MaxRssKib(RUSAGE_SELF) / 1024);
   spdlog::info("report: {} {}", python, script.string());
   int spawn_error = 0;
   std::filesystem::path page = run_dir / "report" / "index.html";
@@ -89,7 +102,9 @@ int RunReport(const std::filesystem::path& run_dir, const std::string& python,
     spdlog::error("report: {} {} exited with status {}", python, script.string(), status);
     return 1;
   }
-  spdlog::info("report: wrote {}", page.string());
+  spdlog::info("report: wrote {} in {:.2f} s (largest child's peak RSS {} MiB)", page.string(),
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count(),
+               MaxRssKib(RUSAGE_CHILDREN) / 1024);
   return 0;
 }
 

@@ -66,8 +66,10 @@ void Checkpointer::Write(Scheduler& scheduler, const SchedulerProgress& progress
   last_wall_ = std::chrono::system_clock::now();
   written_ = true;
   batches_at_last_ = progress.batches_done;
-  spdlog::debug("checkpoint {} written in {:.3f} s", path.filename().string(),
-                std::chrono::duration<double>(last_ - t0).count());
+  // Worth a line when it is slow enough to matter (a paper-width run); smoke runs write one a second.
+  const double seconds = std::chrono::duration<double>(last_ - t0).count();
+  spdlog::log(seconds >= 0.05 ? spdlog::level::info : spdlog::level::debug,
+              "checkpoint {} ({} bytes) written durably in {:.3f} s", path.filename().string(), last_bytes_, seconds);
 }
 
 }  // namespace evosig

@@ -207,6 +207,7 @@ int RunExperiment(const v1::ExperimentConfig& config, const ServeOptions& option
 }
 
 int ResumeExperiment(const ServeOptions& options, const std::string& config_file) {
+  const auto started = std::chrono::steady_clock::now();
   CheckBindPolicy(options);
   const auto& out = options.out;
   if (!std::filesystem::is_directory(out)) {
@@ -256,6 +257,8 @@ int ResumeExperiment(const ServeOptions& options, const std::string& config_file
     return 2;
   }
   scheduler.set_progress(progress);
+  spdlog::info("checkpoint {} loaded and {} jobs restored in {:.2f} s", checkpoint.sequence(), checkpoint.jobs_size(),
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   Checkpointer checkpointer(out, context->config, &checkpoint);
   return Serve(context, options, broker, scheduler, checkpointer, console);
 }

@@ -6,8 +6,9 @@
 Loads INDEX_HTML#t=2.5 (every player paused at 2.5 s) over the DevTools protocol and checks: no console
 error and no uncaught exception; a rendered replay canvas for every champion (N, when given); then
 saves a screenshot of the first player and checks it loosely: not blank, and the robot's torso and leg
-colours are present. Exit 0 when every check passes, 1 otherwise (the reasons on stderr), 2 for bad
-usage or no browser. Needs Debian's chromium and python3-websocket; the network is never used.
+colours are present (only the torso in a SURROGATE report, whose replays have no leg bodies). Exit 0
+when every check passes, 1 otherwise (the reasons on stderr), 2 for bad usage or no browser. Needs
+Debian's chromium and python3-websocket; the network is never used.
 """
 
 import base64
@@ -109,8 +110,9 @@ def near(pixels, rgb, tolerance):
     return int((np.abs(pixels[:, :, :3] - target).max(axis=2) < tolerance).sum())
 
 
-def check_screenshot(path):
-    """(reasons, summary): not blank, and the torso's and legs' colours present (lit, so loosely)."""
+def check_screenshot(path, surrogate=False):
+    """(reasons, summary): not blank, and the torso's and legs' colours present (lit, so loosely).
+    A SURROGATE report's traces have a torso and no leg bodies (common/eval/surrogate.h): no legs asked."""
     import matplotlib.image
     import numpy as np
     pixels = matplotlib.image.imread(path)
@@ -122,7 +124,7 @@ def check_screenshot(path):
         reasons.append(f"the screenshot is blank (pixel spread {spread:.4f})")
     if torso < 50:
         reasons.append(f"no torso in the screenshot ({torso} torso-coloured pixels)")
-    if legs < 50:
+    if legs < 50 and not surrogate:
         reasons.append(f"no legs in the screenshot ({legs} leg-coloured pixels)")
     return reasons, f"spread {spread:.3f}, torso pixels {torso}, leg pixels {legs}, size {pixels.shape[1]}x{pixels.shape[0]}"
 
@@ -181,7 +183,11 @@ def main(argv):
             shot = tools.call("Page.captureScreenshot", format="png", clip=dict(rect, scale=1))
             with open(screenshot, "wb") as f:
                 f.write(base64.b64decode(shot["data"]))
-            shot_reasons, summary = check_screenshot(screenshot)
+            with open(page, encoding="utf-8") as f:
+                surrogate = "<title>SURROGATE" in f.read(4096)
+            shot_reasons, summary = check_screenshot(screenshot, surrogate)
+            if surrogate:
+                summary += " (SURROGATE report: torso only, no leg bodies)"
             print(f"check_report: screenshot {screenshot}: {summary}")
             reasons += shot_reasons
         else:
