@@ -20,9 +20,9 @@ add_library(evosig_sim STATIC sim/ode_runtime.cc sim/hexapod_world.cc sim/start_
 target_link_libraries(evosig_sim PUBLIC evosig_settings PkgConfig::ODE PRIVATE spdlog::spdlog)
 
 add_library(evosig_eval STATIC eval/evaluate.cc eval/surrogate.cc eval/trace_csv.cc)
-target_link_libraries(evosig_eval PUBLIC evosig_sim evosig_control fmt::fmt)
+target_link_libraries(evosig_eval PUBLIC evosig_sim evosig_control evosig_util fmt::fmt)
 
-add_library(evosig_util STATIC util/proto_io.cc util/atomic_file.cc)
+add_library(evosig_util STATIC util/proto_io.cc util/atomic_file.cc util/disk_full.cc)
 target_link_libraries(evosig_util PUBLIC protobuf::libprotobuf)
 
 add_library(evosig_transport STATIC transport/protocol.cc transport/curve_keys.cc transport/endpoint_file.cc)

@@ -94,6 +94,11 @@ add_test(NAME bench_rehearsal_narrow
 set_tests_properties(bench_rehearsal_narrow PROPERTIES
   ENVIRONMENT "CHECK=1;SAMPLE=1;INTERRUPT_AT=0.4;RSS_BOUND_MIB=400" TIMEOUT 1200)
 
+# A full disk: the run directory (and a worker's trace) on a size-limited tmpfs the test mounts; the
+# master stops with one clear error, keeps its checkpoint and finished files, and resumes bit-exactly.
+add_test(NAME disk_full COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk/test_disk_full.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(disk_full PROPERTIES TIMEOUT 900 LABELS "root")
+
 # The house style (.clang-format), checked on every C++ file.
 add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${PROJECT_SOURCE_DIR})
 

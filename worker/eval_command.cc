@@ -15,6 +15,7 @@
 #include "common/genome/random_genome.h"
 #include "common/genome/validate.h"
 #include "common/sim/settings.h"
+#include "common/util/disk_full.h"
 #include "common/util/proto_io.h"
 
 namespace evosig {
@@ -88,6 +89,9 @@ void AddEvalCommand(CLI::App& app, int& exit_code) {
       throw CLI::ValidationError("eval", "give --genome FILE or --random-genome");
     try {
       exit_code = RunEval(*options);
+    } catch (const DiskFull& e) {  // not bad input: the same command succeeds once there is space
+      spdlog::error("{}; no trace was left behind: free space and run the same command again", e.what());
+      exit_code = 1;
     } catch (const std::exception& e) {
       spdlog::error("{}", e.what());
       exit_code = 2;

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/util/disk_full.h"
+
 namespace evosig {
 
 void SyncDirectory(const std::filesystem::path& dir) {
@@ -28,17 +30,25 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
     const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
-      const std::string why = std::strerror(errno);
+      const int error = errno;
       ::close(fd);
-      throw std::runtime_error("cannot write " + tmp + ": " + why);
+      if (IsNoSpace(error)) {
+        ::unlink(tmp.c_str());  // the file it replaces stays whole; give back what the attempt took
+        throw DiskFull(path, content.size());
+      }
+      throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(error));
     }
     written += static_cast<std::size_t>(n);
   }
   // A failed fsync is not retried: the page cache may already have dropped the data.
   if (::fsync(fd) != 0) {
-    const std::string why = std::strerror(errno);
+    const int error = errno;
     ::close(fd);
-    throw std::runtime_error("cannot sync " + tmp + ": " + why);
+    if (IsNoSpace(error)) {
+      ::unlink(tmp.c_str());
+      throw DiskFull(path, content.size());
+    }
+    throw std::runtime_error("cannot sync " + tmp + ": " + std::strerror(error));
   }
   ::close(fd);
   if (before_rename) before_rename();

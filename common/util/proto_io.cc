@@ -7,6 +7,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/util/atomic_file.h"
+#include "common/util/disk_full.h"
+
 namespace evosig {
 
 std::string ToJson(const google::protobuf::Message& message, bool multiline) {
@@ -56,10 +59,15 @@ std::string ReadWholeFile(const std::string& path) {
 }
 
 void WriteJsonFile(const std::string& path, const google::protobuf::Message& message) {
-  std::ofstream out(path);
-  if (!out) throw ProtoIoError("cannot write " + path);
-  out << ToJson(message) << '\n';
-  if (!out) throw ProtoIoError("cannot write " + path);
+  // Atomic and durable: a champion or recovered individual is never left half written (a full
+  // disk raises DiskFull and leaves any earlier file whole).
+  try {
+    WriteFileAtomically(path, ToJson(message) + "\n");
+  } catch (const DiskFull&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw ProtoIoError(e.what());
+  }
 }
 
 }  // namespace evosig

@@ -2,4 +2,4 @@
 # gait frequency; their part files and how they are saved to and restored from a checkpoint.
 add_library(evosig_jobs STATIC algorithm_state.cc evolution_job.cc gait_job.cc job_restore.cc nsga2_job.cc
   part_file.cc recovery_job.cc signature_job.cc task_of.cc)
-target_link_libraries(evosig_jobs PUBLIC evosig_config evosig_analysis)
+target_link_libraries(evosig_jobs PUBLIC evosig_config evosig_analysis evosig_util)

@@ -2,7 +2,11 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
+
+#include "common/util/disk_full.h"
 
 namespace evosig {
 
@@ -15,7 +19,8 @@ PartFile::PartFile(std::filesystem::path path) : path_(std::move(path)) {
 
 PartFile::~PartFile() { Close(); }
 
-PartFile::PartFile(PartFile&& other) noexcept : path_(std::move(other.path_)), file_(other.file_), size_(other.size_) {
+PartFile::PartFile(PartFile&& other) noexcept
+    : path_(std::move(other.path_)), file_(other.file_), size_(other.size_), unsynced_(other.unsynced_) {
   other.file_ = nullptr;
 }
 
@@ -25,6 +30,7 @@ PartFile& PartFile::operator=(PartFile&& other) noexcept {
     path_ = std::move(other.path_);
     file_ = other.file_;
     size_ = other.size_;
+    unsynced_ = other.unsynced_;
     other.file_ = nullptr;
   }
   return *this;
@@ -37,14 +43,23 @@ void PartFile::Close() {
 
 void PartFile::AppendLine(const std::string& line) {
   if (!file_) throw std::logic_error("PartFile not open");
-  if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fputc('\n', file_) == EOF)
-    throw std::runtime_error("cannot write " + path_.string());
   size_ += line.size() + 1;
+  unsynced_ += line.size() + 1;
+  if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fputc('\n', file_) == EOF) Failed("write");
 }
 
 void PartFile::Sync() {
   if (!file_) return;
-  if (std::fflush(file_) != 0 || fsync(fileno(file_)) != 0) throw std::runtime_error("cannot sync " + path_.string());
+  if (std::fflush(file_) != 0 || fsync(fileno(file_)) != 0) Failed("sync");
+  unsynced_ = 0;
+}
+
+// What was appended since the last sync may be partly on disk: resume cuts the file back to the
+// size its checkpoint recorded, so nothing here needs undoing.
+void PartFile::Failed(const char* what) {
+  const int error = errno;
+  if (IsNoSpace(error)) throw DiskFull(path_, unsynced_);
+  throw std::runtime_error(std::string("cannot ") + what + " " + path_.string() + ": " + std::strerror(error));
 }
 
 void PartFile::TruncateTo(std::uint64_t bytes) {
@@ -57,6 +72,7 @@ void PartFile::TruncateTo(std::uint64_t bytes) {
   file_ = std::fopen(path_.c_str(), "ab");
   if (!file_) throw std::runtime_error("cannot reopen " + path_.string());
   size_ = bytes;
+  unsynced_ = 0;
 }
 
 std::string ToHex(const std::string& bytes) {

@@ -19,6 +19,7 @@ class PartFile {
   PartFile(const PartFile&) = delete;
   PartFile& operator=(const PartFile&) = delete;
 
+  // Both throw DiskFull (common/util/disk_full.h) when the file system is full.
   void AppendLine(const std::string& line);
   // Everything appended so far reaches the disk (before a checkpoint records size()).
   void Sync();
@@ -29,9 +30,11 @@ class PartFile {
 
  private:
   void Close();
+  [[noreturn]] void Failed(const char* what);
   std::filesystem::path path_;
   std::FILE* file_ = nullptr;
   std::uint64_t size_ = 0;
+  std::uint64_t unsynced_ = 0;  // bytes appended since the last sync: what a full disk refused at most
 };
 
 // Lowercase hex of raw bytes (the gait columns).

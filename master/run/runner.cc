@@ -14,6 +14,7 @@
 #include "common/transport/curve_keys.h"
 #include "common/transport/protocol.h"
 #include "common/util/atomic_file.h"
+#include "common/util/disk_full.h"
 #include "master/analysis/report_runner.h"
 #include "master/checkpoint/checkpoint_file.h"
 #include "master/cluster/bind_address.h"
@@ -45,6 +46,9 @@ std::shared_ptr<ConsoleSink> SetUpLogging(const std::filesystem::path& log_dir) 
   auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>((log_dir / "master.log").string());
   auto logger = std::make_shared<spdlog::logger>("evosig", spdlog::sinks_init_list{console, file});
   logger->flush_on(spdlog::level::info);
+  // A full disk also fails the log file: the console (the first sink, already written) keeps every
+  // line, so spdlog's own complaint about the file would only bury the one error that matters.
+  logger->set_error_handler([](const std::string&) {});
   spdlog::set_default_logger(logger);
   return console;
 }
@@ -71,8 +75,8 @@ void RecordUsage(const ServeOptions& options, const SchedulerProgress& before, c
 }
 
 // Serves one incarnation of the master: from the jobs in `scheduler` to the end or to a signal.
-int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& options, Broker& broker,
-          Scheduler& scheduler, Checkpointer& checkpointer, std::shared_ptr<ConsoleSink> console) {
+int ServeIncarnation(std::shared_ptr<const ExperimentContext> context, const ServeOptions& options, Broker& broker,
+                     Scheduler& scheduler, Checkpointer& checkpointer, std::shared_ptr<ConsoleSink> console) {
   const auto& config = context->config;
   const auto& out = options.out;
   LocalWorkers workers;
@@ -122,6 +126,24 @@ int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& 
   const int report = ReportCommand(out, options.python);
   if (report == 0) spdlog::info("report: {}", (out / "report" / "index.html").string());
   return report;
+}
+
+// A full disk stops the master with one error naming the file, the space it needed and the
+// checkpoint to resume from. Nothing more is written: no checkpoint (the part files may hold rows
+// past the last one, which resume cuts off), no status, no usage.
+int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& options, Broker& broker,
+          Scheduler& scheduler, Checkpointer& checkpointer, std::shared_ptr<ConsoleSink> console) {
+  try {
+    return ServeIncarnation(std::move(context), options, broker, scheduler, checkpointer, std::move(console));
+  } catch (const DiskFull& e) {
+    const auto checkpoints = CheckpointFiles(options.out / "checkpoint");
+    spdlog::error(
+        "{}. Stopped without writing anything more: the newest valid checkpoint is {} and every finished "
+        "result file is whole. Free space there and continue with `evosig-master resume {}`",
+        e.what(), checkpoints.empty() ? std::string("(none)") : checkpoints.back().second.string(),
+        options.out.string());
+    return 1;
+  }
 }
 
 // The master's CURVE keys (made on first start) and a key for its local workers, authorized.
