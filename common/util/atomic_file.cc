@@ -58,4 +58,45 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
   SyncDirectory(path.parent_path());
 }
 
+AtomicFileWriter::AtomicFileWriter(std::filesystem::path path) : path_(std::move(path)), tmp_(path_.string() + ".tmp") {
+  if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path());
+  fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd_ < 0) throw std::runtime_error("cannot write " + tmp_ + ": " + std::strerror(errno));
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (fd_ < 0) return;
+  ::close(fd_);
+  ::unlink(tmp_.c_str());
+}
+
+void AtomicFileWriter::Append(std::string_view bytes) {
+  std::size_t written = 0;
+  while (written < bytes.size()) {
+    const ssize_t n = ::write(fd_, bytes.data() + written, bytes.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = errno;
+      if (IsNoSpace(error)) throw DiskFull(path_, bytes_ + bytes.size());  // the destructor removes the tmp
+      throw std::runtime_error("cannot write " + tmp_ + ": " + std::strerror(error));
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  bytes_ += bytes.size();
+}
+
+void AtomicFileWriter::Commit() {
+  if (::fsync(fd_) != 0) {
+    const int error = errno;
+    if (IsNoSpace(error)) throw DiskFull(path_, bytes_);
+    throw std::runtime_error("cannot sync " + tmp_ + ": " + std::strerror(error));
+  }
+  ::close(fd_);
+  fd_ = -1;
+  std::error_code error;
+  std::filesystem::rename(tmp_, path_, error);
+  if (error) throw std::runtime_error("cannot rename " + tmp_ + " to " + path_.string() + ": " + error.message());
+  SyncDirectory(path_.parent_path());
+}
+
 }  // namespace evosig

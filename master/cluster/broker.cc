@@ -310,8 +310,8 @@ void Broker::Dispatch() {
 void Broker::Maintain(std::vector<CompletedTask>& done) {
   const auto now = Clock::now();
   const auto interval = std::chrono::milliseconds(settings_.heartbeat_interval_ms);
-  // The scans below visit every worker and every outstanding task: not after every message (at
-  // tens of thousands of results a second), but a few times per heartbeat interval.
+  // The scans below visit every worker and every task in flight: not after every message (at tens
+  // of thousands of results a second), but a few times per heartbeat interval.
   if (now - last_scan_ < std::min(interval / 4, std::chrono::milliseconds(100))) return;
   last_scan_ = now;
   std::vector<std::string> silent;
@@ -328,9 +328,15 @@ void Broker::Maintain(std::vector<CompletedTask>& done) {
     }
   }
   for (const auto& identity : silent) Forget(identity, "silent past its liveness", done);
+  // Only tasks held by a worker have a deadline: visit the workers' in-flight lists, not every
+  // outstanding task. With 300,000 signature tasks queued at once (a paper-width run) the scan of
+  // every task was 44 % of the master's time (perf, bench/scale rehearsal).
   std::vector<std::uint64_t> overdue;
-  for (const auto& [id, task] : tasks_)
-    if (!task.worker.empty() && now > task.deadline) overdue.push_back(id);
+  for (const auto& [identity, worker] : workers_)
+    for (std::uint64_t id : worker.in_flight) {
+      const auto task = tasks_.find(id);
+      if (task != tasks_.end() && task->second.worker == identity && now > task->second.deadline) overdue.push_back(id);
+    }
   std::sort(overdue.begin(), overdue.end());
   for (std::uint64_t id : overdue)
     Fail(id, "no answer within " + std::to_string(settings_.task_timeout_seconds) + " s", done);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -19,18 +20,40 @@ namespace evosig {
 
 namespace {
 
+// Copies the complete lines of `path` (a running job may be in the middle of appending one, for a
+// partial report) into `out` in pieces: at paper scale a table is hundreds of megabytes, and
+// holding it (and its parts) in memory was the master's peak at the end of the rehearsal.
+void AppendCompleteLines(const std::filesystem::path& path, AtomicFileWriter& out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path.string());
+  std::vector<char> buffer(1 << 20);
+  std::string carry;  // bytes after the last newline seen so far
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    const std::string_view chunk(buffer.data(), static_cast<std::size_t>(in.gcount()));
+    const auto last = chunk.rfind('\n');
+    if (last == std::string_view::npos) {
+      carry.append(chunk);
+      continue;
+    }
+    out.Append(carry);
+    out.Append(chunk.substr(0, last + 1));
+    carry.assign(chunk.substr(last + 1));
+  }
+}
+
 void Merge(const ExperimentContext& c, const schema::Table& table, const std::vector<std::string>& part_names) {
-  std::string out = schema::HeaderLine(table) + "\n";
-  bool any = false;
+  std::optional<AtomicFileWriter> out;
   for (const auto& name : part_names) {
     const auto path = c.parts_dir / name;
     if (!std::filesystem::exists(path)) continue;
-    // Complete lines only: a running job may be in the middle of appending one (a partial report).
-    const std::string rows = ReadWholeFile(path.string());
-    out += rows.substr(0, rows.rfind('\n') + 1);
-    any = true;
+    if (!out) {
+      out.emplace(c.results_dir / table.file);
+      out->Append(schema::HeaderLine(table) + "\n");
+    }
+    AppendCompleteLines(path, *out);
   }
-  if (any) WriteFileAtomically(c.results_dir / table.file, out);
+  if (out) out->Commit();
 }
 
 }  // namespace
