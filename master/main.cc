@@ -5,6 +5,7 @@
 //   status  print what a running (or stopped) experiment is doing, from DIR/status.json
 //   replay  evaluate one individual of a run again, exactly, with its full trace
 //   plan    the cost of an experiment before it runs: evaluations, core-hours, wall time, disk, memory
+//   merge   join the parts of one experiment split by encoding over several masters into one analysis
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -16,6 +17,7 @@
 #include "master/plan/plan_command.h"
 #include "master/replay/replay.h"
 #include "master/run/local_workers.h"
+#include "master/run/merge_command.h"
 #include "master/run/report_command.h"
 #include "master/run/runner.h"
 #include "master/run/status_command.h"
@@ -113,6 +115,20 @@ int main(int argc, char** argv) {
   report_cmd->add_option("dir", report_dir, "Run directory")->required()->check(CLI::ExistingDirectory);
   report_cmd->add_option("--python", python, "Interpreter with matplotlib")->capture_default_str();
   report_cmd->callback([&] { exit_code = Guarded([&] { return ReportCommand(report_dir, python); }); });
+
+  MergeOptions merge;
+  merge.python = analysis::kDefaultPython;
+  CLI::App* merge_cmd = app.add_subcommand(
+      "merge", "Join the finished parts of one experiment split by encoding over several masters into one analysis");
+  merge_cmd->add_option("out", merge.out, "New run directory for the whole experiment")->required();
+  merge_cmd->add_option("dirs", merge.parts, "The parts' run directories")->required()->check(CLI::ExistingDirectory);
+  merge_cmd
+      ->add_option("--config", merge.config_file,
+                   "The whole experiment's config: its encodings' order, and a check of every part against it")
+      ->check(CLI::ExistingFile);
+  merge_cmd->add_flag("!--no-report", merge.report, "Do not write the report");
+  merge_cmd->add_option("--python", merge.python, "Interpreter with matplotlib for the report")->capture_default_str();
+  merge_cmd->callback([&] { exit_code = Guarded([&] { return MergeCommand(merge); }); });
 
   std::filesystem::path status_dir;
   CLI::App* status_cmd = app.add_subcommand("status", "Print DIR/status.json readably: a running master's progress");
