@@ -15,7 +15,7 @@
 #
 # Environment: WORKERS (local surrogate workers, 2), SAMPLE (seconds between RSS samples, 60),
 # INTERRUPT_AT (share of the planned evaluations, 0.5; 0 = never), NICE (10), CHECK=1 (the CI's narrow
-# version: also an uninterrupted run of the same config, whose results/ must be byte-identical to the
+# version: also an uninterrupted run of the same config, whose results/ (parts too) must be byte-identical to the
 # interrupted one's, and RSS_BOUND_MIB, default 400, on the master's peak RSS), BROWSER=0 (skip Chromium).
 # Prints a summary (also RUN_DIR.rehearsal/summary.txt); exit 1 when a check fails.
 set -euo pipefail
@@ -98,6 +98,9 @@ if [ "$interrupted" = 1 ]; then
 fi
 WALL=$(awk -v a="$(now)" -v b="$T0" 'BEGIN {printf "%.0f", a - b}')
 grep -q RUN_STATE_FINISHED "$RUN/status.json" || fail "the run did not finish"
+# What the run itself wrote (before `report` adds its statistics beside it), to compare with a reference.
+result_sums() { (cd "$1/results" && find . -type f | LC_ALL=C sort | xargs sha256sum); }
+result_sums "$RUN" > "$OUT/results.sha256"
 PEAK_KIB=$(awk -F, 'NR > 1 && $2 > m {m = $2} END {print m + 0}' "$OUT/rss.csv")
 say "finished in $WALL s; $(grep -h 'all stages finished' "$RUN/log/master.log" | tail -1 | sed 's/.*all stages/all stages/')"
 say "master RSS: peak $((PEAK_KIB / 1024)) MiB sampled ($(grep -h master_peak_rss_bytes "$RUN/usage.textproto" | awk '{printf "%d MiB by the kernel (last incarnation)", $2 / 1048576}'))"
@@ -135,8 +138,10 @@ if [ "$CHECK" = 1 ]; then
   rm -rf "$REF"
   nice -n "$NICE" "$M" run --config "$CONFIG" --surrogate --out "$REF" --local-workers "$WORKERS" --no-report \
     > "$OUT/master-reference.out" 2>&1 || fail "the uninterrupted reference run failed"
-  diff -r --exclude=parts "$REF/results" "$RUN/results" > "$OUT/results.diff" ||
+  result_sums "$REF" > "$OUT/reference.sha256"
+  diff "$OUT/reference.sha256" "$OUT/results.sha256" > "$OUT/results.diff" ||
     fail "the interrupted and resumed run's results differ from an uninterrupted run's (see $OUT/results.diff)"
+  say "check: $(wc -l < "$OUT/results.sha256") result files compared"
   say "check: results/ of the interrupted run byte-identical to an uninterrupted run's; peak RSS within $RSS_BOUND_MIB MiB; report made"
 fi
 say "summary: $SUMMARY"

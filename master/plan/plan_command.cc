@@ -37,7 +37,7 @@ int RunPlan(const v1::ExperimentConfig& config, const PlanOptions& options) {
   std::vector<v1::Encoding> encodings;
   for (int e : config.encodings()) encodings.push_back(static_cast<v1::Encoding>(e));
   spdlog::info("calibrating for {:.0f} s on one core ({} encodings{})", options.calibrate_seconds, encodings.size(),
-               run ? ", random genomes and the run's champions" : ", random genomes");
+               run && !run->champions.empty() ? ", random genomes and the run's champions" : ", random genomes");
   const auto calibration = Calibrate(config.simulation(), encodings, options.calibrate_seconds,
                                      run ? run->champions : std::map<v1::Encoding, std::vector<v1::Genome>>{});
   std::vector<std::vector<std::uint32_t>> scenarios;

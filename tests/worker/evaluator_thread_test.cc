@@ -28,7 +28,7 @@ TEST(EvaluatorThread, EvaluatesTasksAnswersBadOnesWithAFailureAndStopsOnAnEmptyF
   zmq::socket_t pipe(context, zmq::socket_type::pair);
   pipe.bind(kEvaluatorPipe);  // inproc: bind before the evaluator connects
   std::atomic<bool> stop{false};
-  std::thread evaluator([&] { RunEvaluator(context, stop, false); });
+  std::thread evaluator([&] { RunEvaluator(context, stop, EvaluatorMode::kPhysics); });
 
   Rng rng(6);
   v1::EvaluationTask task;
