@@ -42,7 +42,8 @@ evosig_unit_tests(worker evosig_worker_lib)
 # End-to-end suites in tests/system: one binary that starts the real master and worker binaries over
 # real sockets (SIGKILL, SIGSTOP, malformed peers, resume). Each suite is one CTest entry, since a
 # suite shares one reference run instead of repeating it per test.
-add_executable(system_tests system/cluster_test.cc system/resume_test.cc system/observe_test.cc system/plan_test.cc)
+add_executable(system_tests system/cluster_test.cc system/resume_test.cc system/observe_test.cc system/plan_test.cc
+  system/surrogate_test.cc system/merge_test.cc)
 target_link_libraries(system_tests PRIVATE evosig_transport evosig_checkpoint evosig_util GTest::gtest_main)
 target_compile_definitions(system_tests PRIVATE EVOSIG_MASTER_BIN="$<TARGET_FILE:evosig-master>"
   EVOSIG_WORKER_BIN="$<TARGET_FILE:evosig-worker>" EVOSIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -50,7 +51,9 @@ add_dependencies(system_tests evosig-master evosig-worker)
 # ReplayTest: replays of each kind, the trace format, the report in headless Chromium (one smoke run);
 # StatusTest: `status` and partial reports on a running, stopped and killed master.
 # RedrawResumeTest: a resume in the middle of a signature.unchanged_mutants REDRAW signature.
-foreach(suite Cluster ResumeTest RedrawResumeTest ReplayTest StatusTest)
+# MergeTest: one experiment split by encoding over two masters, merged, equals one master's run.
+# SurrogateTest: the rehearsals' surrogate evaluation never mixes with physics and is marked everywhere.
+foreach(suite Cluster ResumeTest RedrawResumeTest ReplayTest StatusTest SurrogateTest MergeTest)
   add_test(NAME system_${suite} COMMAND system_tests --gtest_filter=${suite}.*)
   set_tests_properties(system_${suite} PROPERTIES TIMEOUT 1200)
 endforeach()
@@ -88,6 +91,20 @@ if(EVOSIG_MASTER_JEMALLOC)
   add_test(NAME master_allocator COMMAND sh -c
     "MALLOC_CONF=stats_print:true \"$1\" --help 2>&1 | grep -q 'Begin jemalloc statistics'" sh $<TARGET_FILE:evosig-master>)
 endif()
+
+# The paper-width rehearsal, narrow (bench/scale/run_rehearsal.sh, docs/deployment.md): 4 replicates,
+# 20 generations, surrogate workers; interrupted and resumed, its results must equal an uninterrupted
+# run's byte for byte, the master's peak RSS stay within RSS_BOUND_MIB, and the report be made and open.
+add_test(NAME bench_rehearsal_narrow
+  COMMAND bash ${PROJECT_SOURCE_DIR}/bench/scale/run_rehearsal.sh ${CMAKE_BINARY_DIR}
+    ${CMAKE_BINARY_DIR}/rehearsal-narrow/run ${PROJECT_SOURCE_DIR}/bench/scale/rehearsal_ci.textproto)
+set_tests_properties(bench_rehearsal_narrow PROPERTIES
+  ENVIRONMENT "CHECK=1;SAMPLE=1;INTERRUPT_AT=0.4;RSS_BOUND_MIB=400" TIMEOUT 1200)
+
+# A full disk: the run directory (and a worker's trace) on a size-limited tmpfs the test mounts; the
+# master stops with one clear error, keeps its checkpoint and finished files, and resumes bit-exactly.
+add_test(NAME disk_full COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk/test_disk_full.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(disk_full PROPERTIES TIMEOUT 900 LABELS "root")
 
 # The house style (.clang-format), checked on every C++ file.
 add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${PROJECT_SOURCE_DIR})

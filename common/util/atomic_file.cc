@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/util/disk_full.h"
+
 namespace evosig {
 
 void SyncDirectory(const std::filesystem::path& dir) {
@@ -28,17 +30,25 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
     const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
-      const std::string why = std::strerror(errno);
+      const int error = errno;
       ::close(fd);
-      throw std::runtime_error("cannot write " + tmp + ": " + why);
+      if (IsNoSpace(error)) {
+        ::unlink(tmp.c_str());  // the file it replaces stays whole; give back what the attempt took
+        throw DiskFull(path, content.size());
+      }
+      throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(error));
     }
     written += static_cast<std::size_t>(n);
   }
   // A failed fsync is not retried: the page cache may already have dropped the data.
   if (::fsync(fd) != 0) {
-    const std::string why = std::strerror(errno);
+    const int error = errno;
     ::close(fd);
-    throw std::runtime_error("cannot sync " + tmp + ": " + why);
+    if (IsNoSpace(error)) {
+      ::unlink(tmp.c_str());
+      throw DiskFull(path, content.size());
+    }
+    throw std::runtime_error("cannot sync " + tmp + ": " + std::strerror(error));
   }
   ::close(fd);
   if (before_rename) before_rename();
@@ -46,6 +56,47 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
   std::filesystem::rename(tmp, path, error);
   if (error) throw std::runtime_error("cannot rename " + tmp + " to " + path.string() + ": " + error.message());
   SyncDirectory(path.parent_path());
+}
+
+AtomicFileWriter::AtomicFileWriter(std::filesystem::path path) : path_(std::move(path)), tmp_(path_.string() + ".tmp") {
+  if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path());
+  fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd_ < 0) throw std::runtime_error("cannot write " + tmp_ + ": " + std::strerror(errno));
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (fd_ < 0) return;
+  ::close(fd_);
+  ::unlink(tmp_.c_str());
+}
+
+void AtomicFileWriter::Append(std::string_view bytes) {
+  std::size_t written = 0;
+  while (written < bytes.size()) {
+    const ssize_t n = ::write(fd_, bytes.data() + written, bytes.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = errno;
+      if (IsNoSpace(error)) throw DiskFull(path_, bytes_ + bytes.size());  // the destructor removes the tmp
+      throw std::runtime_error("cannot write " + tmp_ + ": " + std::strerror(error));
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  bytes_ += bytes.size();
+}
+
+void AtomicFileWriter::Commit() {
+  if (::fsync(fd_) != 0) {
+    const int error = errno;
+    if (IsNoSpace(error)) throw DiskFull(path_, bytes_);
+    throw std::runtime_error("cannot sync " + tmp_ + ": " + std::strerror(error));
+  }
+  ::close(fd_);
+  fd_ = -1;
+  std::error_code error;
+  std::filesystem::rename(tmp_, path_, error);
+  if (error) throw std::runtime_error("cannot rename " + tmp_ + " to " + path_.string() + ": " + error.message());
+  SyncDirectory(path_.parent_path());
 }
 
 }  // namespace evosig

@@ -9,10 +9,12 @@
 #include <deque>
 #include <fstream>
 
+#include "common/eval/surrogate.h"
 #include "common/sim/settings.h"
 #include "common/transport/curve_keys.h"
 #include "common/transport/protocol.h"
 #include "common/util/atomic_file.h"
+#include "common/util/disk_full.h"
 #include "master/analysis/report_runner.h"
 #include "master/checkpoint/checkpoint_file.h"
 #include "master/cluster/bind_address.h"
@@ -44,13 +46,16 @@ std::shared_ptr<ConsoleSink> SetUpLogging(const std::filesystem::path& log_dir) 
   auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>((log_dir / "master.log").string());
   auto logger = std::make_shared<spdlog::logger>("evosig", spdlog::sinks_init_list{console, file});
   logger->flush_on(spdlog::level::info);
+  // A full disk also fails the log file: the console (the first sink, already written) keeps every
+  // line, so spdlog's own complaint about the file would only bury the one error that matters.
+  logger->set_error_handler([](const std::string&) {});
   spdlog::set_default_logger(logger);
   return console;
 }
 
 // What this incarnation consumed, once its local workers are reaped (their CPU time is then known).
 void RecordUsage(const ServeOptions& options, const SchedulerProgress& before, const SchedulerProgress& p,
-                 bool finished, double incarnation_seconds, const Checkpointer& checkpointer) {
+                 bool finished, double incarnation_seconds, const Checkpointer& checkpointer, bool surrogate) {
   v1::RunUsage usage;
   usage.set_finished(finished);
   usage.set_evaluations_done(p.evaluations_done);
@@ -65,12 +70,13 @@ void RecordUsage(const ServeOptions& options, const SchedulerProgress& before, c
   usage.set_incarnation_seconds(incarnation_seconds);
   usage.set_checkpoint_bytes(checkpointer.last_bytes());
   usage.set_master_peak_rss_bytes(PeakResidentBytes());
+  usage.set_surrogate(surrogate);
   WriteUsage(options.out, usage);
 }
 
 // Serves one incarnation of the master: from the jobs in `scheduler` to the end or to a signal.
-int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& options, Broker& broker,
-          Scheduler& scheduler, Checkpointer& checkpointer, std::shared_ptr<ConsoleSink> console) {
+int ServeIncarnation(std::shared_ptr<const ExperimentContext> context, const ServeOptions& options, Broker& broker,
+                     Scheduler& scheduler, Checkpointer& checkpointer, std::shared_ptr<ConsoleSink> console) {
   const auto& config = context->config;
   const auto& out = options.out;
   LocalWorkers workers;
@@ -78,6 +84,7 @@ int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& 
   if (options.curve)
     worker_keys = {"--master-key", (out / "keys" / "master.pub").string(), "--key",
                    (out / "keys" / "local-worker.key").string()};
+  if (config.surrogate()) worker_keys.push_back("--surrogate");
   workers.Start(options.worker_binary, broker.endpoint(), options.local_workers, out / "log", worker_keys);
 
   const auto started = std::chrono::steady_clock::now();
@@ -99,7 +106,8 @@ int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& 
     spdlog::warn("stopped by a signal after a checkpoint; continue with `evosig-master resume {}`", out.string());
     workers.Stop();
     RecordUsage(options, before, scheduler.progress(), false,
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), checkpointer);
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), checkpointer,
+                config.surrogate());
     return 0;
   }
   MergeResults(*context);
@@ -113,11 +121,29 @@ int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& 
       (p.evaluations_done - done_before) / std::max(seconds, 1e-9), (out / "results").string());
   broker.ShutdownWorkers("the experiment is finished");
   workers.Stop();
-  RecordUsage(options, before, p, true, seconds, checkpointer);
+  RecordUsage(options, before, p, true, seconds, checkpointer, config.surrogate());
   if (!options.report) return 0;
   const int report = ReportCommand(out, options.python);
   if (report == 0) spdlog::info("report: {}", (out / "report" / "index.html").string());
   return report;
+}
+
+// A full disk stops the master with one error naming the file, the space it needed and the
+// checkpoint to resume from. Nothing more is written: no checkpoint (the part files may hold rows
+// past the last one, which resume cuts off), no status, no usage.
+int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& options, Broker& broker,
+          Scheduler& scheduler, Checkpointer& checkpointer, std::shared_ptr<ConsoleSink> console) {
+  try {
+    return ServeIncarnation(std::move(context), options, broker, scheduler, checkpointer, std::move(console));
+  } catch (const DiskFull& e) {
+    const auto checkpoints = CheckpointFiles(options.out / "checkpoint");
+    spdlog::error(
+        "{}. Stopped without writing anything more: the newest valid checkpoint is {} and every finished "
+        "result file is whole. Free space there and continue with `evosig-master resume {}`",
+        e.what(), checkpoints.empty() ? std::string("(none)") : checkpoints.back().second.string(),
+        options.out.string());
+    return 1;
+  }
 }
 
 // The master's CURVE keys (made on first start) and a key for its local workers, authorized.
@@ -151,7 +177,8 @@ Front StartFront(zmq::context_t& zmq_context, const v1::ExperimentConfig& config
   BrokerSettings settings = BrokerSettingsOf(config);
   settings.bind = options.bind;
   settings.expected_build_id = BuildId();
-  settings.expected_settings_hash = SimulationSettingsHash(DefaultSimulationSettings());
+  settings.expected_settings_hash = EvaluatorSettingsHash(config.surrogate());
+  settings.surrogate = config.surrogate();
   Front front;
   if (options.curve) {
     settings.curve_secret_key = EnsureCurveKeys(options.out / "keys");
@@ -162,6 +189,10 @@ Front StartFront(zmq::context_t& zmq_context, const v1::ExperimentConfig& config
   spdlog::info("experiment '{}' ({} encodings x {} replicates) in {}; workers connect to {}{}", config.name(),
                config.encodings_size(), config.replicates(), options.out.string(), front.broker->endpoint(),
                options.curve ? " with CURVE (master key: " + (options.out / "keys" / "master.pub").string() + ")" : "");
+  if (config.surrogate())
+    spdlog::warn(
+        "SURROGATE run: tasks are answered by the surrogate evaluation, not physics (rehearsals only); "
+        "only workers started with --surrogate may join");
   return front;
 }
 
@@ -184,6 +215,7 @@ int RunExperiment(const v1::ExperimentConfig& config, const ServeOptions& option
   auto console = SetUpLogging(out / "log");
   CatchStopSignals();
   WriteFileAtomically(out / "config.textproto", ConfigToText(config));
+  if (config.surrogate()) WriteFileAtomically(out / "results" / kSurrogateMarkerFile, kSurrogateMarkerText);
   auto context = std::make_shared<const ExperimentContext>(config, out);
   zmq::context_t zmq_context(1);
   auto front = StartFront(zmq_context, config, options);
@@ -197,6 +229,7 @@ int RunExperiment(const v1::ExperimentConfig& config, const ServeOptions& option
 }
 
 int ResumeExperiment(const ServeOptions& options, const std::string& config_file) {
+  const auto started = std::chrono::steady_clock::now();
   CheckBindPolicy(options);
   const auto& out = options.out;
   if (!std::filesystem::is_directory(out)) {
@@ -246,6 +279,8 @@ int ResumeExperiment(const ServeOptions& options, const std::string& config_file
     return 2;
   }
   scheduler.set_progress(progress);
+  spdlog::info("checkpoint {} loaded and {} jobs restored in {:.2f} s", checkpoint.sequence(), checkpoint.jobs_size(),
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   Checkpointer checkpointer(out, context->config, &checkpoint);
   return Serve(context, options, broker, scheduler, checkpointer, console);
 }
