@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package evosig needs to build, test, benchmark and write its report.
 # Idempotent; run as root (or with sudo). Kept in step with deploy/docker/Dockerfile.
+#
+#   deploy/install-deps.sh               everything (developers, CI)
+#   deploy/install-deps.sh --build-only  only what building evosig-master and evosig-worker needs
+#                                        (the image's build stage: no tests, benchmarks or deploy tests)
 set -euo pipefail
 
-PACKAGES=(
+BUILD_PACKAGES=(
   build-essential cmake pkg-config git
   libode-dev             # physics (ODE 0.16, double precision)
   libeigen3-dev          # linear algebra: ANN substrate, kernel densities
@@ -13,6 +17,9 @@ PACKAGES=(
   libcli11-dev           # command lines
   libjemalloc-dev        # the master's allocator (about 40 % more evaluations/s at 2,000 workers)
   libboost-dev           # header-only Boost.Math: normal and chi-squared tails of the rank tests
+)
+PACKAGES=(
+  "${BUILD_PACKAGES[@]}"
   libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
   python3-matplotlib python3-numpy python3-scipy  # report figures; SciPy cross-checks
   libjs-three            # the report's 3-D replays: three.js, inlined into index.html
@@ -22,7 +29,17 @@ PACKAGES=(
   iproute2               # tests/netns: network namespaces and TAP links for the multi-host tests (ip)
   python3-yaml           # deploy/k8s/check_manifests.py parses the Kubernetes manifests
   clang-format           # CTest `format`: every C++ file follows .clang-format
+  # tests/container: the image (deploy/docker/build-image.sh) and the cluster in containers. runc, not
+  # crun (crun refuses hybrid cgroups); netavark and aardvark-dns for a network whose containers find
+  # each other by name; catatonit for the pause image of pods (kube play); debootstrap makes the base
+  # image (no registry needed).
+  podman buildah runc netavark aardvark-dns catatonit debootstrap
 )
+case "${1:-}" in
+  "") ;;
+  --build-only) PACKAGES=("${BUILD_PACKAGES[@]}") ;;
+  *) echo "install-deps: unknown argument '$1' (none, or --build-only)" >&2; exit 2 ;;
+esac
 
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi

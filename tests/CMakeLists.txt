@@ -69,6 +69,22 @@ add_test(NAME deploy_slurm_multinode
   COMMAND bash ${CMAKE_SOURCE_DIR}/deploy/slurm/test_slurm_multinode.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(deploy_slurm_multinode PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS "slurm;netns;root")
 
+# Containers (tests/container; rootful podman with a configuration of the tests' own under
+# BUILD_DIR/container): the image built from deploy/docker/Dockerfile on a Debian 12 base made with
+# debootstrap (the fixture; COST starts it first, it is the longest entry), a cluster of containers
+# with CURVE keys as secrets, a worker killed and the master stopped and resumed, and deploy/k8s under
+# `podman kube play`; results compared with a local run. The cleanup entry removes every image.
+add_test(NAME container_image COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/container/test_image.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(container_image PROPERTIES TIMEOUT 2700 COST 100000 FIXTURES_SETUP container_image
+  LABELS "container;root")
+add_test(NAME container_cluster COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/container/test_container_cluster.sh ${CMAKE_BINARY_DIR})
+add_test(NAME container_kube_play COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/container/test_kube_play.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(container_cluster container_kube_play PROPERTIES TIMEOUT 1800 COST 50000
+  FIXTURES_REQUIRED container_image LABELS "container;root")
+add_test(NAME container_image_cleanup COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/container/remove_images.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(container_image_cleanup PROPERTIES TIMEOUT 300 FIXTURES_CLEANUP container_image
+  LABELS "container;root")
+
 # Install like a real program: the installed binaries run the smoke experiment and write the report.
 # The demo's report (from a finished demo run kept in tests/data/demo_run) in headless Chromium.
 add_test(NAME report_demo_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/test_demo_report.sh ${CMAKE_BINARY_DIR})

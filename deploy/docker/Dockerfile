@@ -1,21 +1,27 @@
 # evosig image: evosig-master, evosig-worker and the report script, on Debian 12.
 #
 #   docker build -f deploy/docker/Dockerfile -t evosig:dev .        (from the repository root)
+#   deploy/docker/build-image.sh                                    (podman, no registry needed)
+#
+# BASE is the Debian 12 image both stages start from: debian:12-slim from a registry, or the minimal
+# Debian 12 that deploy/docker/build-image.sh makes with debootstrap when no registry is reachable.
 #
 # The build context must include .git: the build id (git hash at configure time) goes into every
 # hello, and a master refuses workers with another build id, so master and workers must come from
-# the same image. Dockerfile.dockerignore (next to this file, read by BuildKit) keeps build trees out.
+# the same image. Dockerfile.dockerignore (next to this file, read by BuildKit; build-image.sh passes
+# it to podman as --ignorefile) keeps build trees out.
 #
-# NOTE: no Docker engine runs on the development machines or in CI, so this image is not built
-# there. deploy/k8s/check_manifests.py checks statically that the build stage uses
-# deploy/install-deps.sh and that RUNTIME_PACKAGES covers every library the binaries link.
+# Built and run in CI with podman (tests/container: a cluster of containers, and the Kubernetes
+# manifests under `podman kube play`); deploy/k8s/check_manifests.py checks statically that the build
+# stage uses deploy/install-deps.sh and that RUNTIME_PACKAGES covers every library the binaries link.
+ARG BASE=debian:12-slim
 
-# ---- build stage: the same packages as every developer machine (deploy/install-deps.sh) ----
-FROM debian:12-slim AS build
-# Package scripts must not start services (install-deps.sh also brings slurm and munge for a test).
+# ---- build stage: the build packages of every developer machine (deploy/install-deps.sh) ----
+FROM ${BASE} AS build
+# Package scripts must not start services.
 RUN printf '#!/bin/sh\nexit 101\n' > /usr/sbin/policy-rc.d && chmod +x /usr/sbin/policy-rc.d
 COPY deploy/install-deps.sh /tmp/install-deps.sh
-RUN bash /tmp/install-deps.sh && rm -rf /var/lib/apt/lists/*
+RUN bash /tmp/install-deps.sh --build-only && rm -rf /var/lib/apt/lists/*
 COPY . /src
 WORKDIR /src
 RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DEVOSIG_BUILD_TESTS=OFF -DEVOSIG_BUILD_BENCHMARKS=OFF \
@@ -26,20 +32,23 @@ RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DEVOSIG_BUILD_TESTS=OFF -DE
  && install -D -m 644 master/report/replays.py /out/usr/local/share/evosig/replays.py
 
 # ---- runtime stage: only the shared libraries the binaries link, plus the report's Python ----
-FROM debian:12-slim
+FROM ${BASE}
 # Every package that provides a library in `objdump -p evosig-* | grep NEEDED` (check_manifests.py
 # verifies this against ldd + dpkg -S), plus the report's interpreter and modules and three.js (libjs-three,
 # inlined into the report's 3-D replays). libc6, libgcc-s1
-# and libstdc++6 are in debian:12-slim already; they are listed to make the set explicit.
+# and libstdc++6 are in any Debian 12 base already; they are listed to make the set explicit.
 ARG RUNTIME_PACKAGES="libc6 libgcc-s1 libstdc++6 libode8 libzmq5 libprotobuf32 libspdlog1.10 libfmt9 libjemalloc2 python3 python3-numpy python3-matplotlib libjs-three"
 RUN apt-get update -qq \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $RUNTIME_PACKAGES \
  && rm -rf /var/lib/apt/lists/* \
- && groupadd --gid 10001 evosig && useradd --uid 10001 --gid 10001 --home-dir /data --no-create-home evosig
+ && groupadd --gid 10001 evosig && useradd --uid 10001 --gid 10001 --home-dir /data --no-create-home evosig \
+ && install -d -o 10001 -g 10001 /data
 COPY --from=build /out/ /
 ENV EVOSIG_REPORT_SCRIPT=/usr/local/share/evosig/make_report.py \
     MPLCONFIGDIR=/tmp
 USER 10001:10001
+# Made above, not by WORKDIR: buildah does not create it, and a read-only root (the Kubernetes
+# workers') cannot create it at start.
 WORKDIR /data
 # The master listens on 5555 when bound with --bind tcp://*:5555 (see deploy/k8s/).
 EXPOSE 5555

@@ -12,7 +12,8 @@ template and a targetPort the pod declares; PVC access modes and storage request
 Secret items that exist; kustomization resources that exist) and evosig's own contract (master
 grace period >= 60 s and run-or-resume, workers connecting to the master Service's port).
 
-Dockerfile (deploy/docker/Dockerfile): debian:12-slim stages, the build stage runs
+Dockerfile (deploy/docker/Dockerfile): debian:12-slim stages (directly or as the default of ARG
+BASE), the build stage runs
 deploy/install-deps.sh, no package list of its own in the build stage; with --build, the runtime
 stage's RUNTIME_PACKAGES equals the Debian packages providing the libraries the binaries link
 directly (objdump NEEDED -> ldd path -> dpkg -S), plus the report's Python packages.
@@ -378,13 +379,19 @@ def check_dockerfile(build_dir):
     except OSError as e:
         problem(where, f"cannot read: {e}")
         return
-    stages = re.split(r"(?m)^FROM ", text)[1:]
+    preamble, *stages = re.split(r"(?m)^FROM ", text)
     if len(stages) < 2:
         problem(where, "needs a build stage and a runtime stage")
         return
+    # Both stages start from the same Debian 12: debian:12-slim, or ${BASE} defaulting to it (the
+    # base build-image.sh makes with debootstrap when no registry is reachable).
+    base_default = re.search(r"(?m)^ARG BASE=(\S+)$", preamble)
+    if base_default and base_default.group(1) != "debian:12-slim":
+        problem(where, f"ARG BASE must default to debian:12-slim, not {base_default.group(1)}")
     for s in stages:
-        if not s.startswith("debian:12-slim"):
-            problem(where, f"stage does not start FROM debian:12-slim: {s.splitlines()[0]}")
+        image = s.split()[0]
+        if image != "debian:12-slim" and not (image == "${BASE}" and base_default):
+            problem(where, f"stage does not start FROM debian:12-slim (or ${{BASE}} defaulting to it): {s.splitlines()[0]}")
     build, runtime = stages[0], stages[-1]
     if "install-deps.sh" not in build or not re.search(r"(?m)^RUN .*install-deps\.sh", build):
         problem(where, "the build stage must RUN deploy/install-deps.sh")

@@ -58,10 +58,12 @@ spec:
               run=/data/run
               # CURVE keys come from the Secret: the master's pair and the authorized worker keys.
               mkdir -p "$run/keys/authorized"
-              cp /etc/evosig/keys/master.key /etc/evosig/keys/master.pub "$run/keys/"
-              chmod 600 "$run/keys/master.key"
+              # install, not cp: a resumed pod finds the copies of the last pod, and cp cannot
+              # overwrite a copy of a 0440 Secret file (read-only to its owner).
+              install -m 600 /etc/evosig/keys/master.key "$run/keys/master.key"
+              install -m 644 /etc/evosig/keys/master.pub "$run/keys/master.pub"
               for f in /etc/evosig/keys/authorized-*.pub; do
-                [ -e "$f" ] && cp "$f" "$run/keys/authorized/${f##*/authorized-}"
+                [ -e "$f" ] && install -m 644 "$f" "$run/keys/authorized/${f##*/authorized-}"
               done
               if [ -f "$run/config.textproto" ]; then
                 set -- resume "$run"
@@ -127,5 +129,6 @@ spec:
           secret:
             secretName: evosig-master-curve
             defaultMode: 0440     # group-readable: fsGroup 10001 owns the files
+            optional: false       # the default, said aloud: podman 4.3 kube play crashes without it
         - name: tmp
           emptyDir: {}

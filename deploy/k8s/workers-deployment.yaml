@@ -70,6 +70,7 @@ spec:
           secret:
             secretName: evosig-worker-curve
             defaultMode: 0440
+            optional: false       # the default, said aloud: podman 4.3 kube play crashes without it
             items:
               - key: master.pub
                 path: master.pub

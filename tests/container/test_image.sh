@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# The image, built as a user would (deploy/docker/build-image.sh: a Debian 12 base made with
+# debootstrap, cached under BUILD_DIR/container/base, then deploy/docker/Dockerfile), and checked:
+# both programs run in it as user 10001, every library they link is there, the report's Python
+# modules and three.js are there, and the image saves as the docker-archive an HPC site converts
+# (Apptainer/Singularity `build x.sif docker-archive:x.tar`). Prints the build time and the size.
+#
+#   tests/container/test_image.sh BUILD_DIR
+#
+# The CTest fixture container_image: container_cluster and container_kube_play run this image,
+# container_image_cleanup removes it (tests/container/remove_images.sh).
+set -uo pipefail
+NAME=container-image
+. "$(dirname "$0")/common.sh"
+ct_setup "${1:-}"
+command -v debootstrap > /dev/null || fatal "debootstrap is missing: run deploy/install-deps.sh"
+
+say "building $CT_IMAGE with deploy/docker/build-image.sh"
+t0=$(date +%s)
+bash "$ct_repo/deploy/docker/build-image.sh" --tag "$CT_IMAGE" --cache "$build/container/base" > "$tmp/build.log" 2>&1
+rc=$?
+grep '^\[build-image\]' "$tmp/build.log"
+[ "$rc" -eq 0 ] || { tail -n 30 "$tmp/build.log"; fatal "build-image.sh failed (exit $rc)"; }
+pass "image built in $(($(date +%s) - t0)) s"
+
+run() { podman run --rm --network none --label "evosig-test=$ct_id" "$CT_IMAGE" "$@"; }
+for prog in evosig-master evosig-worker; do
+  run "$prog" --help > "$tmp/$prog.help" 2>&1 && grep -q -- "--" "$tmp/$prog.help" \
+    && pass "$prog runs in the image" || fail "$prog does not run in the image: $(head -3 "$tmp/$prog.help")"
+done
+[ "$(run id -u)" = 10001 ] && pass "the image runs as user 10001" || fail "the image does not run as user 10001"
+missing=$(run sh -c 'ldd /usr/local/bin/evosig-master /usr/local/bin/evosig-worker | grep "not found"')
+[ -z "$missing" ] && pass "every library the programs link is in the image" || fail "libraries missing: $missing"
+run python3 -c 'import numpy, matplotlib; matplotlib.use("Agg"); import matplotlib.pyplot' > /dev/null 2>&1 \
+  && run test -s /usr/share/javascript/three/three.min.js \
+  && pass "the report's Python modules and three.js are in the image" || fail "the report's dependencies are missing"
+# Nothing of the build stage: no compiler, no headers, no sources.
+run sh -c 'command -v c++ || command -v cmake || ls /src /usr/include/ode' > "$tmp/leak" 2>&1 \
+  && fail "the image holds build tools or sources: $(head -3 "$tmp/leak")" || pass "no compiler, build tool or source in the image"
+
+podman save --format docker-archive -o "$tmp/evosig.tar" "$CT_IMAGE" > /dev/null 2>&1 \
+  && tar -xOf "$tmp/evosig.tar" manifest.json 2> /dev/null | grep -q "evosig:dev" \
+  && pass "podman save --format docker-archive: $(du -m "$tmp/evosig.tar" | cut -f1) MiB, for apptainer build ... docker-archive:" \
+  || fail "the image does not save as a docker-archive"
+rm -f "$tmp/evosig.tar"
+
+say "done with $failures failure(s)"
+[ "$failures" -eq 0 ]
