@@ -83,6 +83,9 @@ set_tests_properties(deploy_slurm_multinode PROPERTIES TIMEOUT 600 RUN_SERIAL TR
 # debootstrap (the fixture; COST starts it first, it is the longest entry), a cluster of containers
 # with CURVE keys as secrets, a worker killed and the master stopped and resumed, and deploy/k8s under
 # `podman kube play`; results compared with a local run. The cleanup entry removes every image.
+# Opt-in until the image builds within CI's time: it compiles evosig inside the image (docs/deployment.md).
+option(EVOSIG_CONTAINER_TESTS "Register the container tests (builds the image with podman; long)" OFF)
+if(EVOSIG_CONTAINER_TESTS)
 add_test(NAME container_image COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/container/test_image.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(container_image PROPERTIES TIMEOUT 2700 COST 100000 FIXTURES_SETUP container_image
   LABELS "container;root")
@@ -93,6 +96,7 @@ set_tests_properties(container_cluster container_kube_play PROPERTIES TIMEOUT 18
 add_test(NAME container_image_cleanup COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/container/remove_images.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(container_image_cleanup PROPERTIES TIMEOUT 300 FIXTURES_CLEANUP container_image
   LABELS "container;root")
+endif()
 
 # Install like a real program: the installed binaries run the smoke experiment and write the report.
 # The demo's report (from a finished demo run kept in tests/data/demo_run) in headless Chromium.
