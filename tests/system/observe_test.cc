@@ -201,9 +201,14 @@ TEST(StatusTest, RunningStoppedAndKilled) {
   {
     Process master({kMaster, "resume", dir.string(), "--local-workers", "1", "--no-report"},
                    (dir / "master.out").string());
-    // Running again, and far enough for a champion (the partial report then plays it).
-    const fs::path champion = dir / "results/champions/direct_r00.genome.json";
-    for (int i = 0; i < 6000 && (status().exit_code != 0 || !fs::exists(champion)); ++i)
+    // Running again, and far enough for a champion (the partial report then plays it). Its part row is
+    // the last of the champion's three files to be written (genome, result, row), so wait for that.
+    const fs::path champion_row = dir / "results/parts/champion_direct_r00.csv";
+    const auto champion_written = [&] {
+      const std::string row = fs::exists(champion_row) ? ReadFile(champion_row) : "";
+      return !row.empty() && row.back() == '\n';
+    };
+    for (int i = 0; i < 6000 && (status().exit_code != 0 || !champion_written()); ++i)
       ASSERT_EQ(master.Wait(std::chrono::milliseconds(20)), -1) << "the resumed master ended before it was observed";
     master.Signal(SIGKILL);
     master.Wait(std::chrono::seconds(10));
