@@ -21,41 +21,9 @@ void SyncDirectory(const std::filesystem::path& dir) {
 
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view content,
                          const std::function<void()>& before_rename) {
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  const std::string tmp = path.string() + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
-  std::size_t written = 0;
-  while (written < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int error = errno;
-      ::close(fd);
-      if (IsNoSpace(error)) {
-        ::unlink(tmp.c_str());  // the file it replaces stays whole; give back what the attempt took
-        throw DiskFull(path, content.size());
-      }
-      throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(error));
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  // A failed fsync is not retried: the page cache may already have dropped the data.
-  if (::fsync(fd) != 0) {
-    const int error = errno;
-    ::close(fd);
-    if (IsNoSpace(error)) {
-      ::unlink(tmp.c_str());
-      throw DiskFull(path, content.size());
-    }
-    throw std::runtime_error("cannot sync " + tmp + ": " + std::strerror(error));
-  }
-  ::close(fd);
-  if (before_rename) before_rename();
-  std::error_code error;
-  std::filesystem::rename(tmp, path, error);
-  if (error) throw std::runtime_error("cannot rename " + tmp + " to " + path.string() + ": " + error.message());
-  SyncDirectory(path.parent_path());
+  AtomicFileWriter writer(path);
+  writer.Append(content);
+  writer.Commit(before_rename);
 }
 
 AtomicFileWriter::AtomicFileWriter(std::filesystem::path path) : path_(std::move(path)), tmp_(path_.string() + ".tmp") {
@@ -85,7 +53,8 @@ void AtomicFileWriter::Append(std::string_view bytes) {
   bytes_ += bytes.size();
 }
 
-void AtomicFileWriter::Commit() {
+void AtomicFileWriter::Commit(const std::function<void()>& before_rename) {
+  // A failed fsync is not retried: the page cache may already have dropped the data.
   if (::fsync(fd_) != 0) {
     const int error = errno;
     if (IsNoSpace(error)) throw DiskFull(path_, bytes_);
@@ -93,6 +62,7 @@ void AtomicFileWriter::Commit() {
   }
   ::close(fd_);
   fd_ = -1;
+  if (before_rename) before_rename();
   std::error_code error;
   std::filesystem::rename(tmp_, path_, error);
   if (error) throw std::runtime_error("cannot rename " + tmp_ + " to " + path_.string() + ": " + error.message());

@@ -25,7 +25,8 @@ class AtomicFileWriter {
   AtomicFileWriter(const AtomicFileWriter&) = delete;
   AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
   void Append(std::string_view bytes);
-  void Commit();
+  // `before_rename` runs between the durable temporary file and the rename (tests simulate a crash there).
+  void Commit(const std::function<void()>& before_rename = {});
 
  private:
   std::filesystem::path path_;
