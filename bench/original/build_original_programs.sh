@@ -20,6 +20,10 @@
 #   9. pareto_front_constrsort.hpp: one call added at the end of ParetoFrontConstraintSort::refresh,
 #      evosig_log_population(ea) (bench/original/evosig_population_log.hpp): writes the parents' objectives,
 #      positions and CPPN sizes to RESDIR/population.dat after every epoch; it reads, never writes
+#  10. robdyn environment.hh: Environment::next_step calls checked_space_collide (bench/original/
+#      evosig_ode_errors.hpp) instead of dSpaceCollide, and ODE's error handlers throw: a simulation that
+#      blew up throws an int, which the authors' Simu catches (the robot is dead), instead of failing an
+#      ODE check that aborts the program (Debian's ODE has its checks on; one such genome ended a run)
 # Build: -DNO_PARALLEL (sferes2-2014's parallel.hpp needs TBB's task_scheduler_init, which Debian 12's
 # oneTBB no longer has; eval::Eval then evaluates one individual after another, as eval::Parallel's
 # p_for would in a single thread), -DNO_OSG -DNO_MPI -DEIGEN3_ENABLED -DNDEBUG, the fidelity flags of
@@ -89,6 +93,15 @@ patch_sed "$EXP/pareto_front_constrsort.hpp" \
   "evosig observer: write the parent population to population.dat after every epoch (reads only)"
 patch_sed "$EXP/pareto_front_constrsort.hpp" 's|#define ANGLE_THRESHOLD 1.0 //DEGREES|#include "evosig_population_log.hpp"\n#define ANGLE_THRESHOLD 1.0 //DEGREES|' \
   "include of the observer"
+# 10. A blown-up simulation kills the robot, not the program.
+patch_ode_errors() {  # $1 = robdyn/src/ode
+  cp "$HERE/evosig_ode_errors.hpp" "$1/"
+  patch_sed "$1/environment.hh" 's|^#include <ode/ode.h>$|#include <ode/ode.h>\n#include "evosig_ode_errors.hpp"|' \
+    "include of evosig's ODE error handling"
+  patch_sed "$1/environment.hh" 's|dSpaceCollide(_space_id, (void \*)this, &_near_callback);|evosig_bench::checked_space_collide(_space_id, (void *)this, \&_near_callback);|' \
+    "evosig: a geom's box beyond 1e6 m or not finite throws an int before collide() (the authors' Simu catches it: dead robot), and ODE errors throw, instead of an ODE check aborting the program"
+}
+patch_ode_errors "$SRC/robdyn/src/ode"
 
 ODE_CFLAGS=$(pkg-config --cflags ode 2>/dev/null || true)
 ODE_LIBS=$(pkg-config --libs ode 2>/dev/null || echo -lode)
@@ -132,6 +145,7 @@ build_cpgfb() {
   patch_sed "$X/pareto_front_constrsort.hpp" \
     's|show_all(\*(this->_log_file), ea.gen());|{ show_all(*(this->_log_file), ea.gen()); evosig_log_population(ea); }|' "evosig observer"
   patch_sed "$X/pareto_front_constrsort.hpp" 's|#define ANGLE_THRESHOLD 1.0 //DEGREES|#include "evosig_population_log.hpp"\n#define ANGLE_THRESHOLD 1.0 //DEGREES|' "include of the observer"
+  patch_ode_errors "$S/robdyn/src/ode"
   # C++11 and later refuse an in-class float initialiser without constexpr (g++ 4.x accepted it).
   local f
   # Headers only: a function-local 'static const float' (servo.cc) is fine and may not be constant.
