@@ -83,8 +83,9 @@ set_tests_properties(deploy_slurm_multinode PROPERTIES TIMEOUT 600 RUN_SERIAL TR
 # debootstrap (the fixture; COST starts it first, it is the longest entry), a cluster of containers
 # with CURVE keys as secrets, a worker killed and the master stopped and resumed, and deploy/k8s under
 # `podman kube play`; results compared with a local run. The cleanup entry removes every image.
-# Opt-in until the image builds within CI's time: it compiles evosig inside the image (docs/deployment.md).
-option(EVOSIG_CONTAINER_TESTS "Register the container tests (builds the image with podman; long)" OFF)
+# The image holds this build's programs (build-image.sh --binaries); they need root and podman, so
+# they are an option that tests/run.sh (the test command, CI) turns on.
+option(EVOSIG_CONTAINER_TESTS "Register the container tests (root, podman: builds the image, runs containers)" OFF)
 if(EVOSIG_CONTAINER_TESTS)
 add_test(NAME container_image COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/container/test_image.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(container_image PROPERTIES TIMEOUT 2700 COST 100000 FIXTURES_SETUP container_image

@@ -3,6 +3,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/install-deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
+# The container tests (the image, a cluster of containers, kube play) need root and podman, which
+# install-deps.sh has just installed.
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DEVOSIG_CONTAINER_TESTS=ON > /dev/null
 cmake --build build -j"$(nproc)"
 ctest --test-dir build --output-on-failure -j"$(nproc)" "$@"

@@ -15,6 +15,12 @@
 # manifests under `podman kube play`); deploy/k8s/check_manifests.py checks statically that the build
 # stage uses deploy/install-deps.sh and that RUNTIME_PACKAGES covers every library the binaries link.
 ARG BASE=debian:12-slim
+#
+# Two targets share the runtime stage. The default (the last stage) compiles the programs in the
+# build stage, from the context. `--target prebuilt` takes them instead from a build context named
+# `binaries`, a directory laid out as /usr/local/... (deploy/docker/build-image.sh --binaries BUILD_DIR
+# makes it from a build tree of the same commit on Debian 12): CI builds the image from the binaries it
+# has just built and tested, rather than compiling them a second time. Unused stages are skipped.
 
 # ---- build stage: the build packages of every developer machine (deploy/install-deps.sh) ----
 FROM ${BASE} AS build
@@ -32,18 +38,22 @@ RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DEVOSIG_BUILD_TESTS=OFF -DE
  && install -D -m 644 master/report/replays.py /out/usr/local/share/evosig/replays.py
 
 # ---- runtime stage: only the shared libraries the binaries link, plus the report's Python ----
-FROM ${BASE}
+FROM ${BASE} AS runtime
 # Every package that provides a library in `objdump -p evosig-* | grep NEEDED` (check_manifests.py
 # verifies this against ldd + dpkg -S), plus the report's interpreter and modules and three.js (libjs-three,
 # inlined into the report's 3-D replays). libc6, libgcc-s1
 # and libstdc++6 are in any Debian 12 base already; they are listed to make the set explicit.
-ARG RUNTIME_PACKAGES="libc6 libgcc-s1 libstdc++6 libode8 libzmq5 libprotobuf32 libspdlog1.10 libfmt9 libjemalloc2 python3 python3-numpy python3-matplotlib libjs-three"
+# python3-munkres: matplotlib needs python3-fonttools, which depends on `python3-scipy | python3-munkres`;
+# apt takes the first, and scipy's hard dependency python3-pythran brings g++, python3-dev and
+# libboost-dev. Naming munkres satisfies the choice without them (the report uses no scipy).
+ARG RUNTIME_PACKAGES="libc6 libgcc-s1 libstdc++6 libode8 libzmq5 libprotobuf32 libspdlog1.10 libfmt9 libjemalloc2 python3 python3-numpy python3-matplotlib python3-munkres libjs-three"
+# apt-get clean: debian:12-slim drops downloaded packages by its apt configuration, the debootstrap
+# base does not (149 MB of .deb files otherwise stay in the image).
 RUN apt-get update -qq \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $RUNTIME_PACKAGES \
- && rm -rf /var/lib/apt/lists/* \
+ && apt-get clean && rm -rf /var/lib/apt/lists/* \
  && groupadd --gid 10001 evosig && useradd --uid 10001 --gid 10001 --home-dir /data --no-create-home evosig \
  && install -d -o 10001 -g 10001 /data
-COPY --from=build /out/ /
 ENV EVOSIG_REPORT_SCRIPT=/usr/local/share/evosig/make_report.py \
     MPLCONFIGDIR=/tmp
 USER 10001:10001
@@ -54,3 +64,11 @@ WORKDIR /data
 EXPOSE 5555
 # No ENTRYPOINT: the command names the program (evosig-master ... or evosig-worker ...).
 CMD ["evosig-master", "--help"]
+
+# ---- the image with the programs of a build tree (build-image.sh --binaries; CI) ----
+FROM runtime AS prebuilt
+COPY --from=binaries / /
+
+# ---- the image (the default target): the programs compiled in the build stage ----
+FROM runtime
+COPY --from=build /out/ /

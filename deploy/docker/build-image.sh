@@ -5,6 +5,7 @@
 # see docs/deployment.md, "Containers".)
 #
 #   deploy/docker/build-image.sh [--tag evosig:dev] [--cache DIR] [--mirror URL] [--base IMAGE]
+#                                [--binaries BUILD_DIR]
 #
 #   --tag     the image to build (default evosig:dev); master and workers run this one image
 #   --cache   where the base root filesystem is kept between runs (default build/container/base);
@@ -12,6 +13,9 @@
 #   --mirror  the Debian mirror for debootstrap and for apt inside the image (default: the one
 #             this machine's apt uses, from /etc/apt/sources.list*, else http://deb.debian.org/debian)
 #   --base    use this base image instead of making one (e.g. debian:12-slim, if a registry is reachable)
+#   --binaries put the programs of this build tree (of this checkout, built on Debian 12) in the image
+#             instead of compiling them in the Dockerfile's build stage (its target `prebuilt`):
+#             what CI does with the binaries it has just built and tested; the runtime stage is the same
 #
 # Needs root, podman (buildah inside), debootstrap (deploy/install-deps.sh installs them), and the
 # mirror. Prints how long each step took and the image's size. The base image it imports is
@@ -26,13 +30,15 @@ tag=evosig:dev
 cache=$repo/build/container/base
 mirror=""
 base=""
+binaries=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --tag) tag=$2; shift 2 ;;
     --cache) cache=$2; shift 2 ;;
     --mirror) mirror=$2; shift 2 ;;
     --base) base=$2; shift 2 ;;
-    -h | --help) sed -n '2,21p' "$0"; exit 0 ;;
+    --binaries) binaries=$(realpath -m "$2"); shift 2 ;;
+    -h | --help) sed -n '2,25p' "$0"; exit 0 ;;
     *) echo "build-image: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -112,11 +118,28 @@ EOF
   say "imported as $base in $(($(date +%s) - t1)) s"
 fi
 
+from=()
+if [ -n "$binaries" ]; then
+  # The layout the build stage installs (/out of the Dockerfile): the two programs and the report.
+  for f in master/evosig-master worker/evosig-worker; do
+    [ -x "$binaries/$f" ] || die "--binaries $binaries: no $f there (build evosig-master and evosig-worker)"
+  done
+  prebuilt=$(mktemp -d "${TMPDIR:-/tmp}/evosig-prebuilt.XXXXXX")
+  trap 'rm -rf "$prebuilt"' EXIT
+  install -D -m 755 "$binaries/master/evosig-master" "$prebuilt/usr/local/bin/evosig-master"
+  install -D -m 755 "$binaries/worker/evosig-worker" "$prebuilt/usr/local/bin/evosig-worker"
+  for py in make_report.py replays.py; do
+    install -D -m 644 "$repo/master/report/$py" "$prebuilt/usr/local/share/evosig/$py"
+  done
+  from=(--target prebuilt --build-context "binaries=$prebuilt")
+  say "the programs from $binaries (target prebuilt), not compiled in the image"
+fi
+
 t2=$(date +%s)
-say "podman build -f deploy/docker/Dockerfile --build-arg BASE=$base -t $tag $repo"
+say "podman build -f deploy/docker/Dockerfile --build-arg BASE=$base ${from[*]} -t $tag $repo"
 # --network host: the build's apt talks to the mirror from the host's network (no NAT rules made);
 # --pull never: the base is local; the ignore file keeps build trees (and this cache) out of the context.
-podman build --pull=never --network host --build-arg "BASE=$base" \
+podman build --pull=never --network host --build-arg "BASE=$base" "${from[@]}" \
   --ignorefile "$here/Dockerfile.dockerignore" -f "$here/Dockerfile" -t "$tag" "$repo"
 built=$(($(date +%s) - t2))
 size=$(podman image inspect --format '{{.Size}}' "$tag")

@@ -12,8 +12,10 @@ template and a targetPort the pod declares; PVC access modes and storage request
 Secret items that exist; kustomization resources that exist) and evosig's own contract (master
 grace period >= 60 s and run-or-resume, workers connecting to the master Service's port).
 
-Dockerfile (deploy/docker/Dockerfile): debian:12-slim stages (directly or as the default of ARG
-BASE), the build stage runs
+Dockerfile (deploy/docker/Dockerfile): the stages build and runtime start from debian:12-slim
+(directly or as the default of ARG BASE); the two targets, prebuilt and the last (default) one, are
+the runtime stage plus only a COPY of the programs (from a build context, from the build stage); the
+build stage runs
 deploy/install-deps.sh, no package list of its own in the build stage; with --build, the runtime
 stage's RUNTIME_PACKAGES equals the Debian packages providing the libraries the binaries link
 directly (objdump NEEDED -> ldd path -> dpkg -S), plus the report's Python packages.
@@ -40,8 +42,10 @@ DNS1123_LABEL = re.compile(r"^[a-z0-9]([-a-z0-9]*[a-z0-9])?$")
 CONFIG_KEY = re.compile(r"^[-._a-zA-Z0-9]+$")
 VOLUME_SOURCES = {"persistentVolumeClaim", "configMap", "secret", "emptyDir", "hostPath", "projected",
                   "downwardAPI", "nfs", "csi", "ephemeral"}
-# What the report needs besides the binaries' libraries: its interpreter and modules, and three.js.
-REPORT_PYTHON = {"python3", "python3-numpy", "python3-matplotlib", "libjs-three"}
+# What the report needs besides the binaries' libraries: its interpreter and modules, and three.js;
+# python3-munkres settles fonttools' `python3-scipy | python3-munkres` without scipy (and the g++
+# that scipy's pythran brings).
+REPORT_PYTHON = {"python3", "python3-numpy", "python3-matplotlib", "python3-munkres", "libjs-three"}
 
 problems = []
 
@@ -380,19 +384,31 @@ def check_dockerfile(build_dir):
         problem(where, f"cannot read: {e}")
         return
     preamble, *stages = re.split(r"(?m)^FROM ", text)
-    if len(stages) < 2:
-        problem(where, "needs a build stage and a runtime stage")
+    named = {}
+    for s in stages:
+        m = re.match(r"(\S+)(?: AS (\S+))?", s)
+        named[m.group(2) or "(the image)"] = (m.group(1), s)
+    if [n for n in named if n not in ("build", "runtime", "prebuilt", "(the image)")] or len(named) != len(stages) \
+            or set(named) != {"build", "runtime", "prebuilt", "(the image)"} or "AS" in stages[-1].split("\n")[0]:
+        problem(where, "needs the stages build, runtime, prebuilt and an unnamed last one (the default target), "
+                       f"has {[s.splitlines()[0] for s in stages]}")
         return
-    # Both stages start from the same Debian 12: debian:12-slim, or ${BASE} defaulting to it (the
+    # build and runtime start from the same Debian 12: debian:12-slim, or ${BASE} defaulting to it (the
     # base build-image.sh makes with debootstrap when no registry is reachable).
     base_default = re.search(r"(?m)^ARG BASE=(\S+)$", preamble)
     if base_default and base_default.group(1) != "debian:12-slim":
         problem(where, f"ARG BASE must default to debian:12-slim, not {base_default.group(1)}")
-    for s in stages:
-        image = s.split()[0]
+    for name in ("build", "runtime"):
+        image = named[name][0]
         if image != "debian:12-slim" and not (image == "${BASE}" and base_default):
-            problem(where, f"stage does not start FROM debian:12-slim (or ${{BASE}} defaulting to it): {s.splitlines()[0]}")
-    build, runtime = stages[0], stages[-1]
+            problem(where, f"stage {name} does not start FROM debian:12-slim (or ${{BASE}} defaulting to it)")
+    build, runtime = named["build"][1], named["runtime"][1]
+    # Both targets are the runtime stage plus the programs: compiled (the default), or a build tree's.
+    for name, source in (("(the image)", "build"), ("prebuilt", "binaries")):
+        image, text_of = named[name]
+        body = [l for l in text_of.splitlines()[1:] if l.strip() and not l.startswith("#")]
+        if image != "runtime" or body != [f"COPY --from={source} {'/out/' if source == 'build' else '/'} /"]:
+            problem(where, f"stage {name} must be FROM runtime with only COPY --from={source}")
     if "install-deps.sh" not in build or not re.search(r"(?m)^RUN .*install-deps\.sh", build):
         problem(where, "the build stage must RUN deploy/install-deps.sh")
     if re.search(r"apt-get install", build):
@@ -400,8 +416,6 @@ def check_dockerfile(build_dir):
     for target in ("evosig-master", "evosig-worker"):
         if target not in build:
             problem(where, f"the build stage does not build {target}")
-        if target not in runtime and "COPY --from=build" not in runtime:
-            problem(where, f"the runtime stage does not get {target}")
     pkgs = dockerfile_runtime_packages(runtime)
     if pkgs is None:
         problem(where, 'the runtime stage needs ARG RUNTIME_PACKAGES="..."')

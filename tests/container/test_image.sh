@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The image, built as a user would (deploy/docker/build-image.sh: a Debian 12 base made with
 # debootstrap, cached under BUILD_DIR/container/base, then deploy/docker/Dockerfile), and checked:
+# (the programs are BUILD_DIR's, just built and tested: build-image.sh --binaries; with
+# EVOSIG_IMAGE_FROM_SOURCE=1 the Dockerfile's build stage compiles them, as without --binaries),
 # both programs run in it as user 10001, every library they link is there, the report's Python
 # modules and three.js are there, and the image saves as the docker-archive an HPC site converts
 # (Apptainer/Singularity `build x.sif docker-archive:x.tar`). Prints the build time and the size.
@@ -15,9 +17,12 @@ NAME=container-image
 ct_setup "${1:-}"
 command -v debootstrap > /dev/null || fatal "debootstrap is missing: run deploy/install-deps.sh"
 
-say "building $CT_IMAGE with deploy/docker/build-image.sh"
+from=(--binaries "$build")
+[ "${EVOSIG_IMAGE_FROM_SOURCE:-0}" = 1 ] && from=()
+say "building $CT_IMAGE with deploy/docker/build-image.sh ${from[*]}"
 t0=$(date +%s)
-bash "$ct_repo/deploy/docker/build-image.sh" --tag "$CT_IMAGE" --cache "$build/container/base" > "$tmp/build.log" 2>&1
+bash "$ct_repo/deploy/docker/build-image.sh" --tag "$CT_IMAGE" --cache "$build/container/base" "${from[@]}" \
+  > "$tmp/build.log" 2>&1
 rc=$?
 grep '^\[build-image\]' "$tmp/build.log"
 [ "$rc" -eq 0 ] || { tail -n 30 "$tmp/build.log"; fatal "build-image.sh failed (exit $rc)"; }
@@ -38,11 +43,12 @@ run python3 -c 'import numpy, matplotlib; matplotlib.use("Agg"); import matplotl
 run sh -c 'ls -d /src /build /usr/include/ode /usr/include/zmq.h 2> /dev/null; command -v cmake' > "$tmp/leak" 2>&1
 [ -s "$tmp/leak" ] && fail "the image holds build-stage content: $(head -3 "$tmp/leak" | tr '\n' ' ')" \
   || pass "no source, build tree, cmake or build-dependency header in the image"
-# Known, not yet fixed (docs/deployment.md): Debian 12's python3-matplotlib pulls python3-scipy, whose
-# hard dependency python3-pythran brings g++, python3-dev and libboost-dev into the runtime stage.
-# Printed, so that the day it is fixed shows here.
-cxx=$(run sh -c 'command -v c++' 2> /dev/null)
-say "a C++ compiler in the image (matplotlib -> scipy -> pythran): ${cxx:-none}"
+# No compiler: matplotlib -> fonttools -> (scipy | munkres); scipy's pythran would bring g++ (the
+# Dockerfile names python3-munkres to prevent it).
+cxx=$(run sh -c 'command -v c++ cc g++ gcc' 2> /dev/null)
+[ -z "$cxx" ] && pass "no compiler in the image" || fail "a compiler is in the image: $cxx"
+size=$(podman image inspect --format '{{.Size}}' "$CT_IMAGE")
+say "image size $((size / 1000000)) MB"
 
 podman save --format docker-archive -o "$tmp/evosig.tar" "$CT_IMAGE" > /dev/null 2>&1 \
   && tar -xOf "$tmp/evosig.tar" manifest.json 2> /dev/null | grep -q "evosig:dev" \
