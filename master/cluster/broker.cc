@@ -154,6 +154,12 @@ void Broker::Handle(const std::string& identity, const zmq::message_t& frame, st
   }
 }
 
+std::size_t Broker::worker_slots() const {
+  std::size_t slots = 0;
+  for (const auto& [identity, worker] : workers_) slots += worker.capacity;
+  return slots;
+}
+
 void Broker::OnHello(const std::string& identity, const v1::Envelope& envelope) {
   const v1::Hello& hello = envelope.hello();
   std::string reason = VersionMismatch(envelope);

@@ -64,6 +64,8 @@ class Broker {
   void ShutdownWorkers(const std::string& reason);
 
   std::size_t worker_count() const { return workers_.size(); }
+  // The connected workers' summed capacity: how many tasks they can hold at once.
+  std::size_t worker_slots() const;
   std::size_t outstanding() const { return tasks_.size(); }
   std::size_t queued() const { return queue_.size(); }
   std::vector<WorkerView> Workers() const;

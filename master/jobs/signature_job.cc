@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <functional>
 #include <stdexcept>
 
 #include "common/genome/encoding.h"
@@ -27,39 +28,57 @@ SignatureJob::SignatureJob(std::shared_ptr<const ExperimentContext> context, v1:
       champion_(champion),
       parent_(std::move(champion_result)),
       done_(done) {
+  const auto& signature = context_->config.signature();
+  size_ = static_cast<std::size_t>(signature.intensities_size()) * signature.mutants();
+  if (done_) return;  // nothing left to evaluate or write: its mutants are never made
+  for (double k : signature.intensities())
+    predicted_unchanged_.push_back(evolution::UnchangedProbability(champion_, context_->variation, k));
+  // What each mutant's row records; the genomes themselves are made again by Batch().
+  Generate([this](v1::Genome&&, double k, std::uint32_t draws, bool unchanged) {
+    intensities_.push_back(k);
+    draws_.push_back(draws);
+    unchanged_.push_back(unchanged);
+  });
+}
+
+void SignatureJob::Generate(const std::function<void(v1::Genome&&, double, std::uint32_t, bool)>& each) const {
   // One application of the mutation operator per mutant (protocol §6.3), from the job's own stream.
   Rng rng(context_->SeedFor(key()));
   const auto& signature = context_->config.signature();
   const bool redraw = signature.unchanged_mutants() == v1::UNCHANGED_MUTANTS_REDRAW;
-  const std::string champion_identity = GenomeIdentity(champion);
+  const std::string champion_identity = GenomeIdentity(champion_);
+  std::size_t made = 0;
   for (double k : signature.intensities()) {
-    predicted_unchanged_.push_back(evolution::UnchangedProbability(champion, context_->variation, k));
-    for (std::uint32_t m = 0; m < signature.mutants(); ++m) {
-      v1::Genome mutant = champion;
+    for (std::uint32_t m = 0; m < signature.mutants(); ++m, ++made) {
+      v1::Genome mutant = champion_;
       evolution::MutateGenome(mutant, context_->variation, k, rng);
       std::uint32_t draws = 1;
       bool unchanged = GenomeIdentity(mutant) == champion_identity;
       if (redraw && unchanged) {
         // The mutant's own stream: the other mutants, and the job stream, stay as KEEP makes them.
-        Rng own(context_->SeedFor(fmt::format("{}/redraw/{}", key(), mutants_.size())));
+        Rng own(context_->SeedFor(fmt::format("{}/redraw/{}", key(), made)));
         while (unchanged) {
           if (draws == kMaxRedraws)
             throw std::runtime_error(fmt::format(
                 "{}: signature.unchanged_mutants REDRAW: {} calls of the mutation operator at k = {} all left the "
                 "champion unchanged; its mutation probabilities are (close to) zero",
                 key(), draws, k));
-          mutant = champion;
+          mutant = champion_;
           evolution::MutateGenome(mutant, context_->variation, k, own);
           ++draws;
           unchanged = GenomeIdentity(mutant) == champion_identity;
         }
       }
-      mutants_.push_back(std::move(mutant));
-      intensities_.push_back(k);
-      draws_.push_back(draws);
-      unchanged_.push_back(unchanged);
+      each(std::move(mutant), k, draws, unchanged);
     }
   }
+}
+
+std::vector<v1::Genome> SignatureJob::Mutants() const {
+  std::vector<v1::Genome> mutants;
+  mutants.reserve(size_);
+  Generate([&](v1::Genome&& mutant, double, std::uint32_t, bool) { mutants.push_back(std::move(mutant)); });
+  return mutants;
 }
 
 void SignatureJob::Save(v1::JobState& state) {
@@ -77,7 +96,8 @@ std::string SignatureJob::key() const {
 
 std::vector<TaskSpec> SignatureJob::Batch() {
   std::vector<TaskSpec> batch;
-  for (const auto& m : mutants_) batch.push_back({m, {}});
+  batch.reserve(size_);
+  Generate([&](v1::Genome&& mutant, double, std::uint32_t, bool) { batch.push_back({std::move(mutant), {}}); });
   return batch;
 }
 
@@ -94,6 +114,10 @@ void SignatureJob::Complete(std::vector<v1::EvaluationResult> results) {
   }
   rows.Sync();
   done_ = true;
+  // Nothing more reads them: a finished job is only saved (by its champion) until the run ends.
+  std::vector<double>().swap(intensities_);
+  std::vector<std::uint32_t>().swap(draws_);
+  std::vector<bool>().swap(unchanged_);
 }
 
 std::string SignatureJob::Row(std::size_t i, std::uint32_t index, const v1::EvaluationResult& r) const {

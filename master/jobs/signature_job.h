@@ -7,6 +7,7 @@
 // mutants, and the job stream, are the same under both.
 #pragma once
 
+#include <functional>
 #include <memory>
 
 #include "master/config/context.h"
@@ -28,13 +29,16 @@ class SignatureJob : public Job {
   void Complete(std::vector<v1::EvaluationResult> results) override;
   // The champion's outcome (intact robot): a mutant no mutation changed is the champion again.
   std::vector<KnownResult> KnownResults() const override { return {{&champion_, {}, false, &parent_}}; }
-  std::uint64_t evaluations_done() const override { return done_ ? mutants_.size() : 0; }
+  std::uint64_t evaluations_done() const override { return done_ ? size_ : 0; }
   void Save(v1::JobState& state) override;
 
-  // The mutants (intensity-major, in config order), regenerated from the job's seed, and their intensities.
-  const std::vector<v1::Genome>& mutants() const { return mutants_; }
+  // The mutants (intensity-major, in config order), made again from the job's seed at each call:
+  // the job keeps no genomes (at the paper's width 100 jobs x 3,000 mutants, ~0.3 GB, would be
+  // held from when evolution ends until the run does). Batch() is the same mutants as TaskSpecs.
+  std::vector<v1::Genome> Mutants() const;
+  // Each mutant's intensity, operator calls (1 under KEEP) and whether its genome is the
+  // champion's; made with the job, released once it has completed (and never made when restored done).
   const std::vector<double>& intensities() const { return intensities_; }
-  // Operator calls behind each mutant (1 under KEEP) and whether its genome is the champion's.
   const std::vector<std::uint32_t>& draws() const { return draws_; }
   const std::vector<bool>& unchanged() const { return unchanged_; }
   // The signature.csv row of mutant `i` (the `index`-th at its intensity) with result `r`.
@@ -46,7 +50,10 @@ class SignatureJob : public Job {
   std::uint32_t replicate_;
   v1::Genome champion_;
   v1::EvaluationResult parent_;
-  std::vector<v1::Genome> mutants_;  // intensity-major, in config order
+  // Calls `each` with every mutant in order (intensity-major), its intensity, calls and whether unchanged.
+  void Generate(const std::function<void(v1::Genome&&, double, std::uint32_t, bool)>& each) const;
+
+  std::size_t size_ = 0;             // mutants: intensities x signature.mutants
   std::vector<double> intensities_;  // of each mutant
   std::vector<std::uint32_t> draws_;
   std::vector<bool> unchanged_;

@@ -103,7 +103,7 @@ void PlanMutant(std::shared_ptr<const ExperimentContext> c, const ReplayTarget& 
   plan.description = fmt::format("mutant {} at k = {} of the champion of {} {}", t.mutant, t.intensity,
                                  EncodingName(t.encoding), ReplicateLabel(t.replicate));
   // batch_number() is not const; a signature job has one batch, number 0.
-  plan.task = TaskOf({job->mutants()[position], {}}, c->config.simulation(),
+  plan.task = TaskOf({job->Mutants()[position], {}}, c->config.simulation(),
                      TaskSeed(c->config.seed(), job->key(), 0, position));
   plan.row_file = c->parts_dir / fmt::format("signature_{}.csv", RunLabel(t));
   for (const auto& line : CompleteLines(Required(plan.row_file, plan.description + " (signature not finished?)"))) {

@@ -25,11 +25,13 @@ v1::EvaluationResult FailedEvaluation(const v1::EvaluationTask& task, const std:
   return r;
 }
 
-Scheduler::Scheduler(Broker& broker, const v1::ExperimentConfig& config, std::uint64_t seed)
+Scheduler::Scheduler(Broker& broker, const v1::ExperimentConfig& config, std::uint64_t seed, AdmissionWindow window)
     : broker_(broker),
       config_(config),
       seed_(seed),
-      reuse_(config.cluster().reuse_evaluations() && ReuseIsExact(config.simulation())) {
+      reuse_(config.cluster().reuse_evaluations() && ReuseIsExact(config.simulation())),
+      admission_(window),
+      window_(std::max<std::size_t>(1, window.For(broker.worker_slots()))) {
   // Task ids only need to be unique among what any worker may still answer, across restarts of
   // the master too, so each incarnation gets its own random prefix. They never reach a result.
   std::random_device entropy;
@@ -42,14 +44,42 @@ void Scheduler::Add(std::unique_ptr<Job> job, std::vector<v1::PartialResult> par
 }
 
 void Scheduler::Launch(std::size_t index, std::vector<v1::PartialResult> partial) {
-  std::vector<std::size_t> ready;
-  if (StartBatch(index, std::move(partial))) ready.push_back(index);
-  while (!ready.empty()) {
-    const std::size_t done = ready.back();
-    ready.pop_back();
-    for (std::size_t next : FinishBatch(done))
-      if (StartBatch(next, {})) ready.push_back(next);
+  starts_.push_back({index, std::move(partial)});
+  ++progress_.jobs_running;
+  Admit();
+}
+
+void Scheduler::Admit() {
+  while (owners_.size() < window_) {
+    if (!waiting_.empty()) {
+      Submit(waiting_.front().first, waiting_.front().second);
+      waiting_.pop_front();
+      continue;
+    }
+    if (starts_.empty()) break;
+    // The next batch is made only now, when the window has room for it: a job's TaskSpecs (and
+    // the mutants a signature job makes for them) exist only while its batch is about to go out.
+    PendingStart start = std::move(starts_.front());
+    starts_.pop_front();
+    if (!StartBatch(start.job, std::move(start.partial))) continue;
+    // Every result known without a worker: told at once; its next batch or follow-ups start
+    // next, before batches queued later (as they did when every batch started at once).
+    const std::vector<std::size_t> next = FinishBatch(start.job);
+    for (auto it = next.rbegin(); it != next.rend(); ++it) starts_.push_front({*it, {}});
+    progress_.jobs_running += next.size();
   }
+  most_outstanding_ = std::max(most_outstanding_, owners_.size());
+}
+
+void Scheduler::Submit(std::size_t index, std::size_t position) {
+  Job& job = *jobs_[index];
+  Running& running = running_.at(index);
+  v1::EvaluationTask task = TaskOf(std::move(running.specs[position]), config_.simulation(),
+                                   TaskSeed(seed_, job.key(), job.batch_number(), position));
+  const std::uint64_t id = id_prefix_ | (next_id_++ & 0xffffffffffffULL);
+  task.set_task_id(id);
+  owners_[id] = {index, position};
+  broker_.Submit(std::move(task));
 }
 
 bool Scheduler::StartBatch(std::size_t index, std::vector<v1::PartialResult> partial) {
@@ -65,7 +95,6 @@ bool Scheduler::StartBatch(std::size_t index, std::vector<v1::PartialResult> par
     running.results[p.position()] = std::move(*p.mutable_result());
     --running.missing;
   }
-  ++progress_.jobs_running;
   const std::string key = job.key();
   if (reuse_ && running.missing > 0) {
     std::vector<bool> have(batch.size());
@@ -87,15 +116,11 @@ bool Scheduler::StartBatch(std::size_t index, std::vector<v1::PartialResult> par
     running.reused = plan.reused;
   }
   if (running.missing == 0) return true;
-  for (std::size_t i = 0; i < batch.size(); ++i) {
-    if (running.results[i] || running.copy_of[i]) continue;
-    v1::EvaluationTask task =
-        TaskOf(std::move(batch[i]), config_.simulation(), TaskSeed(seed_, key, job.batch_number(), i));
-    const std::uint64_t id = id_prefix_ | (next_id_++ & 0xffffffffffffULL);
-    task.set_task_id(id);
-    owners_[id] = {index, i};
-    broker_.Submit(std::move(task));
-  }
+  // Queued behind every task already waiting, in position order: the order the broker would have
+  // received them in without a window.
+  for (std::size_t i = 0; i < batch.size(); ++i)
+    if (!running.results[i] && !running.copy_of[i]) waiting_.emplace_back(index, i);
+  running.specs = std::move(batch);
   return false;
 }
 
@@ -114,6 +139,7 @@ void Scheduler::Accept(CompletedTask& completed) {
     *shape.mutable_settings() = config_.simulation();
     shape.set_task_id(completed.task_id);
     running.results[position] = FailedEvaluation(shape, completed.failure);
+    running.results[position]->clear_task_id();  // as for a result: the id is this incarnation's
     ++progress_.evaluations_failed;
     recent_failures_.push_back({jobs_[index]->key(), completed.failure});
     if (recent_failures_.size() > kRecentFailures) recent_failures_.pop_front();
@@ -167,17 +193,20 @@ std::vector<std::size_t> Scheduler::FinishBatch(std::size_t index) {
 Scheduler::Outcome Scheduler::Run(const std::atomic<bool>& stop,
                                   const std::function<void(const SchedulerProgress&)>& tick,
                                   const std::function<void(const SchedulerProgress&)>& between_batches) {
+  window_ = std::max<std::size_t>(1, admission_.For(broker_.worker_slots()));
   const std::size_t initial = jobs_.size();  // StartBatch may add follow-ups
   for (std::size_t i = 0; i < initial; ++i) {
-    if (jobs_[i]->Finished() || running_.count(i)) continue;
+    if (jobs_[i]->Finished() || running_.count(i) || Pending(i)) continue;
     auto partial = std::move(restored_partial_[i]);
     restored_partial_.erase(i);
     Launch(i, std::move(partial));
   }
   auto last_tick = std::chrono::steady_clock::now();
-  while (!running_.empty()) {
+  while (!running_.empty() || !starts_.empty()) {
     if (stop) return Outcome::kStopped;
     for (auto& completed : broker_.Poll(std::chrono::milliseconds(100))) Accept(completed);
+    window_ = std::max<std::size_t>(1, admission_.For(broker_.worker_slots()));  // workers come and go
+    Admit();
     if (between_batches) between_batches(progress_);
     const auto now = std::chrono::steady_clock::now();
     if (now - last_tick >= std::chrono::seconds(1)) {
@@ -187,6 +216,12 @@ Scheduler::Outcome Scheduler::Run(const std::atomic<bool>& stop,
   }
   tick(progress_);
   return Outcome::kFinished;
+}
+
+bool Scheduler::Pending(std::size_t index) const {
+  for (const auto& start : starts_)
+    if (start.job == index) return true;
+  return false;
 }
 
 std::vector<v1::JobState> Scheduler::Snapshot() {
@@ -203,6 +238,8 @@ std::vector<v1::JobState> Scheduler::Snapshot() {
       *partial->mutable_result() = *running->second.results[p];
     }
   }
+  for (const auto& start : starts_)  // restored from a checkpoint, the batch not made again yet
+    for (const auto& p : start.partial) *states[start.job].add_partial() = p;
   return states;
 }
 

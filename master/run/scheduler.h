@@ -1,8 +1,15 @@
-// Runs many jobs at once over the broker: every job's current batch is in the queue together, so
-// workers never idle at one run's generation barrier. Results are stored by (job, position) and a
-// job is told its batch only when all of it is in, so arrival order never matters.
+// Runs many jobs at once over the broker: every job's current batch is queued together, so workers
+// never idle at one run's generation barrier. Results are stored by (job, position) and a job is
+// told its batch only when all of it is in, so arrival order never matters.
+//
+// Admission is bounded: at most a window of tasks is at the broker (queued or in flight); the rest
+// wait as the job's TaskSpecs, in submission order (FIFO over jobs, then positions), and become an
+// EvaluationTask (a copy of the simulation settings, ~2 KB with the broker's bookkeeping) only when
+// they go out. Without it the 100 signature jobs that start together at the paper's width put
+// 300,000 tasks at the broker at once (docs/deployment.md, "Rehearsing the paper's run").
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <deque>
@@ -37,11 +44,23 @@ struct FailureRecord {
   std::string reason;
 };
 
+// How many tasks may be at the broker at once: the larger of `minimum` and `per_worker_slot` times
+// the connected workers' summed capacity. The defaults: 10,000 is one generation of the paper's
+// whole evolution stage (100 runs x 100 individuals), so evolution is never held back, and is
+// ~20 MB of tasks; 4 per slot leaves every slot three tasks queued behind the one it runs, so on a
+// cluster too large for the minimum the broker never runs dry between two scheduler turns (a turn
+// takes at most one Poll, 100 ms, and ends early whenever something completes).
+struct AdmissionWindow {
+  std::size_t minimum = 10000;
+  std::size_t per_worker_slot = 4;
+  std::size_t For(std::size_t worker_slots) const { return std::max(minimum, per_worker_slot * worker_slots); }
+};
+
 class Scheduler {
  public:
   enum class Outcome { kFinished, kStopped };
 
-  Scheduler(Broker& broker, const v1::ExperimentConfig& config, std::uint64_t seed);
+  Scheduler(Broker& broker, const v1::ExperimentConfig& config, std::uint64_t seed, AdmissionWindow window = {});
 
   // Whether known results are reused: cluster.reuse_evaluations and an exact stepper.
   bool reusing() const { return reuse_; }
@@ -59,6 +78,12 @@ class Scheduler {
   void set_progress(const SchedulerProgress& progress) { progress_ = progress; }
 
   const std::vector<std::unique_ptr<Job>>& jobs() const { return jobs_; }
+  // Tasks at the broker now (queued or in flight), and the most there were at once.
+  std::size_t outstanding() const { return owners_.size(); }
+  std::size_t most_outstanding() const { return most_outstanding_; }
+  // Tasks of started batches not yet submitted, and batches not yet started (held back by the window).
+  std::size_t waiting() const { return waiting_.size(); }
+  std::size_t batches_waiting() const { return starts_.size(); }
   const SchedulerProgress& progress() const { return progress_; }
   // The newest failures of this session, oldest first (at most kRecentFailures).
   static constexpr std::size_t kRecentFailures = 10;
@@ -71,12 +96,22 @@ class Scheduler {
     std::vector<bool> reused_at;                      // positions filled without an evaluation
     std::size_t missing = 0;                          // results still expected from workers
     std::uint64_t reused = 0;
+    std::vector<TaskSpec> specs;  // the batch; a position's spec is moved out when it is submitted
   };
-  // Starts the job's batch and every batch that completes without a worker (all results known),
-  // and the follow-ups of jobs that finish so, without recursion.
+  struct PendingStart {
+    std::size_t job;
+    std::vector<v1::PartialResult> partial;
+  };
+  // Queues the job's batch to start (after every batch queued before it) and admits what fits.
   void Launch(std::size_t job_index, std::vector<v1::PartialResult> partial = {});
-  // True when the batch has every result already.
+  // Makes the job's batch and queues its tasks; true when the batch has every result already.
   bool StartBatch(std::size_t job_index, std::vector<v1::PartialResult> partial);
+  // Fills the window: waiting tasks first, oldest first, then the next batches to start (and the
+  // batches and follow-ups of those that complete without a worker), without recursion.
+  void Admit();
+  // Makes the position's EvaluationTask and hands it to the broker.
+  void Submit(std::size_t job_index, std::size_t position);
+  bool Pending(std::size_t job_index) const;
   // Tells the job its batch; returns the jobs whose next batch is to start (itself or follow-ups).
   std::vector<std::size_t> FinishBatch(std::size_t job_index);
   void Accept(CompletedTask& completed);  // takes the result
@@ -91,6 +126,11 @@ class Scheduler {
   std::unordered_map<std::size_t, Running> running_;  // by job index
   std::unordered_map<std::size_t, std::vector<v1::PartialResult>> restored_partial_;
   std::unordered_map<std::uint64_t, std::pair<std::size_t, std::size_t>> owners_;  // task id -> (job, position)
+  AdmissionWindow admission_;
+  std::size_t window_;  // admission_ for the workers connected at the last loop turn
+  std::size_t most_outstanding_ = 0;
+  std::deque<std::pair<std::size_t, std::size_t>> waiting_;  // (job, position) not yet submitted, FIFO
+  std::deque<PendingStart> starts_;                          // batches not yet made, FIFO
   SchedulerProgress progress_;
   std::deque<FailureRecord> recent_failures_;
 };

@@ -37,29 +37,32 @@ TEST(SignatureJob, KeepIsOneCallPerMutantFromTheJobStream) {
   const auto context = Context(v1::UNCHANGED_MUTANTS_KEEP);
   const SignatureJob job(context, v1::ENCODING_SUPG, 0, Champion(), v1::EvaluationResult());
   Rng rng(context->SeedFor(job.key()));
+  const auto mutants = job.Mutants();
+  ASSERT_EQ(mutants.size(), job.intensities().size());
   std::size_t clones = 0;
-  for (std::size_t i = 0; i < job.mutants().size(); ++i) {
+  for (std::size_t i = 0; i < mutants.size(); ++i) {
     v1::Genome expected = Champion();
     evolution::MutateGenome(expected, context->variation, job.intensities()[i], rng);
-    ASSERT_EQ(GenomeIdentity(job.mutants()[i]), GenomeIdentity(expected)) << i;
+    ASSERT_EQ(GenomeIdentity(mutants[i]), GenomeIdentity(expected)) << i;
     EXPECT_EQ(job.draws()[i], 1u);
     EXPECT_EQ(job.unchanged()[i], SameGenome(expected, Champion()));
     clones += job.unchanged()[i];
   }
-  EXPECT_GT(clones, job.mutants().size() / 10);  // a champion with clones, so REDRAW has work below
+  EXPECT_GT(clones, mutants.size() / 10);  // a champion with clones, so REDRAW has work below
 }
 
 TEST(SignatureJob, RedrawNeverYieldsTheChampionAndKeepsEveryChangedMutant) {
   const SignatureJob keep = Job(v1::UNCHANGED_MUTANTS_KEEP), redraw = Job(v1::UNCHANGED_MUTANTS_REDRAW);
-  ASSERT_EQ(keep.mutants().size(), redraw.mutants().size());
+  const auto keep_mutants = keep.Mutants(), redraw_mutants = redraw.Mutants();
+  ASSERT_EQ(keep_mutants.size(), redraw_mutants.size());
   const std::string champion = GenomeIdentity(Champion());
   std::size_t redrawn = 0, calls = 0;
-  for (std::size_t i = 0; i < redraw.mutants().size(); ++i) {
-    EXPECT_NE(GenomeIdentity(redraw.mutants()[i]), champion) << i;
+  for (std::size_t i = 0; i < redraw_mutants.size(); ++i) {
+    EXPECT_NE(GenomeIdentity(redraw_mutants[i]), champion) << i;
     EXPECT_FALSE(redraw.unchanged()[i]);
     calls += redraw.draws()[i];
     if (!keep.unchanged()[i]) {
-      EXPECT_EQ(GenomeIdentity(redraw.mutants()[i]), GenomeIdentity(keep.mutants()[i])) << i;
+      EXPECT_EQ(GenomeIdentity(redraw_mutants[i]), GenomeIdentity(keep_mutants[i])) << i;
       EXPECT_EQ(redraw.draws()[i], 1u);
     } else {
       EXPECT_GE(redraw.draws()[i], 2u);
@@ -67,11 +70,13 @@ TEST(SignatureJob, RedrawNeverYieldsTheChampionAndKeepsEveryChangedMutant) {
     }
   }
   EXPECT_GT(redrawn, 40u);
-  EXPECT_GT(calls, redraw.mutants().size() + redrawn);  // some needed a third call or more
+  EXPECT_GT(calls, redraw_mutants.size() + redrawn);  // some needed a third call or more
   // The same job made again (a resume, a replay) redraws the same mutants.
   const SignatureJob again = Job(v1::UNCHANGED_MUTANTS_REDRAW);
-  for (std::size_t i = 0; i < again.mutants().size(); ++i) {
-    EXPECT_EQ(GenomeIdentity(again.mutants()[i]), GenomeIdentity(redraw.mutants()[i]));
+  const auto again_mutants = again.Mutants();
+  ASSERT_EQ(again_mutants.size(), redraw_mutants.size());
+  for (std::size_t i = 0; i < again_mutants.size(); ++i) {
+    EXPECT_EQ(GenomeIdentity(again_mutants[i]), GenomeIdentity(redraw_mutants[i]));
     EXPECT_EQ(again.draws()[i], redraw.draws()[i]);
   }
 }
@@ -84,11 +89,34 @@ TEST(SignatureJob, RedrawCallsFollowTheGeometricLawOfTheClosedForm) {
   const double p = evolution::UnchangedProbability(Champion(), context->variation, 0.25);
   double sum = 0;
   std::size_t n = 0;
-  for (std::size_t i = 0; i < job.mutants().size(); ++i)
+  for (std::size_t i = 0; i < job.intensities().size(); ++i)
     if (job.intensities()[i] == 0.25) sum += job.draws()[i], ++n;
   ASSERT_EQ(n, 400u);
   const double mean = 1 / (1 - p), sd = std::sqrt(p) / (1 - p);
   EXPECT_NEAR(sum / n, mean, 4 * sd / std::sqrt(static_cast<double>(n))) << "P(unchanged) = " << p;
+}
+
+// The job keeps no genomes: every Batch() (a resume's too) makes the same mutants again, and a job
+// restored finished makes none (its rows are written), yet counts its evaluations.
+TEST(SignatureJob, BatchMakesTheSameMutantsAgainAndAJobRestoredFinishedMakesNone) {
+  for (auto mode : {v1::UNCHANGED_MUTANTS_KEEP, v1::UNCHANGED_MUTANTS_REDRAW}) {
+    SignatureJob job = Job(mode, 50);
+    const auto mutants = job.Mutants();
+    ASSERT_EQ(mutants.size(), 150u);  // 3 intensities in the smoke preset
+    const auto batch = job.Batch(), again = job.Batch();
+    ASSERT_EQ(batch.size(), mutants.size());
+    ASSERT_EQ(again.size(), mutants.size());
+    for (std::size_t i = 0; i < mutants.size(); ++i) {
+      EXPECT_EQ(GenomeIdentity(batch[i].genome), GenomeIdentity(mutants[i])) << i;
+      EXPECT_EQ(GenomeIdentity(again[i].genome), GenomeIdentity(mutants[i])) << i;
+      EXPECT_TRUE(batch[i].removed_legs.empty());
+    }
+    EXPECT_EQ(job.evaluations_done(), 0u);
+    const SignatureJob done(Context(mode, 50), v1::ENCODING_SUPG, 0, Champion(), v1::EvaluationResult(), true);
+    EXPECT_TRUE(done.Finished());
+    EXPECT_TRUE(done.intensities().empty());
+    EXPECT_EQ(done.evaluations_done(), 150u);
+  }
 }
 
 TEST(SignatureJob, RedrawWithAnOperatorThatNeverChangesAnythingIsAClearError) {

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 #include <functional>
+#include <mutex>
 #include <numeric>
 #include <set>
 #include <thread>
@@ -75,6 +76,11 @@ class ThreadedWorker {
   }
   std::size_t most_held() const { return most_held_; }
   std::size_t received() const { return received_; }
+  // The tags of the tasks received, in the order they arrived.
+  std::vector<double> received_tags() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return received_tags_;
+  }
 
  private:
   v1::Envelope OutcomeOf(const v1::EvaluationTask& task) {
@@ -114,6 +120,8 @@ class ThreadedWorker {
         if (e && e->has_task()) {
           held.push_back(e->task());
           ++received_;
+          std::lock_guard<std::mutex> lock(mutex_);
+          received_tags_.push_back(TagOf(e->task()));
         }
       }
       most_held_ = std::max(most_held_.load(), held.size());
@@ -135,6 +143,8 @@ class ThreadedWorker {
   std::function<bool(double)> fails_;
   std::atomic<bool> stop_{false};
   std::atomic<std::size_t> most_held_{0}, received_{0};
+  mutable std::mutex mutex_;
+  std::vector<double> received_tags_;
   std::thread thread_;  // last: starts once everything above is set
 };
 
@@ -465,6 +475,153 @@ TEST(Scheduler, BatchesWhoseResultsAreAllKnownCompleteWithoutWorkers) {
   EXPECT_EQ(raw->completed.size(), 100000u);
   EXPECT_EQ(raw->completed.back()[3].x(), 7);
   EXPECT_EQ(rig.worker.received(), 0u);
+}
+
+// What a run of `jobs` FakeJobs (`size` tasks, `batches` batches each; job 2 has a follow-up) gave
+// every job, and what the worker received, in order, under an admission window.
+struct WindowedRun {
+  std::vector<std::string> results;  // every job's batches' results, serialized, in job order
+  std::vector<double> received;
+  std::size_t most_outstanding = 0;
+  std::size_t most_held = 0;
+};
+const double kFailing = FakeJob::Tag(3, 1, 4);  // with `failing`, the one task that fails on every attempt
+WindowedRun RunWindowed(AdmissionWindow window, Policy policy, bool failing) {
+  Rig rig(std::move(policy), [failing](double tag) { return failing && tag == kFailing; });
+  Scheduler scheduler(rig.broker, rig.config, 9, window);
+  std::vector<FakeJob*> jobs;
+  for (int id = 0; id < 5; ++id) jobs.push_back(AddJob(scheduler, id, 7, 3));
+  jobs[2]->follow_ups.push_back(std::make_unique<FakeJob>(7, 5, 2));
+  FakeJob* follow_up = static_cast<FakeJob*>(jobs[2]->follow_ups.back().get());
+  jobs.push_back(follow_up);
+  WindowedRun run;
+  EXPECT_EQ(RunBounded(scheduler,
+                       [&](const SchedulerProgress&) {
+                         run.most_outstanding = std::max(run.most_outstanding, scheduler.outstanding());
+                       }),
+            Scheduler::Outcome::kFinished);
+  for (auto* job : jobs) {
+    std::string all;
+    for (const auto& batch : job->completed)
+      for (const auto& r : batch) all += r.SerializeAsString();
+    run.results.push_back(all);
+  }
+  run.received = rig.worker.received_tags();
+  run.most_outstanding = std::max(run.most_outstanding, scheduler.most_outstanding());
+  run.most_held = rig.worker.most_held();
+  EXPECT_EQ(scheduler.outstanding(), 0u);
+  EXPECT_EQ(scheduler.waiting(), 0u);
+  EXPECT_EQ(scheduler.batches_waiting(), 0u);
+  EXPECT_EQ(scheduler.progress().jobs_finished, 6u);
+  EXPECT_EQ(scheduler.progress().jobs_running, 0u);
+  EXPECT_EQ(scheduler.progress().evaluations_done, 5u * 7 * 3 + 5 * 2);
+  EXPECT_EQ(scheduler.progress().evaluations_failed, failing ? 1u : 0u);
+  return run;
+}
+
+// Compares whole results, not printed when they differ (each holds a contact matrix).
+void ExpectSameResults(const WindowedRun& a, const WindowedRun& b, const std::string& what) {
+  ASSERT_EQ(a.results.size(), b.results.size()) << what;
+  for (std::size_t j = 0; j < a.results.size(); ++j)
+    EXPECT_TRUE(a.results[j] == b.results[j]) << what << ": job " << j << "'s results differ";
+}
+
+TEST(Scheduler, ATinyWindowGivesTheSameResultsInTheSameOrderAsABigOneAndNeverHasMoreOut) {
+  const WindowedRun big = RunWindowed({}, AnswerAll(), false);
+  ASSERT_EQ(big.most_outstanding, 35u);  // every first batch out at once: nothing held back
+  ASSERT_EQ(big.received.size(), 5u * 7 * 3 + 5 * 2);
+  EXPECT_EQ(big.received[0], FakeJob::Tag(0, 0, 0));
+  EXPECT_EQ(big.received[7], FakeJob::Tag(1, 0, 0));
+  const WindowedRun big_failing = RunWindowed({}, AnswerAll(), true);
+  for (std::size_t window : {1, 3, 8}) {
+    const std::string what = "window " + std::to_string(window);
+    const WindowedRun tiny = RunWindowed({window, 0}, AnswerAll(), false);
+    EXPECT_LE(tiny.most_outstanding, window) << what;
+    EXPECT_LE(tiny.most_held, window) << what;
+    EXPECT_EQ(tiny.most_outstanding, window) << what << ": the window is not used";
+    ExpectSameResults(tiny, big, what);
+    // The same tasks in the same order as with no window: FIFO over batches, then positions.
+    EXPECT_EQ(tiny.received, big.received) << what;
+    // A task failing every attempt (sent 3 times) is recorded the same way whatever the window.
+    const WindowedRun failing = RunWindowed({window, 0}, AnswerAll(), true);
+    EXPECT_LE(failing.most_outstanding, window) << what;
+    ExpectSameResults(failing, big_failing, what + ", one task failing");
+    EXPECT_EQ(std::count(failing.received.begin(), failing.received.end(), kFailing), 3) << what;
+  }
+}
+
+TEST(Scheduler, ResultsUnderATinyWindowDoNotDependOnTheOrderTheyArriveIn) {
+  const WindowedRun in_order = RunWindowed({4, 0}, AnswerAll(), true);
+  const WindowedRun reversed = RunWindowed(
+      {4, 0},
+      [](const Held& held) {
+        std::vector<std::size_t> order(held.size());  // newest first
+        std::iota(order.rbegin(), order.rend(), 0);
+        return order;
+      },
+      true);
+  ExpectSameResults(reversed, in_order, "reversed");
+  EXPECT_LE(reversed.most_held, 4u);
+}
+
+TEST(Scheduler, TheWindowGrowsWithTheWorkersSlotsSoNoSlotWaitsForWork) {
+  EXPECT_EQ(AdmissionWindow{}.For(0), 10000u);
+  EXPECT_EQ(AdmissionWindow{}.For(2500), 10000u);
+  EXPECT_EQ(AdmissionWindow{}.For(5000), 20000u);
+  // One worker of capacity 64 that answers only once it holds 64: a window below its capacity would
+  // never finish; twice its capacity fills it and keeps 64 more queued at the broker.
+  Rig rig(HoldThenReverse(64));
+  Scheduler scheduler(rig.broker, rig.config, 1, {1, 2});
+  FakeJob* job = AddJob(scheduler, 0, 192, 1);  // three times the worker's 64
+  std::size_t most = 0;
+  ASSERT_EQ(RunBounded(scheduler, [&](const SchedulerProgress&) { most = std::max(most, scheduler.outstanding()); }),
+            Scheduler::Outcome::kFinished);
+  EXPECT_EQ(rig.broker.worker_slots(), 64u);
+  EXPECT_EQ(rig.worker.most_held(), 64u);
+  EXPECT_EQ(scheduler.most_outstanding(), 128u);
+  EXPECT_LE(most, 128u);
+  ASSERT_EQ(job->completed.size(), 1u);
+  for (std::size_t p = 0; p < 192; ++p) EXPECT_EQ(job->completed[0][p].x(), FakeJob::Tag(0, 0, p));
+}
+
+TEST(Scheduler, ASnapshotKeepsTheRestoredResultsOfABatchTheWindowHasNotStartedYet) {
+  std::atomic<bool> release{false};
+  Rig rig([&](const Held& held) {
+    std::vector<std::size_t> order;
+    if (release)
+      for (std::size_t i = 0; i < held.size(); ++i) order.push_back(i);
+    return order;
+  });
+  Scheduler scheduler(rig.broker, rig.config, 1, {2, 0});
+  FakeJob* first = AddJob(scheduler, 0, 4, 1);
+  auto job = std::make_unique<FakeJob>(1, 3, 1);
+  FakeJob* second = job.get();
+  v1::PartialResult restored;
+  restored.set_position(1);
+  restored.mutable_result()->set_x(42);
+  scheduler.Add(std::move(job), {restored});
+  bool seen = false;
+  const auto outcome = RunBounded(scheduler, [&](const SchedulerProgress&) {
+    if (release || rig.worker.received() < 2) return;
+    // The first job's two tasks fill the window: the second job's batch is not made yet.
+    EXPECT_EQ(scheduler.outstanding(), 2u);
+    EXPECT_EQ(scheduler.batches_waiting(), 1u);
+    const auto states = scheduler.Snapshot();
+    ASSERT_EQ(states.size(), 2u);
+    EXPECT_EQ(states[0].partial_size(), 0);
+    ASSERT_EQ(states[1].partial_size(), 1);
+    EXPECT_EQ(states[1].partial(0).position(), 1u);
+    EXPECT_EQ(states[1].partial(0).result().x(), 42);
+    seen = true;
+    release = true;
+  });
+  ASSERT_EQ(outcome, Scheduler::Outcome::kFinished);
+  EXPECT_TRUE(seen);
+  EXPECT_EQ(rig.worker.received(), 6u);  // 4 + the 2 not restored
+  ASSERT_EQ(second->completed.size(), 1u);
+  EXPECT_EQ(second->completed[0][1].x(), 42);
+  EXPECT_EQ(second->completed[0][2].x(), FakeJob::Tag(1, 0, 2));
+  ASSERT_EQ(first->completed.size(), 1u);
 }
 
 }  // namespace
