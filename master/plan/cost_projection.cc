@@ -134,13 +134,16 @@ v1::CostPlan ProjectCost(const v1::ExperimentConfig& config, const std::vector<v
     }
     plan.set_results_bytes(static_cast<std::uint64_t>(results));
     // Every job keeps its population in the checkpoint, finished or not; a running one its batch too.
-    const double individuals =
-        static_cast<double>(runs) * static_cast<double>(1 + scenarios) * 2.0 * config.evolution().population_size();
+    const double individuals = PlannedCheckpointIndividuals(config);
     const double checkpoint = individuals * run->checkpoint_bytes_per_individual;
     plan.set_checkpoint_bytes(static_cast<std::uint64_t>(checkpoint));
-    // The master holds that state about three times (jobs, tasks queued at the broker, the
-    // checkpoint being serialized) over what the measured run needed.
-    const double growth = std::max(0.0, checkpoint - static_cast<double>(run->usage.checkpoint_bytes()));
+    // The master holds that state about three times (jobs, tasks at the broker, the checkpoint being
+    // serialized) over what the measured run needed: the growth is what the model adds to the
+    // measured run's own width (none at the same width: the prediction is then the measured peak).
+    // Tasks beyond the scheduler's admission window are not held (master/run/scheduler.h), so the
+    // signature burst of a wider run adds nothing more.
+    const double growth =
+        std::max(0.0, (individuals - run->planned_individuals) * run->checkpoint_bytes_per_individual);
     plan.set_master_memory_bytes(run->usage.master_peak_rss_bytes() + static_cast<std::uint64_t>(3 * growth));
   }
   return plan;

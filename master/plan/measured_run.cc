@@ -30,6 +30,12 @@ std::uint64_t IndividualsIn(const v1::Checkpoint& checkpoint) {
 
 }  // namespace
 
+double PlannedCheckpointIndividuals(const v1::ExperimentConfig& config) {
+  const double runs = static_cast<double>(config.encodings_size()) * config.replicates();
+  const double scenarios = config.recovery().enabled() ? config.recovery().scenarios_size() : 0;
+  return runs * (1 + scenarios) * 2.0 * config.evolution().population_size();
+}
+
 MeasuredRun MeasureRun(const std::filesystem::path& dir) {
   MeasuredRun run;
   run.dir = dir;
@@ -82,6 +88,7 @@ MeasuredRun MeasureRun(const std::filesystem::path& dir) {
       run.champions[genome.encoding()].push_back(std::move(genome));
     }
   if (champion_count > 0) run.bytes_per_champion = champion_bytes / champion_count;
+  run.planned_individuals = PlannedCheckpointIndividuals(checkpoint.config());
   const std::uint64_t individuals = IndividualsIn(checkpoint);
   if (individuals > 0)
     run.checkpoint_bytes_per_individual =

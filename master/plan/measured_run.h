@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "master/run/evaluation_tally.h"
+#include "proto/experiment.pb.h"
 #include "proto/genome.pb.h"
 #include "proto/usage.pb.h"
 
@@ -23,8 +24,13 @@ struct MeasuredRun {
   std::uint64_t other_results_bytes = 0;        // statistics, densities, schema: not one per row
   std::uint64_t bytes_per_champion = 0;         // results/champions/*.json of one champion
   double checkpoint_bytes_per_individual = 0;   // newest checkpoint / individuals it holds
+  double planned_individuals = 0;               // PlannedCheckpointIndividuals of the run's own config
   std::map<v1::Encoding, std::vector<v1::Genome>> champions;
 };
+
+// The individuals a checkpoint holds at most, as the cost plan counts them: every job of every run
+// (evolution and each damage scenario) with its population and a batch of the same size.
+double PlannedCheckpointIndividuals(const v1::ExperimentConfig& config);
 
 // A run still running (no usage.textproto yet) is measured from its newest checkpoint.
 // Throws std::runtime_error naming what is missing (results, checkpoint).

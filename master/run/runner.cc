@@ -282,6 +282,10 @@ int ResumeExperiment(const ServeOptions& options, const std::string& config_file
   spdlog::info("checkpoint {} loaded and {} jobs restored in {:.2f} s", checkpoint.sequence(), checkpoint.jobs_size(),
                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   Checkpointer checkpointer(out, context->config, &checkpoint);
+  // Every job and partial result is now the scheduler's: the parsed checkpoint (at the paper's width
+  // a few tens of MB as messages) would otherwise be held for the whole session. Swapped out, not
+  // Clear()ed, since a cleared repeated field keeps its elements allocated.
+  v1::Checkpoint().Swap(&checkpoint);
   return Serve(context, options, broker, scheduler, checkpointer, console);
 }
 

@@ -70,6 +70,14 @@ TEST(CostProjection, AMeasuredRunGivesReuseStepsAndSizes) {
   // 5 x 2 runs x (1 + 3 scenarios) x 2 x 16 individuals x 100 bytes.
   EXPECT_EQ(plan.checkpoint_bytes(), 5u * 2 * 4 * 2 * 16 * 100);
   EXPECT_EQ(plan.master_memory_bytes(), 1000000u + 3 * plan.checkpoint_bytes());
+  // The memory grows only by what the wider config adds to the measured run's own width: at the
+  // same width the prediction is the measured peak (the master holds no more than that run did).
+  run.planned_individuals = PlannedCheckpointIndividuals(demo);
+  EXPECT_EQ(run.planned_individuals, 5.0 * 2 * 4 * 2 * 16);
+  EXPECT_EQ(ProjectCost(demo, FlatCalibration(demo, 40, 400), &run, {.hours = 0.5}).master_memory_bytes(), 1000000u);
+  run.planned_individuals /= 4;  // a run a quarter as wide
+  EXPECT_EQ(ProjectCost(demo, FlatCalibration(demo, 40, 400), &run, {.hours = 0.5}).master_memory_bytes(),
+            1000000u + 3 * plan.checkpoint_bytes() * 3 / 4);
 }
 
 TEST(CostProjection, NoNumberOfCoresBeatsTheGenerationsInTurn) {
