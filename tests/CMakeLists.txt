@@ -119,7 +119,7 @@ add_test(NAME bench_rehearsal_narrow
   COMMAND bash ${PROJECT_SOURCE_DIR}/bench/scale/run_rehearsal.sh ${CMAKE_BINARY_DIR}
     ${CMAKE_BINARY_DIR}/rehearsal-narrow/run ${PROJECT_SOURCE_DIR}/bench/scale/rehearsal_ci.textproto)
 set_tests_properties(bench_rehearsal_narrow PROPERTIES
-  ENVIRONMENT "CHECK=1;SAMPLE=1;INTERRUPT_AT=0.4;RSS_BOUND_MIB=400" TIMEOUT 1200)
+  ENVIRONMENT "CHECK=1;SAMPLE=1;INTERRUPT_AT=0.4;RSS_BOUND_MIB=200" TIMEOUT 1200)
 
 # A full disk: the run directory (and a worker's trace) on a size-limited tmpfs the test mounts; the
 # master stops with one clear error, keeps its checkpoint and finished files, and resumes bit-exactly.
