@@ -13,7 +13,9 @@ evosig_podman_env() {
   local state
   state=$(realpath -m "$1")
   mkdir -p "$state/storage" "$state/run" "$state/tmp" "$state/networks"
-  cat > "$state/containers.conf" <<CONF
+  # The container tests run at once and each calls this: every file is written whole to a temporary
+  # name and renamed, so a podman of one test never reads another's half-written (empty) file.
+  cat > "$state/containers.conf.$$" <<CONF
 [containers]
 default_ulimits = ["nofile=1024:1024", "nproc=1000:1000"]
 log_driver = "k8s-file"
@@ -29,16 +31,18 @@ tmp_dir = "$state/tmp"
 network_backend = "netavark"
 network_config_dir = "$state/networks"
 CONF
-  cat > "$state/storage.conf" <<CONF
+  cat > "$state/storage.conf.$$" <<CONF
 [storage]
 driver = "overlay"
 graphroot = "$state/storage"
 runroot = "$state/run"
 CONF
-  cat > "$state/registries.conf" <<CONF
+  cat > "$state/registries.conf.$$" <<CONF
 unqualified-search-registries = []
 short-name-mode = "permissive"
 CONF
+  local f
+  for f in containers.conf storage.conf registries.conf; do mv -f "$state/$f.$$" "$state/$f"; done
   export CONTAINERS_CONF=$state/containers.conf
   export CONTAINERS_STORAGE_CONF=$state/storage.conf
   export CONTAINERS_REGISTRIES_CONF=$state/registries.conf

@@ -86,16 +86,23 @@ TEST_F(ResumeTest, RepeatedSigkillAtRandomMomentsGivesIdenticalResults) {
   // Kills wait for events, not for times: each start (or resume) writes a checkpoint at once, so a
   // kill comes only after a second new one that holds more evaluations than the attempt started
   // with (some work is then safe), plus a random moment of up to a second so it lands anywhere in
-  // the work between checkpoints. However slow the machine, every attempt makes progress.
+  // the work between checkpoints. However slow the machine, every attempt makes progress. How much
+  // it makes depends on the machine's speed, so the kills are counted, not the attempts: after
+  // kMaxKills the last resume is left to finish (a busy CI machine once needed 99 attempts).
+  constexpr int kMaxKills = 12;
   const auto dir = FreshRunDir("sigkill");
   std::filesystem::create_directories(dir);
   std::mt19937 moments(2026);
   int kills = 0;
   int code = -1;
-  for (int attempt = 0; attempt < 100 && code != 0; ++attempt) {
+  for (int attempt = 0; code != 0; ++attempt) {
     const long long before = NewestCheckpoint(dir);
     const std::uint64_t done_before = EvaluationsInNewest(dir);
     Process master(attempt == 0 ? MasterRun(dir, 2) : Resume(dir, 2), (dir / "master.out").string());
+    if (kills == kMaxKills) {
+      code = master.Wait(std::chrono::seconds(900));
+      break;
+    }
     // A checkpoint written by time may hold no new work on a slow machine: wait for one that does.
     while ((code = master.Wait(std::chrono::milliseconds(20))) == -1 &&
            (NewestCheckpoint(dir) < before + 2 || EvaluationsInNewest(dir) <= done_before)) {
