@@ -99,7 +99,9 @@ def evosig_replicates(out, proto_dir, suffix="", encoding="supg"):
         m = {}
         for line in open(rows):
             f = line.strip().split(",")
-            if len(f) != 8 or f[0] != encoding:
+            # The first seven columns (encoding .. mean_obj2) keep their places; later ones were added
+            # (results/schema.json), so rows have 8 columns or more.
+            if len(f) < 8 or f[0] != encoding:
                 continue
             m[int(f[2])] = {"best_obj0": float(f[5]), "champion_y": float(f[3]), "mean_obj2": float(f[6])}
         for ck in sorted(glob.glob(os.path.join(run, "checkpoint", "ckpt-*.pb"))):
