@@ -86,7 +86,8 @@ checkpoint { interval_seconds: 1000000 interval_batches: 50 keep: 100 }
 EOF
     nice -n 15 "$MASTER" run --config "$dir/experiment.textproto" --out "$dir/run" --local-workers 1 > "$dir/log.txt" 2>&1
   fi
-  touch "$dir/DONE"
+  # A master stopped by a signal exits 0 after its checkpoint: finished only once the merged table is there.
+  [ -s "$dir/run/results/evolution.csv" ] && touch "$dir/DONE"
 }
 
 export -f run_original run_evosig
