@@ -31,7 +31,7 @@ Scheduler::Scheduler(Broker& broker, const v1::ExperimentConfig& config, std::ui
       seed_(seed),
       reuse_(config.cluster().reuse_evaluations() && ReuseIsExact(config.simulation())),
       admission_(window),
-      window_(std::max<std::size_t>(1, window.For(broker.worker_slots()))) {
+      window_(window.For(broker.worker_slots())) {
   // Task ids only need to be unique among what any worker may still answer, across restarts of
   // the master too, so each incarnation gets its own random prefix. They never reach a result.
   std::random_device entropy;
@@ -193,7 +193,7 @@ std::vector<std::size_t> Scheduler::FinishBatch(std::size_t index) {
 Scheduler::Outcome Scheduler::Run(const std::atomic<bool>& stop,
                                   const std::function<void(const SchedulerProgress&)>& tick,
                                   const std::function<void(const SchedulerProgress&)>& between_batches) {
-  window_ = std::max<std::size_t>(1, admission_.For(broker_.worker_slots()));
+  window_ = admission_.For(broker_.worker_slots());
   const std::size_t initial = jobs_.size();  // StartBatch may add follow-ups
   for (std::size_t i = 0; i < initial; ++i) {
     if (jobs_[i]->Finished() || running_.count(i) || Pending(i)) continue;
@@ -205,7 +205,7 @@ Scheduler::Outcome Scheduler::Run(const std::atomic<bool>& stop,
   while (!running_.empty() || !starts_.empty()) {
     if (stop) return Outcome::kStopped;
     for (auto& completed : broker_.Poll(std::chrono::milliseconds(100))) Accept(completed);
-    window_ = std::max<std::size_t>(1, admission_.For(broker_.worker_slots()));  // workers come and go
+    window_ = admission_.For(broker_.worker_slots());  // workers come and go
     Admit();
     if (between_batches) between_batches(progress_);
     const auto now = std::chrono::steady_clock::now();

@@ -53,7 +53,10 @@ struct FailureRecord {
 struct AdmissionWindow {
   std::size_t minimum = 10000;
   std::size_t per_worker_slot = 4;
-  std::size_t For(std::size_t worker_slots) const { return std::max(minimum, per_worker_slot * worker_slots); }
+  // Never below one, so the scheduler always makes progress.
+  std::size_t For(std::size_t worker_slots) const {
+    return std::max<std::size_t>({1, minimum, per_worker_slot * worker_slots});
+  }
 };
 
 class Scheduler {
