@@ -94,6 +94,7 @@ class MasterConnection {
     liveness_ = std::max<std::uint32_t>(w.liveness(), 1);
   }
   void Heard() { last_heard_ = Clock::now(); }
+  void Forget() { last_heard_ = Clock::time_point{}; }  // silent from now on
   bool Silent() const { return Clock::now() - last_heard_ > interval_ * liveness_; }
   milliseconds interval() const { return interval_; }
 
@@ -146,7 +147,9 @@ int RunWorker(const WorkerOptions& options) {
                options.surrogate ? "; SURROGATE evaluation, not physics (rehearsals only)" : "");
   std::deque<v1::Envelope> unsent;  // outcomes finished while the master was away
   auto last_contact = Clock::now();
-  milliseconds backoff(1000);
+  constexpr milliseconds kFirstBackoff(1000), kMaxBackoff(32000);
+  milliseconds backoff = kFirstBackoff;
+  bool restarting = false;  // the master said a resume follows: retry every kFirstBackoff
   auto next_attempt = Clock::now();
   int exit_code = 0;
 
@@ -173,7 +176,8 @@ int RunWorker(const WorkerOptions& options) {
         switch (envelope->body_case()) {
           case v1::Envelope::kWelcome:
             master.set_welcomed(envelope->welcome());
-            backoff = milliseconds(1000);
+            backoff = kFirstBackoff;
+            restarting = false;
             next_attempt = Clock::now();
             spdlog::info("registered with the master");
             while (!unsent.empty()) {
@@ -193,6 +197,14 @@ int RunWorker(const WorkerOptions& options) {
           }
           case v1::Envelope::kReconnect:
             master.Open();
+            break;
+          case v1::Envelope::kRestarting:
+            spdlog::info("the master is restarting ({}); trying again every {} ms until it is back",
+                         envelope->restarting().reason(), kFirstBackoff.count());
+            restarting = true;
+            backoff = kFirstBackoff;
+            master.Forget();
+            next_attempt = Clock::now() + kFirstBackoff;
             break;
           case v1::Envelope::kShutdown:
             spdlog::info("the master asked this worker to stop: {}", envelope->shutdown().reason());
@@ -230,10 +242,13 @@ int RunWorker(const WorkerOptions& options) {
       // the next one only after the backoff. Meanwhile this one is served as usual: never sleep
       // blind, or a welcome (and tasks) arriving after a partition heals would go unanswered and
       // the master would lose this worker again. A master that moved is followed at once.
-      spdlog::warn("no word from the master for a while; reconnecting (next attempt in {} ms)", backoff.count());
+      if (restarting)
+        spdlog::info("waiting for the master to restart; reconnecting (next attempt in {} ms)", backoff.count());
+      else
+        spdlog::warn("no word from the master for a while; reconnecting (next attempt in {} ms)", backoff.count());
       master.Open();
       next_attempt = now + backoff;
-      backoff = std::min(backoff * 2, milliseconds(32000));
+      if (!restarting) backoff = std::min(backoff * 2, kMaxBackoff);
     }
   }
   stop = true;

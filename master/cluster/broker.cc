@@ -374,7 +374,20 @@ void Broker::Forget(const std::string& identity, const std::string& why, std::ve
 void Broker::ShutdownWorkers(const std::string& reason) {
   auto shutdown = MakeEnvelope();
   shutdown.mutable_shutdown()->set_reason(reason);
-  for (const auto& [identity, worker] : workers_) SendTo(identity, shutdown);
+  SendToEveryWorkerBeforeClosing(shutdown);
+}
+
+void Broker::TellWorkersRestarting(const std::string& reason) {
+  auto restarting = MakeEnvelope();
+  restarting.mutable_restarting()->set_reason(reason);
+  SendToEveryWorkerBeforeClosing(restarting);
+}
+
+// The master exits soon after these last words: a linger lets the socket deliver them (bounded, so
+// a worker that vanished cannot hold the exit up).
+void Broker::SendToEveryWorkerBeforeClosing(const v1::Envelope& envelope) {
+  for (const auto& [identity, worker] : workers_) SendTo(identity, envelope);
+  socket_.set(zmq::sockopt::linger, 2000);
 }
 
 }  // namespace evosig

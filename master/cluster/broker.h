@@ -62,6 +62,8 @@ class Broker {
   std::vector<CompletedTask> Poll(std::chrono::milliseconds timeout);
   // Tells every known worker to stop (they exit 0).
   void ShutdownWorkers(const std::string& reason);
+  // Tells every known worker that a resume will follow (they retry every second until it comes).
+  void TellWorkersRestarting(const std::string& reason);
 
   std::size_t worker_count() const { return workers_.size(); }
   // The connected workers' summed capacity: how many tasks they can hold at once.
@@ -100,6 +102,7 @@ class Broker {
   void Maintain(std::vector<CompletedTask>& done);
   void Forget(const std::string& identity, const std::string& why, std::vector<CompletedTask>& done);
   bool SendTo(const std::string& identity, const v1::Envelope& envelope);
+  void SendToEveryWorkerBeforeClosing(const v1::Envelope& envelope);
   void Release(const std::string& identity, std::uint64_t task_id);
   void MarkReady(const std::string& identity, Worker& worker);
 

@@ -104,6 +104,7 @@ int ServeIncarnation(std::shared_ptr<const ExperimentContext> context, const Ser
     progress.Finish(v1::RUN_STATE_STOPPED);
     // Remote workers are not told to stop: to them the master's absence is a pause.
     spdlog::warn("stopped by a signal after a checkpoint; continue with `evosig-master resume {}`", out.string());
+    broker.TellWorkersRestarting("stopped by a signal after a checkpoint");
     workers.Stop();
     RecordUsage(options, before, scheduler.progress(), false,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), checkpointer,

@@ -38,7 +38,8 @@ NOT_APPLIED = [
      "no Job controller: the test plays the pod template as a Pod and, after the exit code the "
      "policy ignores (75), plays a new pod as the controller would (master.yaml)"),
     ("Pod", "terminationGracePeriodSeconds",
-     "podman stops with its own 10 s; the test stops the master with the manifest's 60 s (podman pod stop -t 60)"),
+     "podman stops with its own 10 s; the test stops the master with the manifest's 60 s (podman stop "
+     "-t 60 on its container, then the pod: podman pod stop would take the network down under it)"),
     ("Pod", "securityContext.fsGroup",
      "podman chowns a new named volume to the container's user instead (the run directory is writable either way)"),
     ("Container", "readinessProbe", "not run (podman 4.3 turns only livenessProbe into a healthcheck)"),

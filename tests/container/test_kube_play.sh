@@ -93,8 +93,13 @@ wait_for 120 joined_at_least 4 \
 if [ -s "$dir/results/evolution.csv" ]; then
   fatal "the run finished before the master pod could be stopped mid-run"
 fi
+# Kubernetes sends SIGTERM to the pod's containers and keeps its network until they have exited, so
+# the master's last words (Restarting) reach the workers. `podman pod stop` stops the infra
+# container with them and takes the network down under the master: the test stops the master's
+# container instead, then the pod.
 say "stopping the master pod (SIGTERM, 60 s grace as terminationGracePeriodSeconds)"
-podman pod stop -t 60 evosig-master > /dev/null
+podman stop -t 60 $master > /dev/null
+podman pod stop evosig-master > /dev/null
 code=$(container_exit $master)
 podman logs $master > "$tmp/master-1.out" 2>&1
 if [ "$code" = 75 ] && grep -q "stopped by a signal after a checkpoint" "$dir/log/master.log" && [ ! -e "$dir/results/evolution.csv" ]; then
@@ -110,6 +115,11 @@ ignored = any(r["action"] == "Ignore" and r.get("onExitCodes", {}).get("operator
               for r in job["spec"]["podFailurePolicy"]["rules"])
 sys.exit(0 if ignored else 1)
 EOF
+
+told_of_restart() { podman logs "$1" 2>&1 | grep -q "the master is restarting"; }
+for w in "${workers[@]}"; do  # so they retry every second, not after a backoff of up to 32 s
+  wait_for 60 told_of_restart "$w" || fail "$w was not told the master is restarting: $(podman logs "$w" 2>&1 | tail -2)"
+done
 
 # ---- 3. a new master pod resumes --------------------------------------------------------------------
 joined_before=$(joined)

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <memory>
 #include <random>
 #include <sstream>
 
@@ -134,6 +135,50 @@ TEST_F(ResumeTest, SigtermCheckpointsAndExitsZeroThenResumesWithAnotherWorkerCou
   EXPECT_NE(ReadFile(dir / "log" / "master.log").find("stopped by a signal after a checkpoint"), std::string::npos);
   Process resumed(Resume(dir, 1), (dir / "master.out").string());
   ASSERT_EQ(resumed.Wait(std::chrono::seconds(240)), 0) << ReadFile(dir / "master.out");
+  ExpectSameResults(dir);
+}
+
+// A master stopped by a signal tells its workers a resume follows: they retry every second (no
+// backoff, which reached 32 s while a replaced Kubernetes master pod came back on a busy machine, and
+// a short resumed run had finished before they rejoined) and rejoin the resumed master.
+TEST_F(ResumeTest, WorkersToldOfARestartRetryEverySecondAndRejoinTheResumedMaster) {
+  const auto dir = FreshRunDir("restart");
+  std::filesystem::create_directories(dir);
+  const auto worker_out = dir.parent_path() / (dir.filename().string() + "-worker.out");
+  std::string endpoint;
+  std::unique_ptr<Process> worker;
+  {
+    Process master(MasterRun(dir, 0), (dir / "master.out").string());
+    ASSERT_TRUE(WaitForStart(dir, master));
+    endpoint = EndpointOf(dir);
+    worker = std::make_unique<Process>(std::vector<std::string>{kWorker, "--connect", endpoint, "--max-silence", "600"},
+                                       worker_out.string());
+    ASSERT_TRUE(WaitForWork(dir, master));
+    master.Signal(SIGTERM);
+    ASSERT_EQ(master.Wait(std::chrono::seconds(30)), 0) << ReadFile(dir / "master.out");
+  }
+  // Events: the notice, then four attempts while no master is there.
+  const auto attempts_after_notice = [&] {
+    const std::string out = ReadFile(worker_out);
+    const auto notice = out.find("the master is restarting");
+    if (notice == std::string::npos) return std::vector<std::string>{};
+    std::vector<std::string> waits;
+    const std::string marker = "reconnecting (next attempt in ";
+    for (auto at = out.find(marker, notice); at != std::string::npos; at = out.find(marker, at + 1))
+      waits.push_back(out.substr(at + marker.size(), out.find(')', at) - at - marker.size()));
+    return waits;
+  };
+  ASSERT_TRUE(WaitUntil([&] { return attempts_after_notice().size() >= 4; }, std::chrono::seconds(120)))
+      << ReadFile(worker_out);
+  for (const std::string& wait : attempts_after_notice()) EXPECT_EQ(wait, "1000 ms") << ReadFile(worker_out);
+
+  std::vector<std::string> resume = Resume(dir, 0);
+  resume.insert(resume.end(), {"--bind", endpoint});
+  Process resumed(resume, (dir / "master.out").string());
+  ASSERT_EQ(resumed.Wait(std::chrono::seconds(240)), 0) << ReadFile(dir / "master.out");
+  EXPECT_EQ(worker->Wait(std::chrono::seconds(60)), 0) << ReadFile(worker_out);
+  EXPECT_NE(ReadFile(worker_out).find("the master asked this worker to stop"), std::string::npos)
+      << ReadFile(worker_out);
   ExpectSameResults(dir);
 }
 
