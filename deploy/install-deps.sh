@@ -32,8 +32,9 @@ PACKAGES=(
   # tests/container: the image (deploy/docker/build-image.sh) and the cluster in containers. runc, not
   # crun (crun refuses hybrid cgroups); netavark and aardvark-dns for a network whose containers find
   # each other by name; catatonit for the pause image of pods (kube play); debootstrap makes the base
-  # image (no registry needed).
-  podman buildah runc netavark aardvark-dns catatonit debootstrap
+  # image (no registry needed); iptables, which netavark runs to set up a network (only "Suggested" by
+  # Debian's podman: without it every container start fails with "netavark: No such file or directory").
+  podman buildah runc netavark aardvark-dns catatonit debootstrap iptables
 )
 case "${1:-}" in
   "") ;;
