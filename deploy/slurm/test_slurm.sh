@@ -29,18 +29,11 @@ repo=$(cd "$here/../.." && pwd)
 build=$(realpath -m "${1:-$repo/build}")
 master_bin=$build/master/evosig-master
 worker_bin=$build/worker/evosig-worker
-t_start=$(date +%s)
-failures=0
+NAME=test_slurm
+source "$repo/tests/support/shell_test.sh"
 
-say() { echo "[test_slurm $(( $(date +%s) - t_start ))s] $*"; }
-pass() { echo "PASS: $*"; }
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-fatal() { echo "FAIL: $*"; exit 1; }
-
-[ "$(id -u)" -eq 0 ] || fatal "must run as root (starts slurmctld/slurmd/munged)"
-for tool in munged mungekey munge unmunge slurmctld slurmd sbatch sinfo scontrol scancel squeue; do
-  command -v "$tool" > /dev/null || fatal "$tool is missing: run deploy/install-deps.sh (slurm-wlm, munge)"
-done
+require_root "starts slurmctld, slurmd and munged"
+require_tools munged mungekey munge unmunge slurmctld slurmd sbatch sinfo scontrol scancel squeue
 [ -x "$master_bin" ] && [ -x "$worker_bin" ] || fatal "no binaries in $build (build evosig-master and evosig-worker)"
 
 tmp=$(mktemp -d /tmp/evosig-slurm-test.XXXXXX)

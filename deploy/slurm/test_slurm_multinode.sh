@@ -16,17 +16,11 @@ here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
 build=$(realpath -m "${1:-$repo/build}")
 master_bin=$build/master/evosig-master
-t_start=$(date +%s)
-failures=0
-say() { echo "[slurm-multinode $(($(date +%s) - t_start))s] $*"; }
-pass() { echo "PASS: $*"; }
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-fatal() { echo "FAIL: $*"; exit 1; }
+NAME=slurm-multinode
+source "$repo/tests/support/shell_test.sh"
 
-[ "$(id -u)" -eq 0 ] || fatal "must run as root"
-for tool in munged munge slurmctld slurmd sbatch sinfo scontrol scancel ip; do
-  command -v "$tool" > /dev/null || fatal "$tool is missing: run deploy/install-deps.sh"
-done
+require_root "starts munge, Slurm daemons and network namespaces"
+require_tools munged munge slurmctld slurmd sbatch sinfo scontrol scancel ip
 [ -x "$master_bin" ] || fatal "no binaries in $build"
 
 tmp=$(mktemp -d /tmp/evosig-slurm-mn.XXXXXX)

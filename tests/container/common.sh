@@ -7,12 +7,8 @@
 
 ct_here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 ct_repo=$(cd "$ct_here/../.." && pwd)
-ct_start=$(date +%s)
-failures=0
-say() { echo "[$NAME $(($(date +%s) - ct_start))s] $*"; }
-pass() { echo "PASS: $*"; }
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-fatal() { echo "FAIL: $*"; exit 1; }
+# shellcheck source=tests/support/shell_test.sh
+. "$ct_repo/tests/support/shell_test.sh"
 
 # The image every test runs (built by the CTest fixture container_image, tests/container/test_image.sh);
 # EVOSIG_CONTAINER_IMAGE runs the cluster test with another one (by hand).
@@ -23,10 +19,8 @@ ct_setup() {  # ct_setup BUILD_DIR: podman of our own under BUILD_DIR/container/
   build=$(realpath -m "${1:?usage: $0 BUILD_DIR}")
   master_bin=$build/master/evosig-master
   worker_bin=$build/worker/evosig-worker
-  [ "$(id -u)" -eq 0 ] || fatal "must run as root (rootful podman)"
-  for tool in podman runc; do
-    command -v "$tool" > /dev/null || fatal "$tool is missing: run deploy/install-deps.sh"
-  done
+  require_root "rootful podman"
+  require_tools podman runc
   [ -x "$master_bin" ] && [ -x "$worker_bin" ] || fatal "no binaries in $build (build evosig-master and evosig-worker)"
   # shellcheck source=tests/container/podman_env.sh
   . "$ct_here/podman_env.sh"
@@ -84,15 +78,6 @@ ct_network() {  # ct_network NAME
   ct_networks+=("$1")
 }
 
-wait_for() {  # wait_for LIMIT_S CMD...: until CMD succeeds; the limit only catches a hung test
-  local limit=$1 t0
-  shift
-  t0=$(date +%s)
-  until "$@"; do
-    [ $(($(date +%s) - t0)) -ge "$limit" ] && return 1
-    sleep 0.2
-  done
-}
 evolution_rows() {  # evolution_rows RUN_DIR N: some run has written more than N generations
   local f
   for f in "$1"/results/parts/evolution_*.csv; do [ -f "$f" ] && [ "$(wc -l < "$f")" -gt "$2" ] && return 0; done

@@ -22,16 +22,12 @@ build=$(realpath -m "${1:?usage: test_netns.sh BUILD_DIR SCENARIO...}")
 shift
 master_bin=$build/master/evosig-master
 worker_bin=$build/worker/evosig-worker
-t_start=$(date +%s)
-failures=0
-say() { echo "[netns $(($(date +%s) - t_start))s] $*"; }
-pass() { echo "PASS: $*"; }
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-fatal() { echo "FAIL: $*"; exit 1; }
+NAME=netns
+source "$here/../support/shell_test.sh"
 
-[ "$(id -u)" -eq 0 ] || fatal "must run as root (creates network namespaces)"
+require_root "creates network namespaces"
 [ -x "$master_bin" ] && [ -x "$worker_bin" ] || fatal "no binaries in $build"
-command -v ip > /dev/null || fatal "ip is missing: run deploy/install-deps.sh (iproute2)"
+require_tools ip
 [ -c /dev/net/tun ] || fatal "/dev/net/tun is missing (the testbed's links are TAP devices)"
 
 tmp=$(mktemp -d /tmp/evosig-netns-test.XXXXXX)
@@ -51,15 +47,6 @@ EOF
 # delay scenario's throughput).
 [ -z "${EVOSIG_NETNS_CONFIG:-}" ] || echo "$EVOSIG_NETNS_CONFIG" >> "$config"
 
-wait_for() {  # wait_for LIMIT_S CMD...: until CMD succeeds; the limit only catches a hung test
-  local limit=$1 t0
-  shift
-  t0=$(date +%s)
-  until "$@"; do
-    [ $(($(date +%s) - t0)) -ge "$limit" ] && return 1
-    sleep 0.1
-  done
-}
 evolution_rows() {  # evolution_rows DIR N: some run has written N generations
   local f
   for f in "$1"/results/parts/evolution_*.csv; do [ -f "$f" ] && [ "$(wc -l < "$f")" -gt "$2" ] && return 0; done
