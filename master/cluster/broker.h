@@ -19,17 +19,11 @@
 #include <zmq.hpp>
 
 #include "master/cluster/broker_settings.h"
+#include "master/cluster/task_evaluator.h"
 #include "proto/evaluation.pb.h"
 #include "proto/wire.pb.h"
 
 namespace evosig {
-
-struct CompletedTask {
-  std::uint64_t task_id = 0;
-  bool ok = false;
-  v1::EvaluationResult result;  // when ok
-  std::string failure;          // when !ok: why it failed on every attempt
-};
 
 // A connected worker as the status file shows it (read-only view).
 struct WorkerView {
@@ -47,19 +41,19 @@ struct BrokerStats {
   std::uint64_t workers_lost = 0;
 };
 
-class Broker {
+class Broker : public TaskEvaluator {
  public:
   Broker(zmq::context_t& context, BrokerSettings settings);
-  ~Broker();
+  ~Broker() override;
 
   // The endpoint workers should connect to (the bound port resolved, "*" as this host's address).
   const std::string& endpoint() const { return endpoint_; }
 
   // The task's id must be unique among outstanding tasks.
-  void Submit(v1::EvaluationTask task);
+  void Submit(v1::EvaluationTask task) override;
   // Serves the socket for at most `timeout` (less if something completes) and returns the tasks
   // completed meanwhile, in completion order.
-  std::vector<CompletedTask> Poll(std::chrono::milliseconds timeout);
+  std::vector<CompletedTask> Poll(std::chrono::milliseconds timeout) override;
   // Tells every known worker to stop (they exit 0).
   void ShutdownWorkers(const std::string& reason);
   // Tells every known worker that a resume will follow (they retry every second until it comes).
@@ -67,7 +61,7 @@ class Broker {
 
   std::size_t worker_count() const { return workers_.size(); }
   // The connected workers' summed capacity: how many tasks they can hold at once.
-  std::size_t worker_slots() const;
+  std::size_t worker_slots() const override;
   std::size_t outstanding() const { return tasks_.size(); }
   std::size_t queued() const { return queue_.size(); }
   std::vector<WorkerView> Workers() const;

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "master/cluster/broker.h"
+#include "master/cluster/broker_settings.h"
 #include "master/hexapod/champion.h"
 #include "master/hexapod/genome_variation.h"
 #include "master/hexapod/hexapod_objectives.h"

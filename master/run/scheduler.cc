@@ -25,13 +25,14 @@ v1::EvaluationResult FailedEvaluation(const v1::EvaluationTask& task, const std:
   return r;
 }
 
-Scheduler::Scheduler(Broker& broker, const v1::ExperimentConfig& config, std::uint64_t seed, AdmissionWindow window)
-    : broker_(broker),
+Scheduler::Scheduler(TaskEvaluator& evaluator, const v1::ExperimentConfig& config, std::uint64_t seed,
+                     AdmissionWindow window)
+    : evaluator_(evaluator),
       config_(config),
       seed_(seed),
       reuse_(config.cluster().reuse_evaluations() && ReuseIsExact(config.simulation())),
       admission_(window),
-      window_(window.For(broker.worker_slots())) {
+      window_(window.For(evaluator.worker_slots())) {
   // Task ids only need to be unique among what any worker may still answer, across restarts of
   // the master too, so each incarnation gets its own random prefix. They never reach a result.
   std::random_device entropy;
@@ -79,7 +80,7 @@ void Scheduler::Submit(std::size_t index, std::size_t position) {
   const std::uint64_t id = id_prefix_ | (next_id_++ & 0xffffffffffffULL);
   task.set_task_id(id);
   owners_[id] = {index, position};
-  broker_.Submit(std::move(task));
+  evaluator_.Submit(std::move(task));
 }
 
 bool Scheduler::StartBatch(std::size_t index, std::vector<v1::PartialResult> partial) {
@@ -193,7 +194,7 @@ std::vector<std::size_t> Scheduler::FinishBatch(std::size_t index) {
 Scheduler::Outcome Scheduler::Run(const std::atomic<bool>& stop,
                                   const std::function<void(const SchedulerProgress&)>& tick,
                                   const std::function<void(const SchedulerProgress&)>& between_batches) {
-  window_ = admission_.For(broker_.worker_slots());
+  window_ = admission_.For(evaluator_.worker_slots());
   const std::size_t initial = jobs_.size();  // StartBatch may add follow-ups
   for (std::size_t i = 0; i < initial; ++i) {
     if (jobs_[i]->Finished() || running_.count(i) || Pending(i)) continue;
@@ -204,8 +205,8 @@ Scheduler::Outcome Scheduler::Run(const std::atomic<bool>& stop,
   auto last_tick = std::chrono::steady_clock::now();
   while (!running_.empty() || !starts_.empty()) {
     if (stop) return Outcome::kStopped;
-    for (auto& completed : broker_.Poll(std::chrono::milliseconds(100))) Accept(completed);
-    window_ = admission_.For(broker_.worker_slots());  // workers come and go
+    for (auto& completed : evaluator_.Poll(std::chrono::milliseconds(100))) Accept(completed);
+    window_ = admission_.For(evaluator_.worker_slots());  // workers come and go
     Admit();
     if (between_batches) between_batches(progress_);
     const auto now = std::chrono::steady_clock::now();

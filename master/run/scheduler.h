@@ -1,5 +1,5 @@
-// Runs many jobs at once over the broker: every job's current batch is queued together, so workers
-// never idle at one run's generation barrier. Results are stored by (job, position) and a job is
+// Runs many jobs at once over a TaskEvaluator (the broker, in the master): every job's current batch is queued
+// together, so workers never idle at one run's generation barrier. Results are stored by (job, position) and a job is
 // told its batch only when all of it is in, so arrival order never matters.
 //
 // Admission is bounded: at most a window of tasks is at the broker (queued or in flight); the rest
@@ -20,7 +20,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "master/cluster/broker.h"
+#include "master/cluster/task_evaluator.h"
 #include "master/jobs/job.h"
 #include "master/run/evaluation_tally.h"
 #include "proto/experiment.pb.h"
@@ -63,7 +63,8 @@ class Scheduler {
  public:
   enum class Outcome { kFinished, kStopped };
 
-  Scheduler(Broker& broker, const v1::ExperimentConfig& config, std::uint64_t seed, AdmissionWindow window = {});
+  Scheduler(TaskEvaluator& evaluator, const v1::ExperimentConfig& config, std::uint64_t seed,
+            AdmissionWindow window = {});
 
   // Whether known results are reused: cluster.reuse_evaluations and an exact stepper.
   bool reusing() const { return reuse_; }
@@ -119,7 +120,7 @@ class Scheduler {
   std::vector<std::size_t> FinishBatch(std::size_t job_index);
   void Accept(CompletedTask& completed);  // takes the result
 
-  Broker& broker_;
+  TaskEvaluator& evaluator_;
   const v1::ExperimentConfig& config_;
   std::uint64_t seed_;
   bool reuse_;

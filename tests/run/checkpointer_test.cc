@@ -12,6 +12,7 @@
 #include "common/sim/settings.h"
 #include "common/transport/protocol.h"
 #include "master/checkpoint/checkpoint_file.h"
+#include "tests/run/fake_evaluator.h"
 #include "tests/run/fake_job.h"
 
 namespace evosig {
@@ -21,13 +22,7 @@ using testing::FakeJob;
 
 class CheckpointerTest : public ::testing::Test {
  protected:
-  CheckpointerTest()
-      : broker_(context_, [] {
-          static int n = 0;
-          BrokerSettings s;
-          s.bind = "inproc://checkpointer-test-" + std::to_string(n++);
-          return s;
-        }()) {
+  CheckpointerTest() {
     dir_ = std::filesystem::path(::testing::TempDir()) /
            ("checkpointer_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
             std::to_string(getpid()));
@@ -42,7 +37,7 @@ class CheckpointerTest : public ::testing::Test {
   ~CheckpointerTest() override { std::filesystem::remove_all(dir_); }
 
   Scheduler& MakeScheduler() {
-    scheduler_ = std::make_unique<Scheduler>(broker_, config_, 1);
+    scheduler_ = std::make_unique<Scheduler>(evaluator_, config_, 1);
     scheduler_->Add(std::make_unique<FakeJob>(3, 2, 5));
     scheduler_->Add(std::make_unique<FakeJob>(4, 2, 5));
     return *scheduler_;
@@ -60,8 +55,8 @@ class CheckpointerTest : public ::testing::Test {
     return p;
   }
 
-  zmq::context_t context_;
-  Broker broker_;
+  testing::FakeEvaluator evaluator_{
+      [](const testing::Held&) { return std::vector<std::size_t>{}; }};  // answers nothing
   v1::ExperimentConfig config_;
   std::unique_ptr<Scheduler> scheduler_;
   std::filesystem::path dir_;

@@ -1,6 +1,7 @@
-// The Scheduler over a real Broker and a fake worker thread (Run blocks, as in the master), with
-// fake jobs. The worker decides which tasks it holds to answer and in what order, so arrival order
-// is the test's to choose; nothing waits a fixed time, and a run that never ends is stopped after kBound.
+// The Scheduler over an in-process fake evaluator (tests/run/fake_evaluator.h), with fake jobs. The
+// fake decides which tasks it holds to answer and in what order, so arrival order is the test's to
+// choose; nothing waits a fixed time, and a run that never ends is stopped after kBound. The broker
+// under a real scheduler is tested through the real binaries (tests/system).
 #include "master/run/scheduler.h"
 
 #include <gtest/gtest.h>
@@ -9,28 +10,23 @@
 #include <atomic>
 #include <chrono>
 #include <functional>
-#include <mutex>
 #include <numeric>
 #include <set>
-#include <thread>
 
 #include "common/sim/settings.h"
-#include "common/transport/protocol.h"
 #include "common/util/contact_bits.h"
+#include "tests/run/fake_evaluator.h"
 #include "tests/run/fake_job.h"
 
 namespace evosig {
 namespace {
 
 using testing::FakeJob;
+using testing::Held;
+using testing::Policy;
+using testing::TagOf;
 using namespace std::chrono_literals;
 constexpr auto kBound = 20s;  // only reached when a run would never finish
-
-using Held = std::vector<v1::EvaluationTask>;
-// Which held tasks to answer now, in answer order (indices into `held`).
-using Policy = std::function<std::vector<std::size_t>(const Held& held)>;
-
-double TagOf(const v1::EvaluationTask& task) { return task.genome().direct_genes(0); }
 
 Policy AnswerAll() {
   return [](const Held& held) {
@@ -60,114 +56,14 @@ Policy HoldThenInterleave(std::size_t n) {
   };
 }
 
-// A worker on its own thread with a credit of 64. A result echoes the genome's tag as x and the
-// task's seed as death_detail; a task whose tag `fails` is answered with a TaskFailure instead.
-class ThreadedWorker {
- public:
-  ThreadedWorker(zmq::context_t& context, std::string endpoint, Policy policy, std::function<bool(double)> fails)
-      : context_(context),
-        endpoint_(std::move(endpoint)),
-        policy_(std::move(policy)),
-        fails_(std::move(fails)),
-        thread_([this] { Serve(); }) {}
-  ~ThreadedWorker() {
-    stop_ = true;
-    thread_.join();
-  }
-  std::size_t most_held() const { return most_held_; }
-  std::size_t received() const { return received_; }
-  // The tags of the tasks received, in the order they arrived.
-  std::vector<double> received_tags() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return received_tags_;
-  }
-
- private:
-  v1::Envelope OutcomeOf(const v1::EvaluationTask& task) {
-    auto e = MakeEnvelope();
-    if (fails_ && fails_(TagOf(task))) {
-      e.mutable_outcome()->mutable_failure()->set_task_id(task.task_id());
-      e.mutable_outcome()->mutable_failure()->set_message("fake failure of tag " + std::to_string(TagOf(task)));
-      return e;
-    }
-    auto* r = e.mutable_outcome()->mutable_result();
-    const auto rows = static_cast<std::uint32_t>(ControlSteps(task.settings()));
-    r->set_task_id(task.task_id());
-    r->set_x(TagOf(task));
-    r->set_death_detail(std::to_string(task.seed()));
-    r->set_contact_rows(rows);
-    r->set_contact_legs(6);
-    r->set_contacts(std::string(PackedBytes(rows * 6ULL), '\0'));
-    return e;
-  }
-
-  void Serve() {
-    zmq::socket_t socket(context_, zmq::socket_type::dealer);
-    socket.set(zmq::sockopt::linger, 0);
-    socket.connect(endpoint_);
-    auto hello = MakeEnvelope();
-    hello.mutable_hello()->set_build_id(BuildId());
-    hello.mutable_hello()->set_capacity(64);
-    socket.send(Pack(hello), zmq::send_flags::none);
-    Held held;
-    while (!stop_) {
-      zmq::pollitem_t item{socket.handle(), 0, ZMQ_POLLIN, 0};
-      zmq::poll(&item, 1, 2ms);  // also how often a policy waiting on a flag looks again
-      zmq::message_t frame;
-      while (socket.recv(frame, zmq::recv_flags::dontwait)) {
-        std::string error;
-        auto e = Unpack(frame, error);
-        if (e && e->has_task()) {
-          held.push_back(e->task());
-          ++received_;
-          std::lock_guard<std::mutex> lock(mutex_);
-          received_tags_.push_back(TagOf(e->task()));
-        }
-      }
-      most_held_ = std::max(most_held_.load(), held.size());
-      std::vector<bool> answered(held.size(), false);
-      for (std::size_t i : policy_(held)) {
-        socket.send(Pack(OutcomeOf(held[i])), zmq::send_flags::none);
-        answered[i] = true;
-      }
-      Held rest;
-      for (std::size_t i = 0; i < held.size(); ++i)
-        if (!answered[i]) rest.push_back(std::move(held[i]));
-      held = std::move(rest);
-    }
-  }
-
-  zmq::context_t& context_;
-  std::string endpoint_;
-  Policy policy_;
-  std::function<bool(double)> fails_;
-  std::atomic<bool> stop_{false};
-  std::atomic<std::size_t> most_held_{0}, received_{0};
-  mutable std::mutex mutex_;
-  std::vector<double> received_tags_;
-  std::thread thread_;  // last: starts once everything above is set
-};
-
-BrokerSettings Settings(std::uint32_t max_attempts) {
-  static int n = 0;
-  BrokerSettings s;
-  s.bind = "inproc://scheduler-test-" + std::to_string(n++);
-  s.liveness = 100000;  // the worker never goes silent long enough to be forgotten
-  s.max_attempts = max_attempts;
-  return s;
-}
-
-// A broker, its fake worker and the config the scheduler reads. Members in construction order.
+// The fake evaluator and the config the scheduler reads.
 struct Rig {
   explicit Rig(Policy policy, std::function<bool(double)> fails = {}, std::uint32_t max_attempts = 3)
-      : broker(context, Settings(max_attempts)),
-        worker(context, broker.endpoint(), std::move(policy), std::move(fails)) {
+      : worker(std::move(policy), std::move(fails), max_attempts) {
     *config.mutable_simulation() = DefaultSimulationSettings();
   }
-  zmq::context_t context;
   v1::ExperimentConfig config;
-  Broker broker;
-  ThreadedWorker worker;
+  testing::FakeEvaluator worker;
 };
 
 FakeJob* AddJob(Scheduler& scheduler, int id, std::size_t size, std::uint64_t batches) {
@@ -192,7 +88,7 @@ Scheduler::Outcome RunBounded(Scheduler& scheduler,
 
 TEST(Scheduler, BatchesOfEveryJobAreInTheQueueAtOnce) {
   Rig rig(HoldThenReverse(12));  // answers nothing until all three batches are out
-  Scheduler scheduler(rig.broker, rig.config, 1);
+  Scheduler scheduler(rig.worker, rig.config, 1);
   std::vector<FakeJob*> jobs;
   for (int id = 0; id < 3; ++id) jobs.push_back(AddJob(scheduler, id, 4, 1));
   ASSERT_EQ(RunBounded(scheduler), Scheduler::Outcome::kFinished);
@@ -202,7 +98,7 @@ TEST(Scheduler, BatchesOfEveryJobAreInTheQueueAtOnce) {
 
 TEST(Scheduler, ResultsReachTheirJobAndPositionWhateverTheOrderTheyArriveIn) {
   Rig rig(HoldThenInterleave(10));
-  Scheduler scheduler(rig.broker, rig.config, 1);
+  Scheduler scheduler(rig.worker, rig.config, 1);
   FakeJob* a = AddJob(scheduler, 1, 5, 3);
   FakeJob* b = AddJob(scheduler, 2, 5, 3);
   ASSERT_EQ(RunBounded(scheduler), Scheduler::Outcome::kFinished);
@@ -232,7 +128,7 @@ TEST(Scheduler, AJobIsToldItsBatchOnlyWhenAllOfItIsIn) {
       if (TagOf(held[i]) != 1 || release) order.push_back(i);
     return order;
   });
-  Scheduler scheduler(rig.broker, rig.config, 1);
+  Scheduler scheduler(rig.worker, rig.config, 1);
   FakeJob* job = AddJob(scheduler, 0, 3, 1);
   bool seen_two_of_three = false;
   const auto outcome = RunBounded(scheduler, [&](const SchedulerProgress& p) {
@@ -259,7 +155,7 @@ TEST(Scheduler, AJobIsToldItsBatchOnlyWhenAllOfItIsIn) {
 // seeds[job][batch * size + position], as the worker saw them.
 std::vector<std::vector<std::string>> SeedsOfARun(Policy policy, std::uint64_t experiment_seed) {
   Rig rig(std::move(policy));
-  Scheduler scheduler(rig.broker, rig.config, experiment_seed);
+  Scheduler scheduler(rig.worker, rig.config, experiment_seed);
   std::vector<FakeJob*> jobs = {AddJob(scheduler, 1, 4, 2), AddJob(scheduler, 2, 4, 2)};
   EXPECT_EQ(RunBounded(scheduler), Scheduler::Outcome::kFinished);
   std::vector<std::vector<std::string>> seeds;
@@ -288,7 +184,7 @@ TEST(Scheduler, TaskSeedsDependOnWhatIsEvaluatedNotOnArrivalOrder) {
 TEST(Scheduler, ATaskFailingEveryAttemptIsRecordedDeadAsEvaluationFailed) {
   Rig rig(
       AnswerAll(), [](double tag) { return tag == 1; }, /*max_attempts=*/2);
-  Scheduler scheduler(rig.broker, rig.config, 1);
+  Scheduler scheduler(rig.worker, rig.config, 1);
   FakeJob* job = AddJob(scheduler, 0, 3, 1);
   ASSERT_EQ(RunBounded(scheduler), Scheduler::Outcome::kFinished);
   ASSERT_EQ(job->completed.size(), 1u);
@@ -307,7 +203,7 @@ TEST(Scheduler, ATaskFailingEveryAttemptIsRecordedDeadAsEvaluationFailed) {
 
 TEST(Scheduler, FollowUpsRunOnceTheirJobHasFinished) {
   Rig rig(AnswerAll());
-  Scheduler scheduler(rig.broker, rig.config, 1);
+  Scheduler scheduler(rig.worker, rig.config, 1);
   auto follow_up = std::make_unique<FakeJob>(2, 2, 2);
   FakeJob* second = follow_up.get();
   FakeJob* first = AddJob(scheduler, 1, 2, 1);
@@ -322,7 +218,7 @@ TEST(Scheduler, FollowUpsRunOnceTheirJobHasFinished) {
 
 TEST(Scheduler, ResultsRestoredFromACheckpointAreNotSentAgain) {
   Rig rig(AnswerAll());
-  Scheduler scheduler(rig.broker, rig.config, 1);
+  Scheduler scheduler(rig.worker, rig.config, 1);
   auto job = std::make_unique<FakeJob>(0, 3, 1);
   FakeJob* raw = job.get();
   v1::PartialResult restored;
@@ -365,7 +261,7 @@ class RepeatingJob : public FakeJob {
 
 TEST(Scheduler, ReuseSendsEachDistinctUnknownTaskOnceAndGivesEveryPositionItsResult) {
   ReusingRig rig(AnswerAll());
-  Scheduler scheduler(rig.broker, rig.config, 1);
+  Scheduler scheduler(rig.worker, rig.config, 1);
   ASSERT_TRUE(scheduler.reusing());
   auto job = std::make_unique<RepeatingJob>(8, 3);
   RepeatingJob* raw = job.get();
@@ -382,7 +278,7 @@ TEST(Scheduler, ReuseSendsEachDistinctUnknownTaskOnceAndGivesEveryPositionItsRes
 
 TEST(Scheduler, WithoutReuseEveryTaskIsEvaluated) {
   Rig rig(AnswerAll());
-  Scheduler scheduler(rig.broker, rig.config, 1);  // cluster.reuse_evaluations unset: off
+  Scheduler scheduler(rig.worker, rig.config, 1);  // cluster.reuse_evaluations unset: off
   EXPECT_FALSE(scheduler.reusing());
   auto job = std::make_unique<RepeatingJob>(8, 2);
   RepeatingJob* raw = job.get();
@@ -396,13 +292,13 @@ TEST(Scheduler, WithoutReuseEveryTaskIsEvaluated) {
 TEST(Scheduler, QuickStepNeverReuses) {
   ReusingRig rig(AnswerAll());
   rig.config.mutable_simulation()->set_stepper(v1::STEPPER_QUICK_STEP);
-  Scheduler scheduler(rig.broker, rig.config, 1);
+  Scheduler scheduler(rig.worker, rig.config, 1);
   EXPECT_FALSE(scheduler.reusing()) << "QuickStep's results depend on the task seed";
 }
 
 TEST(Scheduler, ACopyTakesItsSourceRestoredFromACheckpoint) {
   ReusingRig rig(AnswerAll());
-  Scheduler scheduler(rig.broker, rig.config, 1);
+  Scheduler scheduler(rig.worker, rig.config, 1);
   auto job = std::make_unique<RepeatingJob>(6, 1);
   RepeatingJob* raw = job.get();
   v1::PartialResult restored;
@@ -428,7 +324,7 @@ TEST(Scheduler, ASnapshotLeavesReusedResultsOutSoAResumeReusesTheSameWay) {
         if (TagOf(held[i]) == 1) order.push_back(i);
       return order;
     });
-    Scheduler scheduler(rig.broker, rig.config, 1);
+    Scheduler scheduler(rig.worker, rig.config, 1);
     scheduler.Add(std::make_unique<RepeatingJob>(6, 1));
     std::atomic<bool> stop{false};
     scheduler.Run(
@@ -440,7 +336,7 @@ TEST(Scheduler, ASnapshotLeavesReusedResultsOutSoAResumeReusesTheSameWay) {
   ASSERT_EQ(saved.size(), 1u) << "only the evaluated result of position 1; known and copied ones are planned again";
   EXPECT_EQ(saved[0].position(), 1u);
   ReusingRig rig(AnswerAll());
-  Scheduler resumed(rig.broker, rig.config, 1);
+  Scheduler resumed(rig.worker, rig.config, 1);
   resumed.Add(std::make_unique<RepeatingJob>(6, 1), saved);
   ASSERT_EQ(RunBounded(resumed), Scheduler::Outcome::kFinished);
   EXPECT_EQ(resumed.progress().evaluations_reused, 4u) << "as in an uninterrupted run";
@@ -467,7 +363,7 @@ class AllKnownJob : public FakeJob {
 
 TEST(Scheduler, BatchesWhoseResultsAreAllKnownCompleteWithoutWorkers) {
   ReusingRig rig(AnswerAll());
-  Scheduler scheduler(rig.broker, rig.config, 1);
+  Scheduler scheduler(rig.worker, rig.config, 1);
   auto job = std::make_unique<AllKnownJob>(100000);
   AllKnownJob* raw = job.get();
   scheduler.Add(std::move(job));
@@ -488,7 +384,7 @@ struct WindowedRun {
 const double kFailing = FakeJob::Tag(3, 1, 4);  // with `failing`, the one task that fails on every attempt
 WindowedRun RunWindowed(AdmissionWindow window, Policy policy, bool failing) {
   Rig rig(std::move(policy), [failing](double tag) { return failing && tag == kFailing; });
-  Scheduler scheduler(rig.broker, rig.config, 9, window);
+  Scheduler scheduler(rig.worker, rig.config, 9, window);
   std::vector<FakeJob*> jobs;
   for (int id = 0; id < 5; ++id) jobs.push_back(AddJob(scheduler, id, 7, 3));
   jobs[2]->follow_ups.push_back(std::make_unique<FakeJob>(7, 5, 2));
@@ -569,14 +465,14 @@ TEST(Scheduler, TheWindowGrowsWithTheWorkersSlotsSoNoSlotWaitsForWork) {
   EXPECT_EQ(AdmissionWindow{}.For(2500), 10000u);
   EXPECT_EQ(AdmissionWindow{}.For(5000), 20000u);
   // One worker of capacity 64 that answers only once it holds 64: a window below its capacity would
-  // never finish; twice its capacity fills it and keeps 64 more queued at the broker.
+  // never finish; twice its capacity fills it and keeps 64 more queued at the evaluator.
   Rig rig(HoldThenReverse(64));
-  Scheduler scheduler(rig.broker, rig.config, 1, {1, 2});
+  Scheduler scheduler(rig.worker, rig.config, 1, {1, 2});
   FakeJob* job = AddJob(scheduler, 0, 192, 1);  // three times the worker's 64
   std::size_t most = 0;
   ASSERT_EQ(RunBounded(scheduler, [&](const SchedulerProgress&) { most = std::max(most, scheduler.outstanding()); }),
             Scheduler::Outcome::kFinished);
-  EXPECT_EQ(rig.broker.worker_slots(), 64u);
+  EXPECT_EQ(rig.worker.worker_slots(), 64u);
   EXPECT_EQ(rig.worker.most_held(), 64u);
   EXPECT_EQ(scheduler.most_outstanding(), 128u);
   EXPECT_LE(most, 128u);
@@ -592,7 +488,7 @@ TEST(Scheduler, ASnapshotKeepsTheRestoredResultsOfABatchTheWindowHasNotStartedYe
       for (std::size_t i = 0; i < held.size(); ++i) order.push_back(i);
     return order;
   });
-  Scheduler scheduler(rig.broker, rig.config, 1, {2, 0});
+  Scheduler scheduler(rig.worker, rig.config, 1, {2, 0});
   FakeJob* first = AddJob(scheduler, 0, 4, 1);
   auto job = std::make_unique<FakeJob>(1, 3, 1);
   FakeJob* second = job.get();
