@@ -111,13 +111,172 @@ class MasterConnection {
   Clock::time_point last_sent_;
 };
 
-}  // namespace
+// One worker's conversation with its master and its evaluator thread, a handler per event (as the
+// broker's): the master's messages, the evaluator's outcomes, heartbeats, silence and reconnection.
+class WorkerLoop {
+ public:
+  WorkerLoop(zmq::context_t& context, const WorkerOptions& options, zmq::socket_t& pipe)
+      : options_(options), master_(context, options), pipe_(pipe) {}
 
-namespace {
+  // A worker started before its master waits for the rendezvous file; false if none came.
+  bool WaitForEndpoint() {
+    const auto started = Clock::now();
+    while (master_.Wanted().empty() && !g_signalled) {
+      if (std::chrono::duration<double>(Clock::now() - started).count() > options_.max_silence_seconds) {
+        spdlog::info("no endpoint in {} after {:.0f} s; stopping", options_.endpoint_file,
+                     options_.max_silence_seconds);
+        return false;
+      }
+      std::this_thread::sleep_for(milliseconds(100));
+    }
+    return true;
+  }
+
+  // Until a signal, the master's shutdown or refusal, or its silence past max_silence; the exit code.
+  int Run() {
+    master_.Open();
+    spdlog::info("worker {} connecting to {} (capacity {}){}", getpid(), master_.endpoint(), options_.capacity,
+                 options_.surrogate ? "; SURROGATE evaluation, not physics (rehearsals only)" : "");
+    last_contact_ = next_attempt_ = Clock::now();
+    while (!g_signalled) {
+      zmq::pollitem_t items[] = {{master_.socket().handle(), 0, ZMQ_POLLIN, 0}, {pipe_.handle(), 0, ZMQ_POLLIN, 0}};
+      try {
+        zmq::poll(items, 2, std::min(master_.interval(), milliseconds(100)));
+      } catch (const zmq::error_t& e) {
+        if (e.num() == EINTR) continue;
+        throw;
+      }
+      if (items[0].revents & ZMQ_POLLIN) OnMasterMessages();
+      if (items[1].revents & ZMQ_POLLIN) OnOutcomes();
+      if (master_.BeatDue()) {
+        auto beat = MakeEnvelope();
+        beat.mutable_heartbeat();
+        master_.Send(beat);
+      }
+      if (std::chrono::duration<double>(Clock::now() - last_contact_).count() > options_.max_silence_seconds) {
+        spdlog::info("the master has been silent for {:.0f} s; stopping", options_.max_silence_seconds);
+        break;
+      }
+      MaybeReconnect();
+    }
+    return exit_code_;
+  }
+
+ private:
+  static constexpr milliseconds kFirstBackoff{1000}, kMaxBackoff{32000};
+
+  void OnMasterMessages() {
+    zmq::message_t frame;
+    while (!g_signalled && master_.socket().recv(frame, zmq::recv_flags::dontwait)) {
+      std::string error;
+      auto envelope = Unpack(frame, error);
+      if (!envelope || !VersionMismatch(*envelope).empty()) {
+        spdlog::warn("dropped a malformed message from the master: {}", envelope ? VersionMismatch(*envelope) : error);
+        continue;
+      }
+      master_.Heard();
+      last_contact_ = Clock::now();
+      OnMasterMessage(*envelope);
+    }
+  }
+
+  void OnMasterMessage(const v1::Envelope& envelope) {
+    switch (envelope.body_case()) {
+      case v1::Envelope::kWelcome:
+        OnWelcome(envelope.welcome());
+        break;
+      case v1::Envelope::kRefuse:
+        spdlog::error("the master refused this worker: {}", envelope.refuse().reason());
+        exit_code_ = 3;
+        g_signalled = true;
+        break;
+      case v1::Envelope::kTask: {
+        const std::string bytes = envelope.task().SerializeAsString();
+        pipe_.send(zmq::buffer(bytes), zmq::send_flags::none);
+        break;
+      }
+      case v1::Envelope::kReconnect:
+        master_.Open();
+        break;
+      case v1::Envelope::kRestarting:
+        OnRestarting(envelope.restarting());
+        break;
+      case v1::Envelope::kShutdown:
+        spdlog::info("the master asked this worker to stop: {}", envelope.shutdown().reason());
+        g_signalled = true;
+        break;
+      default:
+        break;  // heartbeats only refresh liveness
+    }
+  }
+
+  void OnWelcome(const v1::Welcome& welcome) {
+    master_.set_welcomed(welcome);
+    backoff_ = kFirstBackoff;
+    restarting_ = false;
+    next_attempt_ = Clock::now();
+    spdlog::info("registered with the master");
+    while (!unsent_.empty()) {
+      master_.Send(unsent_.front());
+      unsent_.pop_front();
+    }
+  }
+
+  // A resume follows: try every kFirstBackoff, from a second from now, with no backoff.
+  void OnRestarting(const v1::Restarting& restarting) {
+    spdlog::info("the master is restarting ({}); trying again every {} ms until it is back", restarting.reason(),
+                 kFirstBackoff.count());
+    restarting_ = true;
+    backoff_ = kFirstBackoff;
+    master_.Forget();
+    next_attempt_ = Clock::now() + kFirstBackoff;
+  }
+
+  // Outcomes from the evaluator go to the master, or wait for it while it is away.
+  void OnOutcomes() {
+    zmq::message_t frame;
+    while (pipe_.recv(frame, zmq::recv_flags::dontwait)) {
+      auto envelope = MakeEnvelope();
+      envelope.mutable_outcome()->ParseFromArray(frame.data(), static_cast<int>(frame.size()));
+      if (master_.welcomed())
+        master_.Send(envelope);
+      else
+        unsent_.push_back(std::move(envelope));
+    }
+  }
+
+  void MaybeReconnect() {
+    const auto now = Clock::now();
+    if (!master_.Silent() || (now < next_attempt_ && !master_.Moved())) return;
+    // The master may be restarting from a checkpoint: a pause, not a failure. A fresh socket now,
+    // the next one only after the backoff. Meanwhile this one is served as usual: never sleep
+    // blind, or a welcome (and tasks) arriving after a partition heals would go unanswered and
+    // the master would lose this worker again. A master that moved is followed at once.
+    if (restarting_)
+      spdlog::info("waiting for the master to restart; reconnecting (next attempt in {} ms)", backoff_.count());
+    else
+      spdlog::warn("no word from the master for a while; reconnecting (next attempt in {} ms)", backoff_.count());
+    master_.Open();
+    next_attempt_ = now + backoff_;
+    if (!restarting_) backoff_ = std::min(backoff_ * 2, kMaxBackoff);
+  }
+
+  const WorkerOptions& options_;
+  MasterConnection master_;
+  zmq::socket_t& pipe_;
+  std::deque<v1::Envelope> unsent_;  // outcomes finished while the master was away
+  Clock::time_point last_contact_;
+  milliseconds backoff_ = kFirstBackoff;
+  bool restarting_ = false;  // the master said a resume follows: retry every kFirstBackoff
+  Clock::time_point next_attempt_;
+  int exit_code_ = 0;
+};
+
 EvaluatorMode EvaluatorModeOf(const WorkerOptions& options) {
   if (options.surrogate) return EvaluatorMode::kSurrogate;
   return options.synthetic ? EvaluatorMode::kSynthetic : EvaluatorMode::kPhysics;
 }
+
 }  // namespace
 
 int RunWorker(const WorkerOptions& options) {
@@ -128,128 +287,10 @@ int RunWorker(const WorkerOptions& options) {
   pipe.bind(kEvaluatorPipe);
   std::atomic<bool> stop{false};
   std::thread evaluator([&] { RunEvaluator(context, stop, EvaluatorModeOf(options)); });
-
-  MasterConnection master(context, options);
-  // A worker started before its master waits for the rendezvous file.
-  const auto started = Clock::now();
-  while (master.Wanted().empty() && !g_signalled) {
-    if (std::chrono::duration<double>(Clock::now() - started).count() > options.max_silence_seconds) {
-      spdlog::info("no endpoint in {} after {:.0f} s; stopping", options.endpoint_file, options.max_silence_seconds);
-      stop = true;
-      pipe.send(zmq::message_t(), zmq::send_flags::dontwait);
-      evaluator.join();
-      return 0;
-    }
-    std::this_thread::sleep_for(milliseconds(100));
-  }
-  master.Open();
-  spdlog::info("worker {} connecting to {} (capacity {}){}", getpid(), master.endpoint(), options.capacity,
-               options.surrogate ? "; SURROGATE evaluation, not physics (rehearsals only)" : "");
-  std::deque<v1::Envelope> unsent;  // outcomes finished while the master was away
-  auto last_contact = Clock::now();
-  constexpr milliseconds kFirstBackoff(1000), kMaxBackoff(32000);
-  milliseconds backoff = kFirstBackoff;
-  bool restarting = false;  // the master said a resume follows: retry every kFirstBackoff
-  auto next_attempt = Clock::now();
   int exit_code = 0;
-
-  while (!g_signalled) {
-    zmq::pollitem_t items[] = {{master.socket().handle(), 0, ZMQ_POLLIN, 0}, {pipe.handle(), 0, ZMQ_POLLIN, 0}};
-    try {
-      zmq::poll(items, 2, std::min(master.interval(), milliseconds(100)));
-    } catch (const zmq::error_t& e) {
-      if (e.num() == EINTR) continue;
-      throw;
-    }
-    if (items[0].revents & ZMQ_POLLIN) {
-      zmq::message_t frame;
-      while (master.socket().recv(frame, zmq::recv_flags::dontwait)) {
-        std::string error;
-        auto envelope = Unpack(frame, error);
-        if (!envelope || !VersionMismatch(*envelope).empty()) {
-          spdlog::warn("dropped a malformed message from the master: {}",
-                       envelope ? VersionMismatch(*envelope) : error);
-          continue;
-        }
-        master.Heard();
-        last_contact = Clock::now();
-        switch (envelope->body_case()) {
-          case v1::Envelope::kWelcome:
-            master.set_welcomed(envelope->welcome());
-            backoff = kFirstBackoff;
-            restarting = false;
-            next_attempt = Clock::now();
-            spdlog::info("registered with the master");
-            while (!unsent.empty()) {
-              master.Send(unsent.front());
-              unsent.pop_front();
-            }
-            break;
-          case v1::Envelope::kRefuse:
-            spdlog::error("the master refused this worker: {}", envelope->refuse().reason());
-            exit_code = 3;
-            g_signalled = true;
-            break;
-          case v1::Envelope::kTask: {
-            const std::string bytes = envelope->task().SerializeAsString();
-            pipe.send(zmq::buffer(bytes), zmq::send_flags::none);
-            break;
-          }
-          case v1::Envelope::kReconnect:
-            master.Open();
-            break;
-          case v1::Envelope::kRestarting:
-            spdlog::info("the master is restarting ({}); trying again every {} ms until it is back",
-                         envelope->restarting().reason(), kFirstBackoff.count());
-            restarting = true;
-            backoff = kFirstBackoff;
-            master.Forget();
-            next_attempt = Clock::now() + kFirstBackoff;
-            break;
-          case v1::Envelope::kShutdown:
-            spdlog::info("the master asked this worker to stop: {}", envelope->shutdown().reason());
-            g_signalled = true;
-            break;
-          default:
-            break;  // heartbeats only refresh liveness
-        }
-        if (g_signalled) break;
-      }
-    }
-    if (items[1].revents & ZMQ_POLLIN) {
-      zmq::message_t frame;
-      while (pipe.recv(frame, zmq::recv_flags::dontwait)) {
-        auto envelope = MakeEnvelope();
-        envelope.mutable_outcome()->ParseFromArray(frame.data(), static_cast<int>(frame.size()));
-        if (master.welcomed())
-          master.Send(envelope);
-        else
-          unsent.push_back(std::move(envelope));
-      }
-    }
-    const auto now = Clock::now();
-    if (master.BeatDue()) {
-      auto beat = MakeEnvelope();
-      beat.mutable_heartbeat();
-      master.Send(beat);
-    }
-    if (std::chrono::duration<double>(now - last_contact).count() > options.max_silence_seconds) {
-      spdlog::info("the master has been silent for {:.0f} s; stopping", options.max_silence_seconds);
-      break;
-    }
-    if (master.Silent() && (now >= next_attempt || master.Moved())) {
-      // The master may be restarting from a checkpoint: a pause, not a failure. A fresh socket now,
-      // the next one only after the backoff. Meanwhile this one is served as usual: never sleep
-      // blind, or a welcome (and tasks) arriving after a partition heals would go unanswered and
-      // the master would lose this worker again. A master that moved is followed at once.
-      if (restarting)
-        spdlog::info("waiting for the master to restart; reconnecting (next attempt in {} ms)", backoff.count());
-      else
-        spdlog::warn("no word from the master for a while; reconnecting (next attempt in {} ms)", backoff.count());
-      master.Open();
-      next_attempt = now + backoff;
-      if (!restarting) backoff = std::min(backoff * 2, kMaxBackoff);
-    }
+  {
+    WorkerLoop loop(context, options, pipe);
+    if (loop.WaitForEndpoint()) exit_code = loop.Run();
   }
   stop = true;
   pipe.send(zmq::message_t(), zmq::send_flags::dontwait);
