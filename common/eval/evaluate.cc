@@ -1,7 +1,9 @@
 #include "common/eval/evaluate.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <set>
 
@@ -57,123 +59,160 @@ bool DriftedTooFar(const std::array<double, 3>& from, const std::array<double, 3
   return false;
 }
 
-// The run, the settling and the flip check, on a world restored to the start state (protocol §1.4 as
-// the authors' Simu::_make_robot_init does it; each difference is a setting, docs/fidelity.md).
-// Fills position, death and contacts of `result`; may throw OdeError.
-void Simulate(const v1::EvaluationTask& task, const RobotState& start, v1::EvaluationResult& result, TraceSink* trace,
-              PhysicsTimers* timers) {
-  const auto& s = task.settings();
-  HexapodWorld world(s, RemovedLegs(task));
-  world.set_timers(timers);
-  world.Restore(start, s.start_at_rest());
-  auto controller = Develop(task.genome(), s);
-  controller->Reset();
+// One evaluation's physics on a world restored to the start state, phase by phase: the gait run,
+// the settling, the flip check, the report (protocol §1.4 as the authors' Simu::_make_robot_init
+// does it; each difference is a setting, docs/fidelity.md). Fills position, death and contacts of
+// the result; may throw OdeError.
+class Simulation {
+ public:
+  Simulation(const v1::EvaluationTask& task, const RobotState& start, v1::EvaluationResult& result, TraceSink* trace,
+             PhysicsTimers* timers)
+      : task_(task),
+        s_(task.settings()),
+        result_(result),
+        trace_(trace),
+        world_(s_, RemovedLegs(task)),
+        rows_(ControlSteps(s_)),
+        dt_(s_.control_step()),
+        rows_before_step_(s_.contact_rows() == v1::CONTACT_ROWS_BEFORE_STEP),
+        packed_(PackedBytes(static_cast<std::size_t>(rows_) * kLegs), '\0') {
+    world_.set_timers(timers);
+    world_.Restore(start, s_.start_at_rest());
+    controller_ = Develop(task.genome(), s_);
+    controller_->Reset();
+    // BEFORE_STEP: row k, the death tests and the controller at step k all read the flags of
+    // physics step k - 1; at k = 0 those of a fresh world, where nothing touches yet (the authors'
+    // robot is cloned into a new environment for every evaluation).
+    contacts_ = rows_before_step_ ? FootContacts{} : start.contacts;
+  }
 
-  const int rows = ControlSteps(s);
-  const double dt = s.control_step();
-  // BEFORE_STEP: row k, the death tests and the controller at step k all read the flags of physics
-  // step k - 1; at k = 0 those of a fresh world, where nothing touches yet (the authors' robot is
-  // cloned into a new environment for every evaluation).
-  const bool rows_before_step = s.contact_rows() == v1::CONTACT_ROWS_BEFORE_STEP;
-  std::string packed(PackedBytes(static_cast<std::size_t>(rows) * kLegs), '\0');
-  auto record_row = [&packed](int k, const FootContacts& feet) {
-    for (int leg = 0; leg < kLegs; ++leg)
-      if (feet[leg]) SetBit(packed, static_cast<std::size_t>(k) * kLegs + leg);
-  };
-  FootContacts contacts = rows_before_step ? FootContacts{} : start.contacts;
-  StepOutcome previous;  // flags of the last physics step; none before the first
-  JointTargets targets{};
-  std::uint32_t steps = 0, recorded = 0;
-  bool finite = true, stopped = false;
-  auto call_controller = [&](double t) {
-    controller->Step(t, contacts, targets);
-    if (task.record_joint_targets())
-      for (const auto& leg : targets) {
-        result.add_joint_targets(leg[0]);
-        result.add_joint_targets(leg[1]);
-        result.add_joint_targets(-leg[1]);
-      }
-  };
-  if (s.controller_warmup_call()) call_controller(0.0);
-  for (int k = 0; k < rows; ++k) {
-    const double t = k * dt;
-    call_controller(t);
-    if (rows_before_step) {
-      KillOnContactFlags(result, previous, t - dt);
-      if (result.dead() && s.stop_at_death()) {
-        stopped = true;
-        break;
-      }
-      record_row(k, contacts);
-      ++recorded;
+  void Run() {
+    RunGait();
+    if (finite_ && !stopped_) {
+      const auto settled = Settle();
+      if (finite_ && !result_.dead() && s_.flip_check_steps() > 0) CheckFlip();
+      result_.set_x(settled[0]);
+      result_.set_y(settled[1]);
+    } else if (finite_) {
+      // Stopped at a death: where the torso was then.
+      const auto p = world_.TorsoPosition();
+      result_.set_x(p[0]);
+      result_.set_y(p[1]);
     }
-    const StepOutcome out = world.Step(targets, dt);
-    ++steps;
-    if (!(finite = out.finite)) break;
-    contacts = out.feet;
-    previous = out;
-    if (!rows_before_step) {
-      record_row(k, contacts);
-      ++recorded;
-      KillOnContactFlags(result, out, t);
-    }
-    if (trace) trace->OnControlStep(Sample(t, targets, world, contacts));
-    if (!rows_before_step && result.dead() && s.stop_at_death()) {
-      stopped = true;
-      break;
+    Report();
+  }
+
+ private:
+  // The controller drives the robot for `rows_` control steps; each step's contacts become a row.
+  void RunGait() {
+    if (s_.controller_warmup_call()) CallController(0.0);
+    for (int k = 0; k < rows_; ++k) {
+      const double t = k * dt_;
+      CallController(t);
+      if (rows_before_step_) {
+        KillOnContactFlags(result_, previous_, t - dt_);
+        if (result_.dead() && s_.stop_at_death()) {
+          stopped_ = true;
+          return;
+        }
+        RecordRow(k);
+      }
+      const StepOutcome out = world_.Step(targets_, dt_);
+      ++steps_;
+      if (!(finite_ = out.finite)) return;
+      contacts_ = out.feet;
+      previous_ = out;
+      if (!rows_before_step_) {
+        RecordRow(k);
+        KillOnContactFlags(result_, out, t);
+      }
+      if (trace_) trace_->OnControlStep(Sample(t, targets_, world_, contacts_));
+      if (!rows_before_step_ && result_.dead() && s_.stop_at_death()) {
+        stopped_ = true;
+        return;
+      }
     }
   }
 
-  if (finite && !stopped) {
-    // Post-run settling with the last targets held (protocol §1.4 step 4).
-    const auto origin = world.TorsoPosition();
-    const bool drift_every_step = s.settle_drift_check() == v1::SETTLE_DRIFT_EVERY_STEP;
-    StillnessCounter stillness(origin, s.settle_stable_tolerance(), s.settle_stable_steps());
-    bool torso_on_ground = previous.torso_touched_ground;
-    for (std::uint32_t i = 0; i < s.settle_max_steps(); ++i) {
-      const StepOutcome out = world.Step(targets, dt);
-      ++steps;
-      if (!(finite = out.finite)) break;
-      torso_on_ground = out.torso_touched_ground;
-      const auto position = world.TorsoPosition();
-      if (drift_every_step && DriftedTooFar(origin, position, s.settle_max_drift())) {
-        Kill(result, v1::DEATH_REASON_SETTLE_DRIFT,
-             "torso drifted more than " + std::to_string(s.settle_max_drift()) + " m while settling");
+  // Post-run settling with the last targets held (protocol §1.4 step 4); the settled position.
+  std::array<double, 3> Settle() {
+    const auto origin = world_.TorsoPosition();
+    const bool drift_every_step = s_.settle_drift_check() == v1::SETTLE_DRIFT_EVERY_STEP;
+    StillnessCounter stillness(origin, s_.settle_stable_tolerance(), s_.settle_stable_steps());
+    torso_on_ground_ = previous_.torso_touched_ground;
+    for (std::uint32_t i = 0; i < s_.settle_max_steps(); ++i) {
+      const StepOutcome out = world_.Step(targets_, dt_);
+      ++steps_;
+      if (!(finite_ = out.finite)) break;
+      torso_on_ground_ = out.torso_touched_ground;
+      const auto position = world_.TorsoPosition();
+      if (drift_every_step && DriftedTooFar(origin, position, s_.settle_max_drift())) {
+        Kill(result_, v1::DEATH_REASON_SETTLE_DRIFT,
+             "torso drifted more than " + std::to_string(s_.settle_max_drift()) + " m while settling");
         break;
       }
       if (stillness.Observe(position)) break;
     }
-    const auto settled = world.TorsoPosition();
-    if (finite && !drift_every_step && DriftedTooFar(origin, settled, s.settle_max_drift()))
-      Kill(result, v1::DEATH_REASON_SETTLE_DRIFT,
-           "torso moved more than " + std::to_string(s.settle_max_drift()) + " m along an axis while settling");
-    if (finite && !result.dead() && s.flip_check_steps() > 0) {
-      const FlipCheckOutcome flip = RunFlipCheck(world, torso_on_ground, s.flip_check_steps(), dt);
-      steps += flip.steps;
-      finite = flip.finite;
-      if (flip.finite && flip.flipped)
-        Kill(result, v1::DEATH_REASON_FLIPPED, "the torso touched the ground in the flip check after settling");
-    }
-    result.set_x(settled[0]);
-    result.set_y(settled[1]);
-  } else if (finite) {
-    // Stopped at a death: where the torso was then.
-    const auto p = world.TorsoPosition();
-    result.set_x(p[0]);
-    result.set_y(p[1]);
+    const auto settled = world_.TorsoPosition();
+    if (finite_ && !drift_every_step && DriftedTooFar(origin, settled, s_.settle_max_drift()))
+      Kill(result_, v1::DEATH_REASON_SETTLE_DRIFT,
+           "torso moved more than " + std::to_string(s_.settle_max_drift()) + " m along an axis while settling");
+    return settled;
   }
 
-  result.set_physics_steps(steps);
-  result.set_contact_rows_recorded(recorded);
-  result.set_contacts(std::move(packed));
-  if (!finite) {
-    // The dead flag ranks it; no position of a diverged simulation means anything, so report 0.
-    result.set_dead(false);
-    Kill(result, v1::DEATH_REASON_NON_FINITE, "the simulation produced a non-finite or runaway value");
-    result.set_x(0);
-    result.set_y(0);
+  void CheckFlip() {
+    const FlipCheckOutcome flip = RunFlipCheck(world_, torso_on_ground_, s_.flip_check_steps(), dt_);
+    steps_ += flip.steps;
+    finite_ = flip.finite;
+    if (flip.finite && flip.flipped)
+      Kill(result_, v1::DEATH_REASON_FLIPPED, "the torso touched the ground in the flip check after settling");
   }
-}
+
+  void Report() {
+    result_.set_physics_steps(steps_);
+    result_.set_contact_rows_recorded(recorded_);
+    result_.set_contacts(std::move(packed_));
+    if (!finite_) {
+      // The dead flag ranks it; no position of a diverged simulation means anything, so report 0.
+      result_.set_dead(false);
+      Kill(result_, v1::DEATH_REASON_NON_FINITE, "the simulation produced a non-finite or runaway value");
+      result_.set_x(0);
+      result_.set_y(0);
+    }
+  }
+
+  void CallController(double t) {
+    controller_->Step(t, contacts_, targets_);
+    if (task_.record_joint_targets())
+      for (const auto& leg : targets_) {
+        result_.add_joint_targets(leg[0]);
+        result_.add_joint_targets(leg[1]);
+        result_.add_joint_targets(-leg[1]);
+      }
+  }
+
+  void RecordRow(int k) {
+    for (int leg = 0; leg < kLegs; ++leg)
+      if (contacts_[leg]) SetBit(packed_, static_cast<std::size_t>(k) * kLegs + leg);
+    ++recorded_;
+  }
+
+  const v1::EvaluationTask& task_;
+  const v1::SimulationSettings& s_;
+  v1::EvaluationResult& result_;
+  TraceSink* trace_;
+  HexapodWorld world_;
+  std::unique_ptr<Controller> controller_;
+  const int rows_;
+  const double dt_;
+  const bool rows_before_step_;
+  std::string packed_;
+  FootContacts contacts_{};
+  StepOutcome previous_;  // flags of the last physics step; none before the first
+  JointTargets targets_{};
+  std::uint32_t steps_ = 0, recorded_ = 0;
+  bool finite_ = true, stopped_ = false, torso_on_ground_ = false;
+};
 
 }  // namespace
 
@@ -215,7 +254,7 @@ v1::EvaluationResult Evaluate(const v1::EvaluationTask& task, StartStateCache& s
   // a result never depends on what this process simulated before.
   dRandSetSeed(static_cast<unsigned long>(task.seed()));
   try {
-    Simulate(task, *start, result, trace, timers);
+    Simulation(task, *start, result, trace, timers).Run();
   } catch (const OdeError& e) {
     result.set_dead(false);
     Kill(result, v1::DEATH_REASON_NON_FINITE, e.what());
