@@ -1,6 +1,7 @@
-// Runs many jobs at once over a TaskEvaluator (the broker, in the master): every job's current batch is queued
-// together, so workers never idle at one run's generation barrier. Results are stored by (job, position) and a job is
-// told its batch only when all of it is in, so arrival order never matters.
+// Runs many jobs at once over a TaskEvaluator (in the master, the broker): every job's current
+// batch is queued together, so workers never idle at one run's generation barrier. Results are
+// stored by (job, position) and a job is told its batch only when all of it is in, so arrival order
+// never matters.
 //
 // Admission is bounded: at most a window of tasks is at the broker (queued or in flight); the rest
 // wait as the job's TaskSpecs, in submission order (FIFO over jobs, then positions), and become an
