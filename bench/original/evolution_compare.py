@@ -14,6 +14,11 @@ replicates each side has there): best obj0, the champion's forward displacement 
 rule: the living parent with the best obj0 among those with |angle| <= 1 degree, else the living one
 with the smallest angle), mean obj2 over the living parents, and the parents' mean CPPN neurons and
 connections. Each is compared over replicates by a two-sided Mann-Whitney U test.
+
+Every finished replicate (OUT/SIDE/repNN/DONE) is also kept in the repository, as one CSV of these
+metrics per generation, in --archive (bench/original/evolution_runs/SIDE/seedN.csv: N is the authors'
+seed, time(0) + pid, from their log; evosig's is the replicate number). A run directory lives on one
+machine; the archive outlives it, and replicates archived by earlier sessions count with those in OUT.
 """
 import argparse
 import glob
@@ -123,6 +128,56 @@ def evosig_replicates(out, proto_dir, suffix="", encoding="supg"):
 
 
 METRICS = ("best_obj0", "champion_y", "mean_obj2", "cppn_neurons", "cppn_connections")
+ARCHIVE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "evolution_runs")
+
+
+def seed_of(out, side, rep):
+    """The seed a finished replicate ran with, or None if it has not finished."""
+    rep_dir = os.path.join(out, side, rep)
+    if not os.path.exists(os.path.join(rep_dir, "DONE")):
+        return None
+    if side.startswith("evosig"):
+        return str(int(rep[3:]))
+    found = re.search(r"^seed: (\d+)$", open(os.path.join(rep_dir, "log.txt")).read(), re.M)
+    return found.group(1) if found else None
+
+
+def archive(reps, out, side, directory):
+    """Writes each finished replicate's metrics to DIRECTORY/SIDE/seedN.csv."""
+    for rep, by_gen in reps.items():
+        seed = seed_of(out, side, rep)
+        if seed is None:
+            continue
+        os.makedirs(os.path.join(directory, side), exist_ok=True)
+        with open(os.path.join(directory, side, "seed%s.csv" % seed), "w") as f:
+            f.write("generation," + ",".join(METRICS) + "\n")
+            for g in sorted(by_gen):
+                f.write("%d,%s\n" % (g, ",".join("%.6g" % by_gen[g][k] if k in by_gen[g] else "" for k in METRICS)))
+
+
+def archived(directory, side):
+    """The replicates archived for SIDE, by seed."""
+    reps = {}
+    for path in sorted(glob.glob(os.path.join(directory, side, "seed*.csv"))):
+        lines = open(path).read().split()
+        header = lines[0].split(",")
+        m = {}
+        for line in lines[1:]:
+            f = line.split(",")
+            m[int(f[0])] = {k: float(v) for k, v in zip(header[1:], f[1:]) if v != ""}
+        reps[os.path.basename(path)[:-4]] = m
+    return reps
+
+
+def with_archive(reps, out, side, directory):
+    """The replicates in OUT (the finished ones archived) and those archived before, each once."""
+    archive(reps, out, side, directory)
+    merged = archived(directory, side)
+    for rep, by_gen in reps.items():
+        seed = seed_of(out, side, rep)
+        if seed is None:
+            merged["unfinished-" + rep] = by_gen
+    return merged
 
 
 def main():
@@ -132,11 +187,14 @@ def main():
     ap.add_argument("--plot", default=None)
     ap.add_argument("--markdown", default=None)
     ap.add_argument("--program", default="supg", choices=("supg", "cpgfb"))
+    ap.add_argument("--archive", default=ARCHIVE)
     ap.add_argument("--proto-dir", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "proto"))
     args = ap.parse_args()
     suffix = "" if args.program == "supg" else "-cpgfb"
     orig = original_replicates(args.out, suffix)
     evo = evosig_replicates(args.out, args.proto_dir, suffix, "supg" if args.program == "supg" else "cpg-fb")
+    orig = with_archive(orig, args.out, "original" + suffix, args.archive)
+    evo = with_archive(evo, args.out, "evosig" + suffix, args.archive)
     gens = sorted({1} | set(range(args.every, 100001, args.every)))
     lines = ["| generation | metric | authors (median, n) | evosig (median, n) | Mann-Whitney U | p |",
              "|---|---|---|---|---|---|"]

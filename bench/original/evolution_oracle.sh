@@ -71,7 +71,7 @@ run_evosig() {
   [ -f "$dir/DONE" ] && return 0
   mkdir -p "$dir"
   if [ -f "$dir/run/config.textproto" ]; then
-    nice -n 15 "$MASTER" resume "$dir/run" --local-workers 1 >> "$dir/log.txt" 2>&1
+    nice -n 15 "$MASTER" resume "$dir/run" --local-workers 1 --no-report >> "$dir/log.txt" 2>&1
   else
     cat > "$dir/experiment.textproto" <<EOF
 preset: "paper"
@@ -84,7 +84,7 @@ signature { enabled: false }
 recovery { enabled: false }
 checkpoint { interval_seconds: 1000000 interval_batches: 50 keep: 100 }
 EOF
-    nice -n 15 "$MASTER" run --config "$dir/experiment.textproto" --out "$dir/run" --local-workers 1 > "$dir/log.txt" 2>&1
+    nice -n 15 "$MASTER" run --config "$dir/experiment.textproto" --out "$dir/run" --local-workers 1 --no-report > "$dir/log.txt" 2>&1
   fi
   # A master stopped by a signal exits 0 after its checkpoint: finished only once the merged table is there.
   [ -s "$dir/run/results/evolution.csv" ] && touch "$dir/DONE"
