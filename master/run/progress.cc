@@ -19,14 +19,6 @@ double Unix(std::chrono::system_clock::time_point t) {
   return std::chrono::duration<double>(t.time_since_epoch()).count();
 }
 
-// "evolution/supg/r03" -> "supg": every job key names its encoding second.
-std::string EncodingOfKey(const std::string& key) {
-  const auto first = key.find('/');
-  if (first == std::string::npos) return "";
-  const auto second = key.find('/', first + 1);
-  return key.substr(first + 1, second == std::string::npos ? std::string::npos : second - first - 1);
-}
-
 std::uint32_t PlannedRuns(const v1::ExperimentConfig& c, Stage stage) {
   switch (stage) {
     case Stage::kEvolution:
@@ -70,8 +62,7 @@ ProgressReporter::~ProgressReporter() {
 v1::RunStatus ProgressReporter::Status(v1::RunState state) {
   const auto now = std::chrono::steady_clock::now();
   const auto wall = std::chrono::system_clock::now();
-  const SchedulerProgress& p = scheduler_.progress();
-  samples_.push_back({now, p.evaluations_done});
+  samples_.push_back({now, scheduler_.progress().evaluations_done});
   while (samples_.size() > 2 && now - samples_.front().first > std::chrono::seconds(60)) samples_.pop_front();
 
   v1::RunStatus s;
@@ -85,6 +76,27 @@ v1::RunStatus ProgressReporter::Status(v1::RunState state) {
   s.set_started_unix(Unix(started_wall_));
   s.set_updated_unix(Unix(wall));
   s.set_update_interval_seconds(kStatusIntervalSeconds);
+  AddEvaluations(state, now, s);
+  AddStages(s);
+  AddCluster(s);
+  for (const auto& f : scheduler_.recent_failures()) {
+    auto* fs = s.add_recent_failures();
+    fs->set_job(f.job);
+    fs->set_reason(f.reason);
+  }
+  if (!checkpointer_.none_written()) {
+    auto* c = s.mutable_last_checkpoint();
+    c->set_sequence(checkpointer_.last_sequence());
+    c->set_written_unix(Unix(checkpointer_.last_written()));
+    c->set_age_seconds(std::chrono::duration<double>(wall - checkpointer_.last_written()).count());
+  }
+  return s;
+}
+
+// Counts, the rates over the last minute and the session, and the ETA from the recent rate.
+void ProgressReporter::AddEvaluations(v1::RunState state, std::chrono::steady_clock::time_point now,
+                                      v1::RunStatus& s) const {
+  const SchedulerProgress& p = scheduler_.progress();
   auto* e = s.mutable_evaluations();
   e->set_done(p.evaluations_done);
   e->set_planned(PlannedEvaluations(config_));
@@ -98,12 +110,15 @@ v1::RunStatus ProgressReporter::Status(v1::RunState state) {
   s.set_evals_per_second_overall(session > 0 ? e->this_session() / session : 0);
   const std::uint64_t left = e->planned() > e->done() ? e->planned() - e->done() : 0;
   s.set_eta_seconds(state == v1::RUN_STATE_FINISHED ? 0 : recent > 0 ? left / recent : -1);
+}
 
-  // Stage progress per encoding, in the config's encoding order.
-  std::map<std::pair<std::string, int>, v1::StageProgress> stages;
-  std::map<std::pair<std::string, int>, bool> any_unfinished;
+// Stage progress per encoding, in the config's encoding order.
+void ProgressReporter::AddStages(v1::RunStatus& s) const {
+  using Key = std::pair<v1::Encoding, Stage>;
+  std::map<Key, v1::StageProgress> stages;
+  std::map<Key, bool> any_unfinished;
   for (const auto& job : scheduler_.jobs()) {
-    const std::pair<std::string, int> key{EncodingOfKey(job->key()), static_cast<int>(job->stage())};
+    const Key key{job->encoding(), job->stage()};
     auto& st = stages[key];
     st.set_runs_started(st.runs_started() + 1);
     if (job->Finished()) {
@@ -115,25 +130,30 @@ v1::RunStatus ProgressReporter::Status(v1::RunState state) {
     st.set_generation_max(std::max<std::uint64_t>(st.generation_max(), g));
     any_unfinished[key] = true;
   }
-  for (int encoding : config_.encodings()) {
-    const std::string name(EncodingName(static_cast<v1::Encoding>(encoding)));
+  const auto& tallies = scheduler_.progress().tallies;
+  for (int e : config_.encodings()) {
+    const auto encoding = static_cast<v1::Encoding>(e);
     for (Stage stage : kStages) {
       const std::uint32_t planned = PlannedRuns(config_, stage);
       if (planned == 0) continue;
-      v1::StageProgress st = stages[{name, static_cast<int>(stage)}];
+      v1::StageProgress st = stages[{encoding, stage}];
       st.set_stage(StageName(stage));
-      st.set_encoding(name);
+      st.set_encoding(std::string(EncodingName(encoding)));
       st.set_runs_total(planned);
       if (stage == Stage::kEvolution) st.set_generations(config_.evolution().generations());
       if (stage == Stage::kRecovery) st.set_generations(config_.recovery().generations());
-      const auto tally = p.tallies.find({stage, static_cast<v1::Encoding>(encoding)});
-      if (tally != p.tallies.end()) {
+      const auto tally = tallies.find({stage, encoding});
+      if (tally != tallies.end()) {
         st.set_tasks(tally->second.tasks);
         st.set_reused(tally->second.reused);
       }
       *s.add_stages() = st;
     }
   }
+}
+
+// The workers the broker knows and its counters.
+void ProgressReporter::AddCluster(v1::RunStatus& s) const {
   for (const auto& w : broker_.Workers()) {
     auto* ws = s.add_workers();
     ws->set_host(w.description);
@@ -149,18 +169,6 @@ v1::RunStatus ProgressReporter::Status(v1::RunState state) {
   b->set_refused(broker_.stats().refused);
   b->set_malformed(broker_.stats().malformed);
   b->set_duplicates(broker_.stats().duplicates);
-  for (const auto& f : scheduler_.recent_failures()) {
-    auto* fs = s.add_recent_failures();
-    fs->set_job(f.job);
-    fs->set_reason(f.reason);
-  }
-  if (!checkpointer_.none_written()) {
-    auto* c = s.mutable_last_checkpoint();
-    c->set_sequence(checkpointer_.last_sequence());
-    c->set_written_unix(Unix(checkpointer_.last_written()));
-    c->set_age_seconds(std::chrono::duration<double>(wall - checkpointer_.last_written()).count());
-  }
-  return s;
 }
 
 std::string ProgressReporter::Line(const v1::RunStatus& s) const {

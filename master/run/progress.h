@@ -34,6 +34,9 @@ class ProgressReporter {
   v1::RunStatus Status(v1::RunState state);
 
  private:
+  void AddEvaluations(v1::RunState state, std::chrono::steady_clock::time_point now, v1::RunStatus& s) const;
+  void AddStages(v1::RunStatus& s) const;
+  void AddCluster(v1::RunStatus& s) const;
   std::string Line(const v1::RunStatus& status) const;
   void WriteStatus(const v1::RunStatus& status) const;
 
