@@ -185,6 +185,9 @@ TEST(StatusTest, RunningStoppedAndKilled) {
     EXPECT_EQ(s.exit_code, 0) << s.out << s.err;
     EXPECT_NE(s.out.find("state:       running"), std::string::npos) << s.out;
     EXPECT_NE(s.out.find("evolution  supg"), std::string::npos) << s.out;
+    // Its runs are counted as started (each job's encoding and stage found): the row says how far they are.
+    const auto row = s.out.find("evolution  supg");
+    EXPECT_NE(s.out.substr(row, s.out.find('\n', row) - row).find("  gen "), std::string::npos) << s.out;
     EXPECT_NE(s.out.find("in flight"), std::string::npos) << s.out;
     EXPECT_NE(s.out.find("checkpoint:  #"), std::string::npos) << s.out;
     // A report while it runs: from the rows so far, labelled partial.
