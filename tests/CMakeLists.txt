@@ -129,6 +129,8 @@ set_tests_properties(disk_full PROPERTIES TIMEOUT 900 LABELS "root")
 
 # The house style (.clang-format), checked on every C++ file.
 add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${PROJECT_SOURCE_DIR})
+# No comment names a path of the repository that does not exist (files moved or renamed leave none).
+add_test(NAME comment_paths COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/format/check_comment_paths.py ${PROJECT_SOURCE_DIR})
 
 # Across hosts: network namespaces joined by a userspace link emulator (tests/netns), CURVE on, every
 # result tree compared with a loopback run: delay and loss, a partitioned worker host, the master's

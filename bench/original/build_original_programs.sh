@@ -29,7 +29,7 @@
 # p_for would in a single thread), -DNO_OSG -DNO_MPI -DEIGEN3_ENABLED -DNDEBUG, the fidelity flags of
 # build_original.sh (-O2 -ffp-contract=off). Requires, beyond build_original.sh's packages, Debian 12's
 # libboost-{serialization,filesystem,program-options,system,thread}1.74-dev and libtbb-dev (one header,
-# tbb/parallel_reduce.h, is included unconditionally by hexa_supg_hyperneat.cpp; nothing of it is used).
+# <tbb/parallel_reduce.h>, is included unconditionally by hexa_supg_hyperneat.cpp; nothing of it is used).
 set -euo pipefail
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 WORK=${EVOSIG_ORIGINAL_WORK:-/tmp/evosig-original}

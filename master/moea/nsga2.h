@@ -8,10 +8,10 @@
 //   }
 //
 // One generation (Ask + Tell): mating pairs by binary tournaments over two permutations of the
-// parents (evolution/tournament.h), each pair crossed into two children, every child mutated;
+// parents (moea/tournament.h), each pair crossed into two children, every child mutated;
 // only the children are evaluated; parents and children are merged (parents first), the
 // objective function computes the objectives of all of them together (so obj2 is recomputed on
-// the merged set), and RankAndSelect (evolution/environmental_selection.h) keeps the new parents.
+// the merged set), and RankAndSelect (moea/environmental_selection.h) keeps the new parents.
 // The algorithm knows nothing of genomes or evaluations beyond the Variation and the
 // ObjectiveFunction it is given (the "problem"), and nothing of sockets.
 //

@@ -1,4 +1,4 @@
-// The objective vector of one individual. Everything in evolution/ maximises; a problem that
+// The objective vector of one individual. Everything in master/moea maximises; a problem that
 // minimises (ZDT, DTLZ) negates its values in its objective function.
 #pragma once
 
