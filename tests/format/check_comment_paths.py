@@ -17,7 +17,7 @@ import sys
 
 TOP = ("master", "worker", "common", "proto", "deploy", "tests", "bench", "docs")
 PATH = re.compile(r"(?<![\w./-])((?:%s)/[\w./{},*+-]*)" % "|".join(TOP))
-# A shorter path to one of our files (room/file.h), as comments inside master/ or common/ write them.
+# A shorter path to one of our files (moea/tournament.h), as comments inside master/ or common/ write them.
 SHORT = re.compile(r"(?<![\w./<-])([a-z_]+/[\w/]*\w\.(?:h|cc|py|sh|proto))\b")  # not <system/header.h>
 # Comments that cite the authors' code or another project name its files, not ours.
 FOREIGN = re.compile(r"sferes|robdyn|nn2|DT-SUPG|GECCO16|gen_hnn|ODE's|odedevs|libzmq|pagmo|leveldb|mujoco", re.I)
