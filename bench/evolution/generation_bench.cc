@@ -16,8 +16,12 @@
 #include "master/moea/nsga2.h"
 #include "master/moea/tournament.h"
 
-namespace evosig::evolution {
+namespace evosig {
 namespace {
+
+// One generation's parts, from both rooms: the algorithm's and the hexapod problem's.
+using namespace moea;     // NOLINT(google-build-using-namespace)
+using namespace hexapod;  // NOLINT(google-build-using-namespace)
 
 constexpr std::size_t kParents = 100;
 constexpr std::size_t kMerged = 200;
@@ -167,6 +171,6 @@ void BM_WholeGenerationCppn(benchmark::State& state) {
 BENCHMARK(BM_WholeGenerationCppn)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
-}  // namespace evosig::evolution
+}  // namespace evosig
 
 BENCHMARK_MAIN();

@@ -14,11 +14,11 @@
 
 namespace {
 
-using evosig::evolution::BenchmarkProblem;
+using evosig::moea::BenchmarkProblem;
 
 int Run(const BenchmarkProblem& problem, std::size_t population, std::size_t generations, std::uint64_t seed,
-        const evosig::evolution::RealVariationSettings& variation_settings) {
-  namespace ev = evosig::evolution;
+        const evosig::moea::RealVariationSettings& variation_settings) {
+  namespace ev = evosig::moea;
   auto variation = std::make_shared<ev::RealVectorVariation>(problem.variables, variation_settings);
   auto objectives = std::make_shared<ev::MinimisedObjectives>(problem.objectives);
   ev::Nsga2<std::vector<double>, std::vector<double>> ea({population}, variation, objectives, evosig::Rng(seed));
@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
   std::size_t population = 100, generations = 250;
   std::uint64_t seed = 1;
   std::string mutation_form = "bounded";
-  evosig::evolution::RealVariationSettings settings;
+  evosig::moea::RealVariationSettings settings;
   settings.crossover_probability = 0.9;
   settings.crossover_eta = 20.0;
   settings.crossover_gene_probability = 0.5;
@@ -71,15 +71,15 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
-  const auto problem = evosig::evolution::FindBenchmarkProblem(problem_name);
+  const auto problem = evosig::moea::FindBenchmarkProblem(problem_name);
   if (!problem) {
     std::fprintf(stderr, "unknown problem %s (zdt1, zdt2, zdt3, dtlz2)\n", problem_name.c_str());
     return 2;
   }
   settings.mutation_probability =
       mutation_probability >= 0.0 ? mutation_probability : 1.0 / static_cast<double>(problem->variables);
-  settings.mutation_form = mutation_form == "simple" ? evosig::evolution::PolynomialForm::kSimple
-                                                     : evosig::evolution::PolynomialForm::kBoundaryAware;
+  settings.mutation_form =
+      mutation_form == "simple" ? evosig::moea::PolynomialForm::kSimple : evosig::moea::PolynomialForm::kBoundaryAware;
   try {
     return Run(*problem, population, generations, seed, settings);
   } catch (const std::exception& e) {

@@ -30,7 +30,7 @@
 namespace {
 
 using evosig::Rng;
-using evosig::evolution::GenomeVariationSettings;
+using evosig::hexapod::GenomeVariationSettings;
 namespace v1 = evosig::v1;
 
 [[noreturn]] void Fail(const std::string& what) {
@@ -191,7 +191,7 @@ int main(int argc, char** argv) {
       for (int w = 0; w < walks; ++w) {
         v1::Genome g = starts[s];
         for (int step = 1; step <= last; ++step) {
-          evosig::evolution::MutateGenome(g, settings, 1.0, rng);
+          evosig::hexapod::MutateGenome(g, settings, 1.0, rng);
           if (std::find(at.begin(), at.end(), step) != at.end()) PrintCppn(static_cast<int>(s), w, step, g, &origin);
         }
       }
@@ -206,14 +206,14 @@ int main(int argc, char** argv) {
     always.direct.crossover_probability = 1.0;
     for (std::size_t p = 0; p < pairs.size(); ++p) {
       for (int t = 0; t < n; ++t) {
-        const auto children = evosig::evolution::CrossGenomes(pairs[p].first, pairs[p].second, always, rng);
+        const auto children = evosig::hexapod::CrossGenomes(pairs[p].first, pairs[p].second, always, rng);
         PrintDirect(static_cast<int>(p), "sbx", t, 0, children.first);
         PrintDirect(static_cast<int>(p), "sbx", t, 1, children.second);
       }
       for (int t = 0; t < n; ++t) {
-        auto children = evosig::evolution::CrossGenomes(pairs[p].first, pairs[p].second, settings, rng);
-        evosig::evolution::MutateGenome(children.first, settings, 1.0, rng);
-        evosig::evolution::MutateGenome(children.second, settings, 1.0, rng);
+        auto children = evosig::hexapod::CrossGenomes(pairs[p].first, pairs[p].second, settings, rng);
+        evosig::hexapod::MutateGenome(children.first, settings, 1.0, rng);
+        evosig::hexapod::MutateGenome(children.second, settings, 1.0, rng);
         PrintDirect(static_cast<int>(p), "variation", t, 0, children.first);
         PrintDirect(static_cast<int>(p), "variation", t, 1, children.second);
       }

@@ -23,7 +23,7 @@ v1::ExperimentConfig PaperPreset() {
   c.mutable_evolution()->set_population_size(100);
   c.mutable_evolution()->set_generations(8000);
   // The operators' numbers come from their settings' defaults (protocol §4), written once there.
-  const evolution::RealVariationSettings direct;
+  const moea::RealVariationSettings direct;
   auto* d = c.mutable_direct_variation();
   d->set_mutation_probability(direct.mutation_probability);
   d->set_mutation_eta(direct.mutation_eta);
@@ -31,7 +31,7 @@ v1::ExperimentConfig PaperPreset() {
   d->set_crossover_eta(direct.crossover_eta);
   d->set_sbx_equal_genes(
       v1::SBX_EQUAL_GENES_HALF);  // the 2014 sferes2's (docs/fidelity.md); the generic core is textbook
-  const evolution::CppnMutationSettings cppn;
+  const hexapod::CppnMutationSettings cppn;
   auto* n = c.mutable_cppn_variation();
   n->set_weight_probability(cppn.weight_probability);
   n->set_weight_eta(cppn.weight_eta);
@@ -249,26 +249,26 @@ std::string ConfigToText(const v1::ExperimentConfig& config) {
   return text;
 }
 
-evolution::GenomeVariationSettings VariationSettings(const v1::ExperimentConfig& c) {
-  evolution::GenomeVariationSettings v;
+hexapod::GenomeVariationSettings VariationSettings(const v1::ExperimentConfig& c) {
+  hexapod::GenomeVariationSettings v;
   v.direct.mutation_probability = c.direct_variation().mutation_probability();
   v.direct.mutation_eta = c.direct_variation().mutation_eta();
   v.direct.crossover_probability = c.direct_variation().crossover_probability();
   v.direct.crossover_eta = c.direct_variation().crossover_eta();
   switch (c.direct_variation().sbx_equal_genes()) {
     case v1::SBX_EQUAL_GENES_INHERIT:
-      v.direct.equal_genes = evolution::SbxEqualGenes::kInherit;
+      v.direct.equal_genes = moea::SbxEqualGenes::kInherit;
       break;
     case v1::SBX_EQUAL_GENES_ZERO:
-      v.direct.equal_genes = evolution::SbxEqualGenes::kZero;
+      v.direct.equal_genes = moea::SbxEqualGenes::kZero;
       break;
     default:
-      v.direct.equal_genes = evolution::SbxEqualGenes::kHalf;
+      v.direct.equal_genes = moea::SbxEqualGenes::kHalf;
       break;
   }
   const auto reading = c.mutation_intensity().reading() == v1::INTENSITY_DIVIDES_ETA
-                           ? evolution::IntensityReading::kDividesEta
-                           : evolution::IntensityReading::kScalesStep;
+                           ? moea::IntensityReading::kDividesEta
+                           : moea::IntensityReading::kScalesStep;
   v.direct.intensity_reading = reading;
   v.cppn.intensity_reading = reading;
   const auto& n = c.cppn_variation();
@@ -285,8 +285,8 @@ evolution::GenomeVariationSettings VariationSettings(const v1::ExperimentConfig&
   return v;
 }
 
-evolution::HexapodObjectiveSettings ObjectiveSettings(const v1::ExperimentConfig& c) {
-  evolution::HexapodObjectiveSettings o;
+hexapod::HexapodObjectiveSettings ObjectiveSettings(const v1::ExperimentConfig& c) {
+  hexapod::HexapodObjectiveSettings o;
   o.goal_x = c.objectives().goal_x();
   o.goal_y = c.objectives().goal_y();
   o.distance_resolution = c.objectives().distance_resolution();
@@ -295,8 +295,8 @@ evolution::HexapodObjectiveSettings ObjectiveSettings(const v1::ExperimentConfig
   return o;
 }
 
-evolution::ChampionSettings ChampionSettingsOf(const v1::ExperimentConfig& c) {
-  evolution::ChampionSettings s;
+hexapod::ChampionSettings ChampionSettingsOf(const v1::ExperimentConfig& c) {
+  hexapod::ChampionSettings s;
   s.max_angle_degrees = c.objectives().champion_max_angle_degrees();
   s.objectives = ObjectiveSettings(c);
   return s;

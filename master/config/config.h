@@ -33,9 +33,9 @@ void ValidateConfig(const v1::ExperimentConfig& config);
 
 std::string ConfigToText(const v1::ExperimentConfig& config);
 
-evolution::GenomeVariationSettings VariationSettings(const v1::ExperimentConfig& config);
-evolution::HexapodObjectiveSettings ObjectiveSettings(const v1::ExperimentConfig& config);
-evolution::ChampionSettings ChampionSettingsOf(const v1::ExperimentConfig& config);
+hexapod::GenomeVariationSettings VariationSettings(const v1::ExperimentConfig& config);
+hexapod::HexapodObjectiveSettings ObjectiveSettings(const v1::ExperimentConfig& config);
+hexapod::ChampionSettings ChampionSettingsOf(const v1::ExperimentConfig& config);
 BrokerSettings BrokerSettingsOf(const v1::ExperimentConfig& config);
 
 }  // namespace evosig

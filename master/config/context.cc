@@ -15,7 +15,7 @@ ExperimentContext::ExperimentContext(v1::ExperimentConfig c, std::filesystem::pa
       parts_dir(run_dir / "results" / "parts"),
       variation(VariationSettings(config)),
       champion(ChampionSettingsOf(config)),
-      objectives(std::make_shared<evolution::HexapodObjectiveFunction>(ObjectiveSettings(config))) {}
+      objectives(std::make_shared<hexapod::HexapodObjectiveFunction>(ObjectiveSettings(config))) {}
 
 std::uint64_t ExperimentContext::SeedFor(const std::string& key) const {
   // FNV-1a of the key, then mixed with the experiment seed: stable across builds and platforms.

@@ -20,9 +20,9 @@ struct ExperimentContext {
   std::filesystem::path run_dir;
   std::filesystem::path results_dir;  // run_dir/results
   std::filesystem::path parts_dir;    // run_dir/results/parts: each job's own rows
-  evolution::GenomeVariationSettings variation;
-  evolution::ChampionSettings champion;
-  std::shared_ptr<const evolution::HexapodObjectiveFunction> objectives;
+  hexapod::GenomeVariationSettings variation;
+  hexapod::ChampionSettings champion;
+  std::shared_ptr<const hexapod::HexapodObjectiveFunction> objectives;
 
   // A seed for the stream named `key` (a job key plus a purpose), from the experiment's seed.
   std::uint64_t SeedFor(const std::string& key) const;

@@ -4,7 +4,7 @@
 #include <optional>
 #include <stdexcept>
 
-namespace evosig::evolution {
+namespace evosig::hexapod {
 
 Champion SelectChampion(std::span<const v1::EvaluationResult* const> population, const ChampionSettings& settings) {
   if (population.empty()) throw std::invalid_argument("no champion in an empty population");
@@ -30,4 +30,4 @@ Champion SelectChampion(std::span<const v1::EvaluationResult* const> population,
   return {0, ChampionKind::kAllDeadFallback};
 }
 
-}  // namespace evosig::evolution
+}  // namespace evosig::hexapod

@@ -13,7 +13,7 @@
 #include "master/hexapod/hexapod_objectives.h"
 #include "proto/evaluation.pb.h"
 
-namespace evosig::evolution {
+namespace evosig::hexapod {
 
 struct ChampionSettings {
   double max_angle_degrees = 1.0;
@@ -30,4 +30,4 @@ struct Champion {
 // `population` must not be empty (std::invalid_argument).
 Champion SelectChampion(std::span<const v1::EvaluationResult* const> population, const ChampionSettings& settings = {});
 
-}  // namespace evosig::evolution
+}  // namespace evosig::hexapod

@@ -9,24 +9,24 @@
 #include "master/moea/polynomial_mutation.h"
 #include "master/moea/real_variation.h"
 
-namespace evosig::evolution {
+namespace evosig::hexapod {
 namespace {
 
 constexpr double kWeightRange = kCppnWeightMax - kCppnWeightMin;
 
 void MutateWeights(v1::Cppn& cppn, const CppnMutationSettings& s, double intensity, Rng& rng) {
-  const double p = ScaledProbability(s.weight_probability, intensity);
+  const double p = moea::ScaledProbability(s.weight_probability, intensity);
   for (auto& c : *cppn.mutable_connections()) {
     if (!rng.Bernoulli(p)) continue;
     const double gene = (c.weight() - kCppnWeightMin) / kWeightRange;
-    const double mutated =
-        PolynomialMutate(gene, 0.0, 1.0, s.weight_eta, PolynomialForm::kSimple, intensity, rng, s.intensity_reading);
+    const double mutated = moea::PolynomialMutate(gene, 0.0, 1.0, s.weight_eta, moea::PolynomialForm::kSimple,
+                                                  intensity, rng, s.intensity_reading);
     c.set_weight(std::clamp(mutated * kWeightRange + kCppnWeightMin, kCppnWeightMin, kCppnWeightMax));
   }
 }
 
 void MutateActivations(v1::Genome& genome, const CppnMutationSettings& s, double intensity, Rng& rng) {
-  const double p = ScaledProbability(s.activation_probability, intensity);
+  const double p = moea::ScaledProbability(s.activation_probability, intensity);
   for (auto& n : *genome.mutable_cppn()->mutable_neurons()) {
     if (n.role() == v1::NEURON_ROLE_INPUT) continue;
     if (rng.Bernoulli(p)) n.set_activation(RandomActivation(genome.encoding(), rng));
@@ -144,11 +144,13 @@ void MutateCppn(v1::Genome& genome, const CppnMutationSettings& settings, double
   v1::Cppn& cppn = *genome.mutable_cppn();
   MutateWeights(cppn, settings, intensity, rng);
   MutateActivations(genome, settings, intensity, rng);
-  if (rng.Bernoulli(ScaledProbability(settings.add_connection_probability, intensity)))
+  if (rng.Bernoulli(moea::ScaledProbability(settings.add_connection_probability, intensity)))
     AddConnection(cppn, settings, rng);
-  if (rng.Bernoulli(ScaledProbability(settings.delete_connection_probability, intensity))) DeleteConnection(cppn, rng);
-  if (rng.Bernoulli(ScaledProbability(settings.add_neuron_probability, intensity))) AddNeuron(genome, settings, rng);
-  if (rng.Bernoulli(ScaledProbability(settings.delete_neuron_probability, intensity))) DeleteNeuron(cppn, rng);
+  if (rng.Bernoulli(moea::ScaledProbability(settings.delete_connection_probability, intensity)))
+    DeleteConnection(cppn, rng);
+  if (rng.Bernoulli(moea::ScaledProbability(settings.add_neuron_probability, intensity)))
+    AddNeuron(genome, settings, rng);
+  if (rng.Bernoulli(moea::ScaledProbability(settings.delete_neuron_probability, intensity))) DeleteNeuron(cppn, rng);
 }
 
-}  // namespace evosig::evolution
+}  // namespace evosig::hexapod

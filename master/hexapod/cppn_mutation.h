@@ -26,7 +26,7 @@
 #include "master/moea/polynomial_mutation.h"
 #include "proto/genome.pb.h"
 
-namespace evosig::evolution {
+namespace evosig::hexapod {
 
 struct CppnMutationSettings {
   double weight_probability = 0.1;
@@ -40,10 +40,10 @@ struct CppnMutationSettings {
   int max_neurons = kMaxCppnNeurons;
   int max_connections = kMaxCppnConnections;
   bool add_connection_duplicates = true;
-  IntensityReading intensity_reading = IntensityReading::kScalesStep;
+  moea::IntensityReading intensity_reading = moea::IntensityReading::kScalesStep;
 };
 
 // `genome` must be a valid CPPN genome (its encoding selects the activation functions).
 void MutateCppn(v1::Genome& genome, const CppnMutationSettings& settings, double intensity, Rng& rng);
 
-}  // namespace evosig::evolution
+}  // namespace evosig::hexapod

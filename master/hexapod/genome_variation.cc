@@ -6,7 +6,7 @@
 #include "common/genome/encoding.h"
 #include "common/genome/random_genome.h"
 
-namespace evosig::evolution {
+namespace evosig::hexapod {
 namespace {
 
 std::span<double> Genes(v1::Genome& genome) {
@@ -20,7 +20,7 @@ std::pair<v1::Genome, v1::Genome> CrossGenomes(const v1::Genome& a, const v1::Ge
   if (a.encoding() != b.encoding()) throw std::invalid_argument("crossover of two encodings");
   std::pair<v1::Genome, v1::Genome> children{a, b};
   if (!TraitsOf(a.encoding()).uses_cppn)
-    CrossRealGenes(Genes(children.first), Genes(children.second), settings.direct, rng);
+    moea::CrossRealGenes(Genes(children.first), Genes(children.second), settings.direct, rng);
   return children;
 }
 
@@ -28,7 +28,7 @@ void MutateGenome(v1::Genome& genome, const GenomeVariationSettings& settings, d
   if (TraitsOf(genome.encoding()).uses_cppn)
     MutateCppn(genome, settings.cppn, intensity, rng);
   else
-    MutateRealGenes(Genes(genome), settings.direct, intensity, rng);
+    moea::MutateRealGenes(Genes(genome), settings.direct, intensity, rng);
 }
 
 GenomeVariation::GenomeVariation(v1::Encoding encoding, GenomeVariationSettings settings, double intensity)
@@ -44,4 +44,4 @@ std::pair<v1::Genome, v1::Genome> GenomeVariation::Cross(const v1::Genome& a, co
 
 void GenomeVariation::Mutate(v1::Genome& genome, Rng& rng) const { MutateGenome(genome, settings_, intensity_, rng); }
 
-}  // namespace evosig::evolution
+}  // namespace evosig::hexapod

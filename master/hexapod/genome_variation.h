@@ -9,10 +9,10 @@
 #include "master/moea/variation.h"
 #include "proto/genome.pb.h"
 
-namespace evosig::evolution {
+namespace evosig::hexapod {
 
 struct GenomeVariationSettings {
-  RealVariationSettings direct;  // protocol §4 defaults: p_m 0.1, eta_m 10, p_c 0.1, eta_c 10, [0, 1]
+  moea::RealVariationSettings direct;  // protocol §4 defaults: p_m 0.1, eta_m 10, p_c 0.1, eta_c 10, [0, 1]
   CppnMutationSettings cppn;
 };
 
@@ -25,7 +25,7 @@ std::pair<v1::Genome, v1::Genome> CrossGenomes(const v1::Genome& a, const v1::Ge
 void MutateGenome(v1::Genome& genome, const GenomeVariationSettings& settings, double intensity, Rng& rng);
 
 // The Variation NSGA-II uses for one encoding: RandomGenome, CrossGenomes, MutateGenome at k.
-class GenomeVariation final : public Variation<v1::Genome> {
+class GenomeVariation final : public moea::Variation<v1::Genome> {
  public:
   GenomeVariation(v1::Encoding encoding, GenomeVariationSettings settings, double intensity = 1.0);
   v1::Genome Random(Rng& rng) const override;
@@ -38,4 +38,4 @@ class GenomeVariation final : public Variation<v1::Genome> {
   double intensity_;
 };
 
-}  // namespace evosig::evolution
+}  // namespace evosig::hexapod

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace evosig::evolution {
+namespace evosig::hexapod {
 
 bool IsAlive(const v1::EvaluationResult& result) {
   return !result.dead() && std::isfinite(result.x()) && std::isfinite(result.y()) &&
@@ -108,10 +108,10 @@ std::vector<double> BehaviouralDiversity(std::span<const v1::EvaluationResult* c
   return diversity;
 }
 
-std::vector<Objectives> HexapodObjectives(std::span<const v1::EvaluationResult* const> population,
-                                          const HexapodObjectiveSettings& settings) {
+std::vector<moea::Objectives> HexapodObjectives(std::span<const v1::EvaluationResult* const> population,
+                                                const HexapodObjectiveSettings& settings) {
   const std::vector<double> diversity = BehaviouralDiversity(population);
-  std::vector<Objectives> objectives(population.size());
+  std::vector<moea::Objectives> objectives(population.size());
   for (std::size_t i = 0; i < population.size(); ++i) {
     const v1::EvaluationResult& r = *population[i];
     if (IsAlive(r))
@@ -122,4 +122,4 @@ std::vector<Objectives> HexapodObjectives(std::span<const v1::EvaluationResult* 
   return objectives;
 }
 
-}  // namespace evosig::evolution
+}  // namespace evosig::hexapod

@@ -12,7 +12,7 @@
 #include "master/moea/objective_function.h"
 #include "proto/evaluation.pb.h"
 
-namespace evosig::evolution {
+namespace evosig::hexapod {
 
 struct HexapodObjectiveSettings {
   double goal_x = 0.0;
@@ -38,14 +38,14 @@ double AngleObjective(const v1::EvaluationResult& result, const HexapodObjective
 // must carry contact vectors of one length (std::invalid_argument otherwise).
 std::vector<double> BehaviouralDiversity(std::span<const v1::EvaluationResult* const> population);
 
-std::vector<Objectives> HexapodObjectives(std::span<const v1::EvaluationResult* const> population,
-                                          const HexapodObjectiveSettings& settings);
+std::vector<moea::Objectives> HexapodObjectives(std::span<const v1::EvaluationResult* const> population,
+                                                const HexapodObjectiveSettings& settings);
 
-class HexapodObjectiveFunction final : public ObjectiveFunction<v1::EvaluationResult> {
+class HexapodObjectiveFunction final : public moea::ObjectiveFunction<v1::EvaluationResult> {
  public:
   explicit HexapodObjectiveFunction(HexapodObjectiveSettings settings = {}) : settings_(settings) {}
   std::size_t ObjectiveCount() const override { return kHexapodObjectiveCount; }
-  std::vector<Objectives> Compute(std::span<const v1::EvaluationResult* const> population) const override {
+  std::vector<moea::Objectives> Compute(std::span<const v1::EvaluationResult* const> population) const override {
     return HexapodObjectives(population, settings_);
   }
   const HexapodObjectiveSettings& settings() const { return settings_; }
@@ -54,4 +54,4 @@ class HexapodObjectiveFunction final : public ObjectiveFunction<v1::EvaluationRe
   HexapodObjectiveSettings settings_;
 };
 
-}  // namespace evosig::evolution
+}  // namespace evosig::hexapod

@@ -7,7 +7,7 @@
 #include "common/genome/encoding.h"
 #include "master/moea/real_variation.h"
 
-namespace evosig::evolution {
+namespace evosig::hexapod {
 namespace {
 
 // A gene drawn for mutation at a bound is pushed outwards (and clipped back) for half the uniform draws.
@@ -15,8 +15,8 @@ double GeneChangeProbability(double gene, double lower, double upper, double dra
   return gene <= lower || gene >= upper ? drawn * 0.5 : drawn;
 }
 
-double DirectUnchanged(const v1::Genome& genome, const RealVariationSettings& s, double k) {
-  const double drawn = ScaledProbability(s.mutation_probability, k);
+double DirectUnchanged(const v1::Genome& genome, const moea::RealVariationSettings& s, double k) {
+  const double drawn = moea::ScaledProbability(s.mutation_probability, k);
   double p = 1.0;
   for (double gene : genome.direct_genes()) p *= 1.0 - GeneChangeProbability(gene, s.lower, s.upper, drawn);
   return p;
@@ -61,14 +61,14 @@ double AddConnectionTakesEffect(const v1::Cppn& cppn, const CppnMutationSettings
 
 double CppnUnchanged(const v1::Genome& genome, const CppnMutationSettings& s, double k) {
   const v1::Cppn& cppn = genome.cppn();
-  const double weight_drawn = ScaledProbability(s.weight_probability, k);
+  const double weight_drawn = moea::ScaledProbability(s.weight_probability, k);
   double p = 1.0;
   for (const auto& c : cppn.connections())
     p *= 1.0 - GeneChangeProbability((c.weight() - kCppnWeightMin) / (kCppnWeightMax - kCppnWeightMin), 0.0, 1.0,
                                      weight_drawn);
 
   const auto& functions = TraitsOf(genome.encoding()).activations;
-  const double redraw = ScaledProbability(s.activation_probability, k);
+  const double redraw = moea::ScaledProbability(s.activation_probability, k);
   int hidden = 0;
   for (const auto& neuron : cppn.neurons()) {
     if (neuron.role() == v1::NEURON_ROLE_INPUT) continue;
@@ -79,13 +79,13 @@ double CppnUnchanged(const v1::Genome& genome, const CppnMutationSettings& s, do
   }
 
   const int connections = cppn.connections_size();
-  const double add = ScaledProbability(s.add_connection_probability, k) * AddConnectionTakesEffect(cppn, s);
-  const double remove = ScaledProbability(s.delete_connection_probability, k);
+  const double add = moea::ScaledProbability(s.add_connection_probability, k) * AddConnectionTakesEffect(cppn, s);
+  const double remove = moea::ScaledProbability(s.delete_connection_probability, k);
   // Nothing added and nothing removed, or the added edge removed again (it is one of E + 1).
   p *= (1.0 - add) * (connections > 0 ? 1.0 - remove : 1.0) + add * remove / (connections + 1.0);
   const bool room = connections > 0 && cppn.neurons_size() < s.max_neurons && connections + 1 <= s.max_connections;
-  if (room) p *= 1.0 - ScaledProbability(s.add_neuron_probability, k);
-  if (hidden > 0) p *= 1.0 - ScaledProbability(s.delete_neuron_probability, k);
+  if (room) p *= 1.0 - moea::ScaledProbability(s.add_neuron_probability, k);
+  if (hidden > 0) p *= 1.0 - moea::ScaledProbability(s.delete_neuron_probability, k);
   return p;
 }
 
@@ -96,4 +96,4 @@ double UnchangedProbability(const v1::Genome& genome, const GenomeVariationSetti
                                                : DirectUnchanged(genome, settings.direct, intensity);
 }
 
-}  // namespace evosig::evolution
+}  // namespace evosig::hexapod

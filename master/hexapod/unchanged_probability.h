@@ -19,10 +19,10 @@
 #include "master/hexapod/genome_variation.h"
 #include "proto/genome.pb.h"
 
-namespace evosig::evolution {
+namespace evosig::hexapod {
 
 // P(MutateGenome(genome, settings, intensity, rng) leaves `genome` byte-for-byte unchanged), over rng.
 // `genome` must be valid (ValidateGenome).
 double UnchangedProbability(const v1::Genome& genome, const GenomeVariationSettings& settings, double intensity);
 
-}  // namespace evosig::evolution
+}  // namespace evosig::hexapod

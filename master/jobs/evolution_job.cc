@@ -67,13 +67,13 @@ void EvolutionJob::Save(v1::JobState& state) {
 
 void EvolutionJob::RecordGeneration() {
   const auto outcomes = Outcomes(ea_);
-  const auto champion = evolution::SelectChampion(outcomes, context_->champion);
+  const auto champion = hexapod::SelectChampion(outcomes, context_->champion);
   const auto& best = ea_.population()[champion.index].outcome;
   double best_obj0 = -1e300, obj2_sum = 0;
   int living = 0;
   for (const auto& individual : ea_.population()) {
     best_obj0 = std::max(best_obj0, individual.objectives[0]);
-    if (evolution::IsAlive(individual.outcome)) {
+    if (hexapod::IsAlive(individual.outcome)) {
       obj2_sum += individual.objectives[2];
       ++living;
     }
@@ -94,7 +94,7 @@ void EvolutionJob::RecordGeneration() {
 
 std::vector<std::unique_ptr<Job>> EvolutionJob::FollowUps() {
   const auto outcomes = Outcomes(ea_);
-  const auto champion = evolution::SelectChampion(outcomes, context_->champion);
+  const auto champion = hexapod::SelectChampion(outcomes, context_->champion);
   const auto& individual = ea_.population()[champion.index];
   const std::string label = fmt::format("{}_{}", EncodingName(encoding_), ReplicateLabel(replicate_));
   std::filesystem::create_directories(context_->results_dir / "champions");

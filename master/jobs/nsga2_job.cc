@@ -39,15 +39,15 @@ std::vector<KnownResult> Nsga2Job::KnownResults() const {
 
 HexapodNsga2 Nsga2Job::MakeAlgorithm(const ExperimentContext& context, v1::Encoding encoding, std::uint64_t seed,
                                      std::vector<v1::Genome> initial) {
-  return HexapodNsga2(evolution::Nsga2Settings{context.config.evolution().population_size()},
-                      std::make_shared<evolution::GenomeVariation>(encoding, context.variation, 1.0),
-                      context.objectives, Rng(seed), std::move(initial));
+  return HexapodNsga2(moea::Nsga2Settings{context.config.evolution().population_size()},
+                      std::make_shared<hexapod::GenomeVariation>(encoding, context.variation, 1.0), context.objectives,
+                      Rng(seed), std::move(initial));
 }
 
 HexapodNsga2 Nsga2Job::RestoreAlgorithm(const ExperimentContext& context, v1::Encoding encoding,
                                         const v1::Nsga2StateMessage& saved) {
-  return HexapodNsga2::Restore(evolution::Nsga2Settings{context.config.evolution().population_size()},
-                               std::make_shared<evolution::GenomeVariation>(encoding, context.variation, 1.0),
+  return HexapodNsga2::Restore(moea::Nsga2Settings{context.config.evolution().population_size()},
+                               std::make_shared<hexapod::GenomeVariation>(encoding, context.variation, 1.0),
                                context.objectives, FromMessage(saved));
 }
 

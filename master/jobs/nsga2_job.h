@@ -12,7 +12,7 @@
 
 namespace evosig {
 
-using HexapodNsga2 = evolution::Nsga2<v1::Genome, v1::EvaluationResult>;
+using HexapodNsga2 = moea::Nsga2<v1::Genome, v1::EvaluationResult>;
 
 // The algorithm's progress that a checkpoint keeps besides its NSGA-II state.
 struct Nsga2JobProgress {

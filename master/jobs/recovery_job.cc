@@ -33,7 +33,7 @@ std::vector<v1::Genome> InitialMutants(const ExperimentContext& context, const s
   std::vector<v1::Genome> mutants;
   for (std::uint32_t i = 0; i < context.config.evolution().population_size(); ++i) {
     v1::Genome m = champion;
-    evolution::MutateGenome(m, context.variation, context.config.recovery().intensity(), rng);
+    hexapod::MutateGenome(m, context.variation, context.config.recovery().intensity(), rng);
     mutants.push_back(std::move(m));
   }
   return mutants;
@@ -97,7 +97,7 @@ void RecoveryJob::RecordGeneration() {
   const HexapodNsga2::IndividualT* best_individual = nullptr;
   for (const auto& individual : ea_.population()) {
     const auto& r = individual.outcome;
-    if (evolution::IsAlive(r) && std::abs(r.angle_degrees()) <= context_->champion.max_angle_degrees &&
+    if (hexapod::IsAlive(r) && std::abs(r.angle_degrees()) <= context_->champion.max_angle_degrees &&
         r.forward_displacement() > best) {
       best = r.forward_displacement();
       best_individual = &individual;

@@ -32,7 +32,7 @@ SignatureJob::SignatureJob(std::shared_ptr<const ExperimentContext> context, v1:
   size_ = static_cast<std::size_t>(signature.intensities_size()) * signature.mutants();
   if (done_) return;  // nothing left to evaluate or write: its mutants are never made
   for (double k : signature.intensities())
-    predicted_unchanged_.push_back(evolution::UnchangedProbability(champion_, context_->variation, k));
+    predicted_unchanged_.push_back(hexapod::UnchangedProbability(champion_, context_->variation, k));
   // What each mutant's row records; the genomes themselves are made again by Batch().
   Generate([this](v1::Genome&&, double k, std::uint32_t draws, bool unchanged) {
     intensities_.push_back(k);
@@ -51,7 +51,7 @@ void SignatureJob::Generate(const std::function<void(v1::Genome&&, double, std::
   for (double k : signature.intensities()) {
     for (std::uint32_t m = 0; m < signature.mutants(); ++m, ++made) {
       v1::Genome mutant = champion_;
-      evolution::MutateGenome(mutant, context_->variation, k, rng);
+      hexapod::MutateGenome(mutant, context_->variation, k, rng);
       std::uint32_t draws = 1;
       bool unchanged = GenomeIdentity(mutant) == champion_identity;
       if (redraw && unchanged) {
@@ -64,7 +64,7 @@ void SignatureJob::Generate(const std::function<void(v1::Genome&&, double, std::
                 "champion unchanged; its mutation probabilities are (close to) zero",
                 key(), draws, k));
           mutant = champion_;
-          evolution::MutateGenome(mutant, context_->variation, k, own);
+          hexapod::MutateGenome(mutant, context_->variation, k, own);
           ++draws;
           unchanged = GenomeIdentity(mutant) == champion_identity;
         }
@@ -123,7 +123,7 @@ void SignatureJob::Complete(std::vector<v1::EvaluationResult> results) {
 std::string SignatureJob::Row(std::size_t i, std::uint32_t index, const v1::EvaluationResult& r) const {
   const double parent = parent_.forward_displacement();
   const std::size_t entries = static_cast<std::size_t>(parent_.contact_rows()) * parent_.contact_legs();
-  const bool dead = !evolution::IsAlive(r);
+  const bool dead = !hexapod::IsAlive(r);
   // A dead mutant performs like the original code's dead individuals: lethal (f1 far below -1).
   const double performance = dead ? context_->config.objectives().dead_value() : r.forward_displacement();
   const std::size_t intensity = i / context_->config.signature().mutants();

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace evosig::evolution {
+namespace evosig::moea {
 namespace {
 
 // 1 + 9 * mean of x[1..n-1], the ZDT distance function.
@@ -59,4 +59,4 @@ std::vector<Objectives> MinimisedObjectives::Compute(std::span<const std::vector
   return objectives;
 }
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

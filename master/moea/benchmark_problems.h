@@ -10,7 +10,7 @@
 
 #include "master/moea/objective_function.h"
 
-namespace evosig::evolution {
+namespace evosig::moea {
 
 struct BenchmarkProblem {
   std::string_view name;
@@ -39,4 +39,4 @@ class MinimisedObjectives final : public ObjectiveFunction<std::vector<double>> 
   std::size_t count_;
 };
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
-namespace evosig::evolution {
+namespace evosig::moea {
 
 std::vector<double> CrowdingDistances(std::span<const Objectives> population, std::span<const std::size_t> front) {
   const std::size_t size = front.size();
@@ -31,4 +31,4 @@ std::vector<double> CrowdingDistances(std::span<const Objectives> population, st
   return distance;
 }
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

@@ -7,7 +7,7 @@
 
 #include "master/moea/objectives.h"
 
-namespace evosig::evolution {
+namespace evosig::moea {
 
 // sferes2's "infinite" distance. It is a finite number so distances stay comparable and printable.
 inline constexpr double kVeryLargeCrowding = 1e14;
@@ -23,4 +23,4 @@ inline constexpr double kVeryLargeCrowding = 1e14;
 //   the objectives.
 std::vector<double> CrowdingDistances(std::span<const Objectives> population, std::span<const std::size_t> front);
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

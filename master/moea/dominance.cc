@@ -2,7 +2,7 @@
 
 #include <cassert>
 
-namespace evosig::evolution {
+namespace evosig::moea {
 
 int DominanceFlag(const Objectives& a, const Objectives& b) {
   assert(a.size() == b.size());
@@ -21,4 +21,4 @@ int DominanceFlag(const Objectives& a, const Objectives& b) {
 
 bool Dominates(const Objectives& a, const Objectives& b) { return DominanceFlag(a, b) == 1; }
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

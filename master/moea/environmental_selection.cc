@@ -5,7 +5,7 @@
 #include "master/moea/crowding.h"
 #include "master/moea/non_dominated_sort.h"
 
-namespace evosig::evolution {
+namespace evosig::moea {
 
 Ranking RankAndSelect(std::span<const Objectives> population, std::size_t keep) {
   Ranking ranking;
@@ -40,4 +40,4 @@ Ranking RankAndSelect(std::span<const Objectives> population, std::size_t keep) 
   return ranking;
 }
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

@@ -8,7 +8,7 @@
 
 #include "master/moea/objectives.h"
 
-namespace evosig::evolution {
+namespace evosig::moea {
 
 struct Ranking {
   std::vector<std::size_t> rank;       // per member: index of its front (0 = non-dominated)
@@ -21,4 +21,4 @@ struct Ranking {
 // distance, ties by ascending index. Deterministic: no random numbers are used.
 Ranking RankAndSelect(std::span<const Objectives> population, std::size_t keep);
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

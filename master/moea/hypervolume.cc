@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace evosig::evolution {
+namespace evosig::moea {
 namespace {
 
 using Point = std::vector<double>;
@@ -60,4 +60,4 @@ double Hypervolume(std::span<const std::vector<double>> points, std::span<const 
   return Recurse(std::move(inside), reference, dims);
 }
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

@@ -8,8 +8,8 @@
 #include <span>
 #include <vector>
 
-namespace evosig::evolution {
+namespace evosig::moea {
 
 double Hypervolume(std::span<const std::vector<double>> points, std::span<const double> reference);
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace evosig::evolution {
+namespace evosig::moea {
 
 std::vector<std::vector<std::size_t>> NonDominatedFronts(std::span<const Objectives> population) {
   const std::size_t n = population.size();
@@ -55,4 +55,4 @@ std::vector<std::vector<std::size_t>> NonDominatedFronts(std::span<const Objecti
   return fronts;
 }
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

@@ -7,10 +7,10 @@
 
 #include "master/moea/objectives.h"
 
-namespace evosig::evolution {
+namespace evosig::moea {
 
 // The fronts, best first; each front lists indices into `population` in ascending order, so the
 // result depends on nothing but the objective values and their order.
 std::vector<std::vector<std::size_t>> NonDominatedFronts(std::span<const Objectives> population);
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

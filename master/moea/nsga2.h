@@ -34,7 +34,7 @@
 #include "master/moea/tournament.h"
 #include "master/moea/variation.h"
 
-namespace evosig::evolution {
+namespace evosig::moea {
 
 struct Nsga2Settings {
   std::size_t population_size = 100;  // a positive multiple of 4
@@ -202,4 +202,4 @@ class Nsga2 {
   std::vector<Genome> pending_;
 };
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

@@ -8,7 +8,7 @@
 
 #include "master/moea/objectives.h"
 
-namespace evosig::evolution {
+namespace evosig::moea {
 
 template <typename Outcome>
 class ObjectiveFunction {
@@ -19,4 +19,4 @@ class ObjectiveFunction {
   virtual std::vector<Objectives> Compute(std::span<const Outcome* const> population) const = 0;
 };
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

@@ -4,8 +4,8 @@
 
 #include <vector>
 
-namespace evosig::evolution {
+namespace evosig::moea {
 
 using Objectives = std::vector<double>;
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace evosig::evolution {
+namespace evosig::moea {
 
 double PolynomialDelta(double u, double eta) {
   const double power = 1.0 / (eta + 1.0);
@@ -34,4 +34,4 @@ double PolynomialMutate(double x, double lo, double hi, double eta, PolynomialFo
   return std::clamp(x + step_scale * delta * (hi - lo), lo, hi);
 }
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

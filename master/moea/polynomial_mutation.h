@@ -15,7 +15,7 @@
 
 #include "common/random/rng.h"
 
-namespace evosig::evolution {
+namespace evosig::moea {
 
 enum class PolynomialForm { kSimple, kBoundaryAware };
 enum class IntensityReading { kScalesStep, kDividesEta };
@@ -28,4 +28,4 @@ double BoundaryAwarePolynomialDelta(double x, double lo, double hi, double u, do
 double PolynomialMutate(double x, double lo, double hi, double eta, PolynomialForm form, double intensity, Rng& rng,
                         IntensityReading reading = IntensityReading::kScalesStep);
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

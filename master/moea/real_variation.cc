@@ -5,7 +5,7 @@
 
 #include "master/moea/sbx.h"
 
-namespace evosig::evolution {
+namespace evosig::moea {
 
 double ScaledProbability(double p, double intensity) { return std::min(1.0, p * intensity); }
 
@@ -27,4 +27,4 @@ void MutateRealGenes(std::span<double> genes, const RealVariationSettings& setti
                               intensity, rng, settings.intensity_reading);
 }
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

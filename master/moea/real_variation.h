@@ -8,7 +8,7 @@
 #include "master/moea/polynomial_mutation.h"
 #include "master/moea/sbx.h"
 
-namespace evosig::evolution {
+namespace evosig::moea {
 
 struct RealVariationSettings {
   double lower = 0.0;
@@ -36,4 +36,4 @@ void CrossRealGenes(std::span<double> a, std::span<double> b, const RealVariatio
 
 void MutateRealGenes(std::span<double> genes, const RealVariationSettings& settings, double intensity, Rng& rng);
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

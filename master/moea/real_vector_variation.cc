@@ -1,6 +1,6 @@
 #include "master/moea/real_vector_variation.h"
 
-namespace evosig::evolution {
+namespace evosig::moea {
 
 std::vector<double> RealVectorVariation::Random(Rng& rng) const {
   std::vector<double> genes(genes_);
@@ -20,4 +20,4 @@ void RealVectorVariation::Mutate(std::vector<double>& genome, Rng& rng) const {
   MutateRealGenes(genome, settings_, 1.0, rng);
 }
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

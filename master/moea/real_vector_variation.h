@@ -7,7 +7,7 @@
 #include "master/moea/real_variation.h"
 #include "master/moea/variation.h"
 
-namespace evosig::evolution {
+namespace evosig::moea {
 
 class RealVectorVariation final : public Variation<std::vector<double>> {
  public:
@@ -23,4 +23,4 @@ class RealVectorVariation final : public Variation<std::vector<double>> {
   RealVariationSettings settings_;
 };
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace evosig::evolution {
+namespace evosig::moea {
 namespace {
 
 double SpreadFactor(double beta, double eta, double u) {
@@ -47,4 +47,4 @@ void SbxCrossGene(double& a, double& b, double lo, double hi, double eta, SbxEqu
   }
 }
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

@@ -18,7 +18,7 @@
 
 #include "common/random/rng.h"
 
-namespace evosig::evolution {
+namespace evosig::moea {
 
 inline constexpr double kSbxEqualTolerance = 1e-14;
 
@@ -30,4 +30,4 @@ std::pair<double, double> SbxChildren(double y1, double y2, double lo, double hi
 // Crosses gene a of one parent with gene b of the other, in place (a, b become the children).
 void SbxCrossGene(double& a, double& b, double lo, double hi, double eta, SbxEqualGenes equal_genes, Rng& rng);
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

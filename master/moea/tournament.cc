@@ -4,7 +4,7 @@
 
 #include "master/moea/dominance.h"
 
-namespace evosig::evolution {
+namespace evosig::moea {
 
 std::size_t TournamentWinner(std::size_t a, std::size_t b, std::span<const Objectives> objectives,
                              std::span<const double> crowding, Rng& rng) {
@@ -39,4 +39,4 @@ std::vector<std::pair<std::size_t, std::size_t>> SelectMatingPairs(std::span<con
   return pairs;
 }
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

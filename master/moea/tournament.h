@@ -9,7 +9,7 @@
 #include "common/random/rng.h"
 #include "master/moea/objectives.h"
 
-namespace evosig::evolution {
+namespace evosig::moea {
 
 // Binary tournament between parents a and b: the one that dominates wins; otherwise the larger
 // crowding distance; otherwise a fair coin (drawn only in that case).
@@ -25,4 +25,4 @@ std::size_t TournamentWinner(std::size_t a, std::size_t b, std::span<const Objec
 std::vector<std::pair<std::size_t, std::size_t>> SelectMatingPairs(std::span<const Objectives> objectives,
                                                                    std::span<const double> crowding, Rng& rng);
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

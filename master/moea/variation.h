@@ -6,7 +6,7 @@
 
 #include "common/random/rng.h"
 
-namespace evosig::evolution {
+namespace evosig::moea {
 
 template <typename Genome>
 class Variation {
@@ -18,4 +18,4 @@ class Variation {
   virtual void Mutate(Genome& genome, Rng& rng) const = 0;
 };
 
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

@@ -109,14 +109,14 @@ mutation_intensity { reading: INTENSITY_DIVIDES_ETA })",
   EXPECT_EQ(c.simulation().flip_check_steps(), 0u);
   const auto v = VariationSettings(c);
   EXPECT_FALSE(v.cppn.add_connection_duplicates);
-  EXPECT_EQ(v.direct.equal_genes, evolution::SbxEqualGenes::kInherit);
-  EXPECT_EQ(v.direct.intensity_reading, evolution::IntensityReading::kDividesEta);
-  EXPECT_EQ(v.cppn.intensity_reading, evolution::IntensityReading::kDividesEta);
+  EXPECT_EQ(v.direct.equal_genes, moea::SbxEqualGenes::kInherit);
+  EXPECT_EQ(v.direct.intensity_reading, moea::IntensityReading::kDividesEta);
+  EXPECT_EQ(v.cppn.intensity_reading, moea::IntensityReading::kDividesEta);
   EXPECT_TRUE(VariationSettings(Preset("paper")).cppn.add_connection_duplicates);
-  EXPECT_EQ(VariationSettings(Preset("paper")).direct.equal_genes, evolution::SbxEqualGenes::kHalf);
+  EXPECT_EQ(VariationSettings(Preset("paper")).direct.equal_genes, moea::SbxEqualGenes::kHalf);
   EXPECT_EQ(VariationSettings(ConfigFromText("direct_variation { sbx_equal_genes: SBX_EQUAL_GENES_ZERO }", "z"))
                 .direct.equal_genes,
-            evolution::SbxEqualGenes::kZero);
+            moea::SbxEqualGenes::kZero);
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-namespace evosig::evolution {
+namespace evosig::hexapod {
 namespace {
 
 v1::EvaluationResult Walker(double y, double angle, bool dead = false) {
@@ -58,4 +58,4 @@ TEST(Champion, AllDeadGivesIndexZero) {
 TEST(Champion, EmptyPopulationIsAnError) { EXPECT_THROW(Select({}), std::invalid_argument); }
 
 }  // namespace
-}  // namespace evosig::evolution
+}  // namespace evosig::hexapod

@@ -10,7 +10,7 @@
 #include "common/genome/random_genome.h"
 #include "common/genome/validate.h"
 
-namespace evosig::evolution {
+namespace evosig::hexapod {
 namespace {
 
 CppnMutationSettings Only(double CppnMutationSettings::*field) {
@@ -260,4 +260,4 @@ TEST(CppnMutation, SameSeedSameResult) {
 }
 
 }  // namespace
-}  // namespace evosig::evolution
+}  // namespace evosig::hexapod

@@ -5,7 +5,7 @@
 #include "common/genome/random_genome.h"
 #include "common/genome/validate.h"
 
-namespace evosig::evolution {
+namespace evosig::hexapod {
 namespace {
 
 TEST(GenomeVariation, CppnCrossoverCopiesTheParents) {
@@ -56,4 +56,4 @@ TEST(GenomeVariation, MixedEncodingsCannotBeCrossed) {
 }
 
 }  // namespace
-}  // namespace evosig::evolution
+}  // namespace evosig::hexapod

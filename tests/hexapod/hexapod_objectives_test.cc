@@ -8,7 +8,7 @@
 #include "common/random/rng.h"
 #include "common/util/contact_bits.h"
 
-namespace evosig::evolution {
+namespace evosig::hexapod {
 namespace {
 
 v1::EvaluationResult Result(double x, double y, double angle, std::string contacts = std::string(2, '\0'),
@@ -60,7 +60,7 @@ TEST(HexapodObjectives, DiversityOnTinyHandMadeGaits) {
   EXPECT_DOUBLE_EQ(objectives[0][2], (4.0 + 8.0) / 4.0);
   EXPECT_DOUBLE_EQ(objectives[1][2], (4.0 + 4.0) / 4.0);
   EXPECT_DOUBLE_EQ(objectives[2][2], (8.0 + 4.0) / 4.0);
-  EXPECT_EQ(objectives[3], (Objectives{-10000, -10000, -10000}));
+  EXPECT_EQ(objectives[3], (moea::Objectives{-10000, -10000, -10000}));
 }
 
 TEST(HexapodObjectives, DeadAndNonFiniteGetTheDeadValue) {
@@ -69,9 +69,9 @@ TEST(HexapodObjectives, DeadAndNonFiniteGetTheDeadValue) {
   HexapodObjectiveSettings s;
   s.dead_value = -777;
   const auto objectives = HexapodObjectives(Pointers(pop), s);
-  EXPECT_EQ(objectives[0], (Objectives{-777, -777, -777}));
-  EXPECT_EQ(objectives[1], (Objectives{-777, -777, -777}));
-  EXPECT_EQ(objectives[2], (Objectives{-23.0, 0.0, 0.0}));
+  EXPECT_EQ(objectives[0], (moea::Objectives{-777, -777, -777}));
+  EXPECT_EQ(objectives[1], (moea::Objectives{-777, -777, -777}));
+  EXPECT_EQ(objectives[2], (moea::Objectives{-23.0, 0.0, 0.0}));
 }
 
 TEST(HexapodObjectives, DiversityAtPaperScale) {
@@ -117,4 +117,4 @@ TEST(HexapodObjectives, LivingGaitsOfDifferentLengthsAreAnError) {
 }
 
 }  // namespace
-}  // namespace evosig::evolution
+}  // namespace evosig::hexapod

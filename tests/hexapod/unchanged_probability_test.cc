@@ -14,7 +14,7 @@
 #include "common/genome/random_genome.h"
 #include "master/hexapod/genome_variation.h"
 
-namespace evosig::evolution {
+namespace evosig::hexapod {
 namespace {
 
 // Share of `draws` mutants equal to `genome` and its binomial standard error at the predicted p.
@@ -125,7 +125,7 @@ TEST(UnchangedProbability, MatchesTheDirectOperator) {
   genome.set_direct_genes(0, 0.0);  // two genes at a bound
   genome.set_direct_genes(5, 1.0);
   for (double k : {0.25, 1.0, 4.0}) {
-    const double p = ScaledProbability(0.1, k);
+    const double p = moea::ScaledProbability(0.1, k);
     const double predicted = UnchangedProbability(genome, settings, k);
     EXPECT_NEAR(predicted, std::pow(1 - p, 21) * std::pow(1 - p / 2, 2), 1e-12);
     const Sampled s = SampleUnchanged(genome, settings, k, kDraws, predicted, 40 + static_cast<int>(k * 4));
@@ -134,4 +134,4 @@ TEST(UnchangedProbability, MatchesTheDirectOperator) {
 }
 
 }  // namespace
-}  // namespace evosig::evolution
+}  // namespace evosig::hexapod

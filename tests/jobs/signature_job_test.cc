@@ -42,7 +42,7 @@ TEST(SignatureJob, KeepIsOneCallPerMutantFromTheJobStream) {
   std::size_t clones = 0;
   for (std::size_t i = 0; i < mutants.size(); ++i) {
     v1::Genome expected = Champion();
-    evolution::MutateGenome(expected, context->variation, job.intensities()[i], rng);
+    hexapod::MutateGenome(expected, context->variation, job.intensities()[i], rng);
     ASSERT_EQ(GenomeIdentity(mutants[i]), GenomeIdentity(expected)) << i;
     EXPECT_EQ(job.draws()[i], 1u);
     EXPECT_EQ(job.unchanged()[i], SameGenome(expected, Champion()));
@@ -86,7 +86,7 @@ TEST(SignatureJob, RedrawCallsFollowTheGeometricLawOfTheClosedForm) {
   // per mutant is 1 / (1 - P); checked over 400 mutants at k = 0.25 within 4 standard errors.
   const auto context = Context(v1::UNCHANGED_MUTANTS_REDRAW);
   const SignatureJob job(context, v1::ENCODING_SUPG, 0, Champion(), v1::EvaluationResult());
-  const double p = evolution::UnchangedProbability(Champion(), context->variation, 0.25);
+  const double p = hexapod::UnchangedProbability(Champion(), context->variation, 0.25);
   double sum = 0;
   std::size_t n = 0;
   for (std::size_t i = 0; i < job.intensities().size(); ++i)

@@ -4,7 +4,7 @@
 
 #include <numeric>
 
-namespace evosig::evolution {
+namespace evosig::moea {
 namespace {
 
 std::vector<double> Crowding(const std::vector<Objectives>& front) {
@@ -74,4 +74,4 @@ TEST(Crowding, UsesOnlyTheGivenMembers) {
 }
 
 }  // namespace
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

@@ -4,7 +4,7 @@
 
 #include "master/moea/crowding.h"
 
-namespace evosig::evolution {
+namespace evosig::moea {
 namespace {
 
 TEST(RankAndSelect, KeepsWholeFrontsThatFit) {
@@ -40,4 +40,4 @@ TEST(RankAndSelect, AllDuplicatesKeepLowestIndicesAfterBoundaries) {
 }
 
 }  // namespace
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

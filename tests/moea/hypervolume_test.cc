@@ -7,7 +7,7 @@
 
 #include "common/random/rng.h"
 
-namespace evosig::evolution {
+namespace evosig::moea {
 namespace {
 
 using Points = std::vector<std::vector<double>>;
@@ -76,4 +76,4 @@ TEST(Hypervolume, DenseZdt1FrontApproachesTheAnalyticOptimum) {
 }
 
 }  // namespace
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

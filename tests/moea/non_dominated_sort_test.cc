@@ -5,7 +5,7 @@
 #include "common/random/rng.h"
 #include "master/moea/dominance.h"
 
-namespace evosig::evolution {
+namespace evosig::moea {
 namespace {
 
 using Fronts = std::vector<std::vector<std::size_t>>;
@@ -69,4 +69,4 @@ TEST(NonDominatedSort, RandomSetsSatisfyTheDefinition) {
 }
 
 }  // namespace
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

@@ -15,7 +15,7 @@
 #include "master/moea/hypervolume.h"
 #include "master/moea/real_vector_variation.h"
 
-namespace evosig::evolution {
+namespace evosig::moea {
 namespace {
 
 using RealNsga2 = Nsga2<std::vector<double>, std::vector<double>>;
@@ -76,8 +76,8 @@ v1::EvaluationResult FakeEvaluate(const v1::Genome& genome, std::uint64_t task_i
 }
 
 HexapodNsga2 MakeHexapod(v1::Encoding encoding, std::uint64_t seed) {
-  return HexapodNsga2({100}, std::make_shared<GenomeVariation>(encoding, GenomeVariationSettings{}),
-                      std::make_shared<HexapodObjectiveFunction>(), Rng(seed));
+  return HexapodNsga2({100}, std::make_shared<hexapod::GenomeVariation>(encoding, hexapod::GenomeVariationSettings{}),
+                      std::make_shared<hexapod::HexapodObjectiveFunction>(), Rng(seed));
 }
 
 std::vector<v1::EvaluationResult> EvaluateBatch(const std::vector<v1::Genome>& batch, std::uint64_t& next_id) {
@@ -199,7 +199,7 @@ TEST(Nsga2, HexapodGenerationRanksTheMergedPopulation) {
     auto results = EvaluateBatch(ea.Ask(), next_id);
     std::vector<const v1::EvaluationResult*> pointers;
     for (const auto& r : results) pointers.push_back(&r);
-    const auto expected = HexapodObjectives(pointers, {});  // N = 100 for the initial population
+    const auto expected = hexapod::HexapodObjectives(pointers, {});  // N = 100 for the initial population
     ea.Tell(results);
     for (const auto& i : ea.population()) ASSERT_EQ(i.objectives, expected[i.outcome.task_id()]);
   }
@@ -212,7 +212,7 @@ TEST(Nsga2, HexapodGenerationRanksTheMergedPopulation) {
 
     std::vector<const v1::EvaluationResult*> pointers;
     for (const auto& r : merged) pointers.push_back(&r);
-    const auto objectives = HexapodObjectives(pointers, {});  // obj2 over the merged 200
+    const auto objectives = hexapod::HexapodObjectives(pointers, {});  // obj2 over the merged 200
     const Ranking ranking = RankAndSelect(objectives, 100);
     ASSERT_EQ(ea.population().size(), 100u);
     for (std::size_t k = 0; k < 100; ++k) {
@@ -244,4 +244,4 @@ TEST(Nsga2, HexapodRunsKeepGenomesValidAndTheBestDistance) {
 }
 
 }  // namespace
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace evosig::evolution {
+namespace evosig::moea {
 namespace {
 
 TEST(PolynomialDelta, MatchesTheFormula) {
@@ -76,4 +76,4 @@ TEST(BoundaryAwarePolynomialDelta, NeverLeavesTheBounds) {
 }
 
 }  // namespace
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

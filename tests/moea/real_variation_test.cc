@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-namespace evosig::evolution {
+namespace evosig::moea {
 namespace {
 
 // E[min(k |delta|, cap)] for the simple polynomial delta: |delta| = 1 - v^(1/(eta+1)), v uniform.
@@ -96,4 +96,4 @@ TEST(CrossRealGenes, RejectsDifferentLengths) {
 }
 
 }  // namespace
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-namespace evosig::evolution {
+namespace evosig::moea {
 namespace {
 
 // Deb's bounded SBX, written out separately for the check.
@@ -106,4 +106,4 @@ TEST(Sbx, CoinDecidesWhichChildGetsWhich) {
 }
 
 }  // namespace
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

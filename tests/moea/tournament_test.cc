@@ -4,7 +4,7 @@
 
 #include <map>
 
-namespace evosig::evolution {
+namespace evosig::moea {
 namespace {
 
 TEST(Tournament, DominanceBeatsCrowding) {
@@ -86,4 +86,4 @@ TEST(MatingPairs, RejectsSizesNotMultipleOfFour) {
 }
 
 }  // namespace
-}  // namespace evosig::evolution
+}  // namespace evosig::moea

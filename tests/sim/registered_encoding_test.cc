@@ -76,7 +76,7 @@ TEST(RegisteredEncoding, RandomGenomesValidateAndMutationsStayInItsFunctions) {
   EXPECT_EQ(inputs, 3);
   EXPECT_EQ(outputs, 1);
   for (int i = 0; i < 300; ++i) {
-    evolution::MutateCppn(genome, evolution::CppnMutationSettings{}, 4.0, rng);
+    hexapod::MutateCppn(genome, hexapod::CppnMutationSettings{}, 4.0, rng);
     ASSERT_NO_THROW(ValidateGenome(genome));
     for (const auto& n : genome.cppn().neurons())
       if (n.role() != v1::NEURON_ROLE_INPUT)
