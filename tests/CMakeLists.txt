@@ -14,8 +14,10 @@ endfunction()
 evosig_unit_tests(random evosig_random)
 evosig_unit_tests(genome evosig_genome)
 evosig_unit_tests(control evosig_control evosig_settings evosig_util)
-evosig_unit_tests(sim evosig_eval evosig_util evosig_hexapod)
-target_compile_definitions(sim_tests PRIVATE EVOSIG_WORKER_BIN="$<TARGET_FILE:evosig-worker>")
+# registered_encoding_test also shows the tests-only encoding named by eval, replay, tables and report.
+evosig_unit_tests(sim evosig_eval evosig_util evosig_hexapod evosig_worker_lib evosig_replay evosig_analysis)
+target_compile_definitions(sim_tests PRIVATE EVOSIG_WORKER_BIN="$<TARGET_FILE:evosig-worker>"
+                                             EVOSIG_REPORT_DIR="${PROJECT_SOURCE_DIR}/master/report")
 add_dependencies(sim_tests evosig-worker)
 # nsga2_test also runs the algorithm on the hexapod problem (with a fake evaluator).
 evosig_unit_tests(moea evosig_moea evosig_hexapod)

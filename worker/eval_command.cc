@@ -41,7 +41,7 @@ int RunEval(const EvalOptions& o) {
                                std::string(EncodingName(genome.encoding())));
   } else {
     auto encoding = EncodingFromName(o.encoding);
-    if (!encoding) throw std::runtime_error("--random-genome needs --encoding direct|cpg|cpg-fb|ann|supg");
+    if (!encoding) throw std::runtime_error("--random-genome needs --encoding " + EncodingChoices());
     Rng rng(o.seed);
     genome = RandomGenome(*encoding, rng);
   }
@@ -72,8 +72,7 @@ int RunEval(const EvalOptions& o) {
 void AddEvalCommand(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<EvalOptions>();
   CLI::App* cmd = app.add_subcommand("eval", "Evaluate one genome on the hexapod and print the result as JSON");
-  cmd->add_option("--encoding", options->encoding, "direct, cpg, cpg-fb, ann or supg")
-      ->check(CLI::IsMember({"direct", "cpg", "cpg-fb", "ann", "supg"}));
+  cmd->add_option("--encoding", options->encoding, EncodingChoices())->check(CLI::IsMember(EncodingNames()));
   auto* genome = cmd->add_option("--genome", options->genome_file, "Genome as protobuf JSON")->check(CLI::ExistingFile);
   auto* random = cmd->add_flag("--random-genome", options->random_genome, "Draw a random initial genome");
   genome->excludes(random);

@@ -16,11 +16,11 @@ constexpr std::array<Activation, 5> kFiveFunctions = {Activation::ACTIVATION_SIN
 
 // CPG, CPG-f/b and ANN query (x1, y1, x2, y2, bias); SUPG queries (x, y, timer, bias).
 const std::array<EncodingTraits, 5> kBuiltIn = {{
-    {v1::ENCODING_DIRECT, "direct", false, 0, 0, {}},
-    {v1::ENCODING_CPG, "cpg", true, 5, 2, kFourFunctions},
-    {v1::ENCODING_CPG_FB, "cpg-fb", true, 5, 2, kFourFunctions},
-    {v1::ENCODING_ANN, "ann", true, 5, 2, kFourFunctions},
-    {v1::ENCODING_SUPG, "supg", true, 4, 2, kFiveFunctions},
+    {v1::ENCODING_DIRECT, "direct", false, 0, 0, {}, "Direct"},
+    {v1::ENCODING_CPG, "cpg", true, 5, 2, kFourFunctions, "CPG"},
+    {v1::ENCODING_CPG_FB, "cpg-fb", true, 5, 2, kFourFunctions, "CPG-f/b"},
+    {v1::ENCODING_ANN, "ann", true, 5, 2, kFourFunctions, "ANN"},
+    {v1::ENCODING_SUPG, "supg", true, 4, 2, kFiveFunctions, "SUPG"},
 }};
 constexpr std::array<v1::Encoding, 5> kAll = {v1::ENCODING_DIRECT, v1::ENCODING_CPG, v1::ENCODING_CPG_FB,
                                               v1::ENCODING_ANN, v1::ENCODING_SUPG};
@@ -60,5 +60,32 @@ std::string_view EncodingName(v1::Encoding encoding) {
 }
 
 std::span<const v1::Encoding> AllEncodings() { return kAll; }
+
+std::vector<const EncodingTraits*> RegisteredEncodings() {
+  std::vector<const EncodingTraits*> all;
+  for (const auto& t : Registry()) all.push_back(&t);
+  return all;
+}
+
+std::vector<std::string> EncodingNames() {
+  std::vector<std::string> names;
+  for (const auto& t : Registry()) names.emplace_back(t.name);
+  return names;
+}
+
+std::string EncodingChoices() {
+  const auto names = EncodingNames();
+  std::string text;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  return text;
+}
+
+std::size_t EncodingRank(std::string_view name) {
+  const auto& registry = Registry();
+  for (std::size_t i = 0; i < registry.size(); ++i)
+    if (registry[i].name == name) return i;
+  return registry.size();
+}
 
 }  // namespace evosig

@@ -16,7 +16,7 @@ add_library(evosig_analysis STATIC
   signature_metrics.cc
   statistics_writer.cc)
 target_compile_features(evosig_analysis PUBLIC cxx_std_20)  # its headers use std::span
-target_link_libraries(evosig_analysis PUBLIC Eigen3::Eigen fmt::fmt evosig_util PRIVATE spdlog::spdlog Boost::headers)
+target_link_libraries(evosig_analysis PUBLIC Eigen3::Eigen fmt::fmt evosig_util evosig_genome PRIVATE spdlog::spdlog Boost::headers)
 # The report script: EVOSIG_REPORT_SCRIPT if set, else the installed one beside an installed master
 # (PREFIX/share/evosig), else the source tree's.
 include(GNUInstallDirs)

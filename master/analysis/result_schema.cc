@@ -1,5 +1,7 @@
 #include "master/analysis/result_schema.h"
 
+#include "common/genome/encoding.h"
+
 namespace evosig::schema {
 
 std::string HeaderLine(const Table& table) {
@@ -18,9 +20,15 @@ std::string SchemaJson() {
     json += "  \"" + std::string(kTables[t]->file) + "\": [";
     for (std::size_t c = 0; c < kTables[t]->columns.size(); ++c)
       json += (c ? ", \"" : "\"") + std::string(kTables[t]->columns[c]) + "\"";
-    json += t + 1 < std::size(kTables) ? "],\n" : "]\n";
+    json += "],\n";
   }
-  return json + "}\n";
+  // The encodings the tables may name, in the order and with the labels the report shows them.
+  json += "  \"" + std::string(kEncodingsKey) + "\": [";
+  const auto encodings = RegisteredEncodings();
+  for (std::size_t i = 0; i < encodings.size(); ++i)
+    json += (i ? ", " : "") + std::string("{\"name\": \"") + std::string(encodings[i]->name) + "\", \"label\": \"" +
+            std::string(encodings[i]->label.empty() ? encodings[i]->name : encodings[i]->label) + "\"}";
+  return json + "]\n}\n";
 }
 
 }  // namespace evosig::schema

@@ -169,7 +169,9 @@ inline constexpr const Table* kTables[] = {&kEvolution,
 
 // "encoding,replicate,...": the CSV header line, without the newline.
 std::string HeaderLine(const Table& table);
-// {"evolution.csv": ["encoding", ...], ...}: every table, for results/schema.json.
+// {"evolution.csv": ["encoding", ...], ..., "encodings": [{"name": "direct", "label": "Direct"}, ...]}:
+// every table, and under kEncodingsKey every registered encoding in order, for results/schema.json.
+inline constexpr const char* kEncodingsKey = "encodings";
 std::string SchemaJson();
 
 }  // namespace evosig::schema

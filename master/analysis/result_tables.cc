@@ -4,6 +4,7 @@
 
 #include <array>
 
+#include "common/genome/encoding.h"
 #include "master/analysis/csv_reader.h"
 #include "master/analysis/result_schema.h"
 
@@ -11,8 +12,6 @@ namespace evosig::analysis {
 
 namespace column = schema::column;
 namespace {
-
-constexpr std::array<std::string_view, 5> kPaperOrder = {"direct", "cpg", "cpg-fb", "ann", "supg"};
 
 bool ReadFlag(const CsvReader& reader, std::size_t column) {
   const long long value = reader.Integer(column);
@@ -23,10 +22,8 @@ bool ReadFlag(const CsvReader& reader, std::size_t column) {
 
 }  // namespace
 
-EncodingKey::EncodingKey(std::string_view encoding_name) : rank(5), name(encoding_name) {
-  for (std::size_t i = 0; i < kPaperOrder.size(); ++i)
-    if (kPaperOrder[i] == encoding_name) rank = static_cast<int>(i);
-}
+EncodingKey::EncodingKey(std::string_view encoding_name)
+    : rank(static_cast<int>(EncodingRank(encoding_name))), name(encoding_name) {}
 
 EvolutionTable ReadEvolution(const std::filesystem::path& csv) {
   CsvReader reader(csv, {column::kEncoding, column::kReplicate, column::kGeneration, column::kChampionDisplacement,

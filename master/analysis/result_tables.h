@@ -16,9 +16,10 @@
 
 namespace evosig::analysis {
 
-// An encoding name that sorts in the paper's order.
+// An encoding name that sorts in the registry's order (common/genome/encoding.h: the paper's five,
+// then those registered), any other name after them, alphabetically.
 struct EncodingKey {
-  int rank = 0;  // position in direct, cpg, cpg-fb, ann, supg; 5 for any other name
+  int rank = 0;  // EncodingRank(name)
   std::string name;
   explicit EncodingKey(std::string_view encoding_name);
   auto operator<=>(const EncodingKey&) const = default;

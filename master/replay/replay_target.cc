@@ -50,7 +50,7 @@ ReplayTarget ParseReplayTarget(const std::string& what) {
   const auto encoding = EncodingFromName(parts[0]);
   if (!encoding)
     throw InvalidReplayTarget(
-        fmt::format("replay '{}': unknown encoding '{}' (direct, cpg, cpg-fb, ann or supg)", what, parts[0]));
+        fmt::format("replay '{}': unknown encoding '{}' ({})", what, parts[0], EncodingChoices()));
   target.encoding = *encoding;
   const std::string replicate = !parts[1].empty() && parts[1][0] == 'r' ? parts[1].substr(1) : parts[1];
   target.replicate = Number(replicate, "replicate", what);

@@ -45,8 +45,12 @@ except Exception as error:  # ImportError, or a broken installation
     np = plt = matplotlib = None
     FIGURES_ERROR = f"{type(error).__name__}: {error}"
 
+# The encodings in the report's order, with their labels: results/schema.json's "encodings" (the C++
+# registry, common/genome/encoding.h, written by the master) replaces these when the run has it;
+# these are the paper's five, for a run written before it did.
 ENCODINGS = ["direct", "cpg", "cpg-fb", "ann", "supg"]
 LABEL = {"direct": "Direct", "cpg": "CPG", "cpg-fb": "CPG-f/b", "ann": "ANN", "supg": "SUPG"}
+PAPER_ENCODINGS = tuple(ENCODINGS)  # the five the paper reports numbers for (its rows are always shown)
 COLOR = {"direct": "#1f77b4", "cpg": "#2ca02c", "cpg-fb": "#9467bd", "ann": "#d62728",
          "supg": "#ff7f0e"}
 SCENARIO = {1: "Scenario 1: right-middle leg removed",
@@ -86,7 +90,17 @@ def load_schema(results):
     if not os.path.exists(path):
         return None
     with open(path) as f:
-        return json.load(f)
+        schema = json.load(f)
+    use_encodings(schema.pop("encodings", None))
+    return schema
+
+
+def use_encodings(registered):
+    """Takes the order and labels of the encodings from the schema's list, if it has one."""
+    if registered:
+        ENCODINGS[:] = [e["name"] for e in registered]
+        LABEL.clear()
+        LABEL.update({e["name"]: e["label"] for e in registered})
 
 
 def read_result_table(results, schema, name, uses=()):
@@ -118,7 +132,7 @@ def num(text):
 
 
 def ordered(encodings):
-    """The paper's order, then any other name alphabetically (as the C++ side orders them)."""
+    """The registry's order (ENCODINGS), then any other name alphabetically (as the C++ side orders them)."""
     known = [e for e in ENCODINGS if e in encodings]
     return known + sorted(e for e in encodings if e not in ENCODINGS)
 
@@ -721,7 +735,7 @@ def headline_cell(mine, paper, digits=2):
 def headline_section(run):
     """The first screen: per encoding, this run beside the paper (in brackets), then one plain
     sentence of reading per part."""
-    encodings = ordered({e for (q, e) in run.median} | set(ENCODINGS)) if run.median else list(ENCODINGS)
+    encodings = ordered({e for (q, e) in run.median} | set(PAPER_ENCODINGS)) if run.median else ordered(PAPER_ENCODINGS)
     pooled, medians = unchanged_by_encoding(run), signature_medians(run)
     scenarios = run.scenarios() or [1, 2, 3]
     rows = []
@@ -806,14 +820,14 @@ def headline_readings(run, encodings, pooled, medians, scenarios):
 def paper_comparison_section(run):
     """The paper's headline numbers beside this run, with agreement marks (was the report's section 2)."""
     rows = []
-    for e in ENCODINGS:
+    for e in ordered(PAPER_ENCODINGS):
         paper = PAPER_FINAL_DISPLACEMENT[e]
         mine = median_iqr(run, "final_displacement", e)
         rows.append(["Final forward displacement (m), median ± IQR", label(e),
                      f"{paper[0]:.2f} ± {paper[1]:.2f}",
                      f"{mine[0]:.2f} ± {mine[1]:.2f}" if mine else "–",
                      agreement(paper[0], mine)])
-    for e in ENCODINGS:
+    for e in ordered(PAPER_ENCODINGS):
         decrement, diversity = PAPER_SIGNATURE[e]
         f1 = median_iqr(run, "signature_f1_k1", e, scale=-100.0)
         f2 = median_iqr(run, "signature_f2_k1", e)
@@ -970,7 +984,7 @@ def replay_section(run, traces_dir):
         return missing(f"3-D replays skipped: {FIGURES_ERROR}")
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
     import replays
-    def order(encoding):  # the paper's order, then any other
+    def order(encoding):  # the registry's order, then any other
         return ENCODINGS.index(encoding) if encoding in ENCODINGS else len(ENCODINGS)
 
     text, _ = replays.section(run.config, traces_dir, order, label,

@@ -1,11 +1,14 @@
 // A tiny encoding that lives in the tests only, to show that a new encoding is one controller plus
 // one RegisterEncoding call (docs/architecture.md): "static-pose" queries a CPPN once per servo at
 // (x, y, bias) and holds that pose. Validation, random genomes, mutation and evaluation take it as
-// they take the five.
+// they take the five; the command line, replays, result tables and the report name it (the last tests).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <array>
 #include <cmath>
+#include <fstream>
 #include <stdexcept>
 
 #include "common/control/controller.h"
@@ -14,7 +17,12 @@
 #include "common/genome/random_genome.h"
 #include "common/genome/validate.h"
 #include "common/sim/settings.h"
+#include "master/analysis/result_schema.h"
+#include "master/analysis/result_tables.h"
 #include "master/hexapod/cppn_mutation.h"
+#include "master/replay/replay_target.h"
+#include "tests/support/run_command.h"
+#include "worker/eval_command.h"
 
 namespace evosig {
 namespace {
@@ -49,7 +57,9 @@ std::unique_ptr<Controller> DevelopStaticPose(const v1::Genome& genome, const v1
 
 // --- the one registration line -------------------------------------------------------------------
 const bool kRegistered =
-    (RegisterEncoding({kStaticPose, "static-pose", true, 3, 1, kStaticPoseFunctions}, &DevelopStaticPose), true);
+    (RegisterEncoding({kStaticPose, "static-pose", true, 3, 1, kStaticPoseFunctions, "Static pose"},
+                      &DevelopStaticPose),
+     true);
 
 TEST(RegisteredEncoding, IsKnownByNameAndTraits) {
   ASSERT_TRUE(kRegistered);
@@ -57,11 +67,12 @@ TEST(RegisteredEncoding, IsKnownByNameAndTraits) {
   EXPECT_EQ(EncodingName(kStaticPose), "static-pose");
   EXPECT_EQ(TraitsOf(kStaticPose).cppn_inputs, 3);
   EXPECT_EQ(AllEncodings().size(), 5u);  // the paper's five stay the presets' encodings
-  EXPECT_THROW(RegisterEncoding({kStaticPose, "another", true, 3, 1, kStaticPoseFunctions}, &DevelopStaticPose),
-               std::invalid_argument);
   EXPECT_THROW(
-      RegisterEncoding({static_cast<v1::Encoding>(101), "supg", true, 3, 1, kStaticPoseFunctions}, &DevelopStaticPose),
+      RegisterEncoding({kStaticPose, "another", true, 3, 1, kStaticPoseFunctions, "Another"}, &DevelopStaticPose),
       std::invalid_argument);
+  EXPECT_THROW(RegisterEncoding({static_cast<v1::Encoding>(101), "supg", true, 3, 1, kStaticPoseFunctions, "SUPG"},
+                                &DevelopStaticPose),
+               std::invalid_argument);
 }
 
 TEST(RegisteredEncoding, RandomGenomesValidateAndMutationsStayInItsFunctions) {
@@ -103,6 +114,56 @@ TEST(RegisteredEncoding, EvaluatesAndHoldsItsPose) {
     }
   // A held pose barely moves the robot.
   EXPECT_LT(std::hypot(r.x(), r.y()), 0.05);
+}
+
+// --- registered, it is everywhere an encoding is named: nothing else changes ----------------------
+TEST(RegisteredEncoding, IsAChoiceOfTheEvalCommand) {
+  CLI::App app;
+  int exit_code = 0;
+  AddEvalCommand(app, exit_code);
+  const std::string help = app.get_subcommand("eval")->help();
+  EXPECT_NE(help.find("direct, cpg, cpg-fb, ann, supg or static-pose"), std::string::npos) << help;
+  // Taken on the command line, and evaluated (the result goes to stdout).
+  EXPECT_NO_THROW(app.parse("eval --encoding static-pose --random-genome --seed 5", false));
+  EXPECT_EQ(exit_code, 0);
+  CLI::App again;
+  AddEvalCommand(again, exit_code);
+  EXPECT_THROW(again.parse("eval --encoding nonsense --random-genome", false), CLI::ValidationError);
+}
+
+TEST(RegisteredEncoding, IsAReplayTarget) {
+  const ReplayTarget target = ParseReplayTarget("static-pose/3");
+  EXPECT_EQ(target.encoding, kStaticPose);
+  EXPECT_EQ(target.replicate, 3u);
+  try {
+    ParseReplayTarget("nonsense/3");
+    FAIL() << "an unknown encoding was taken";
+  } catch (const InvalidReplayTarget& e) {
+    EXPECT_NE(std::string(e.what()).find("supg or static-pose"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RegisteredEncoding, ResultTablesAndTheReportOrderAndLabelItAfterThePapersFive) {
+  using analysis::EncodingKey;
+  EXPECT_LT(EncodingKey("direct"), EncodingKey("supg"));
+  EXPECT_LT(EncodingKey("supg"), EncodingKey("static-pose"));
+  EXPECT_LT(EncodingKey("static-pose"), EncodingKey("another-name"));
+  // The report reads order and labels from results/schema.json, which the master writes from the
+  // registry: the script itself, given the schema this process writes.
+  const auto results = std::filesystem::path(::testing::TempDir()) / ("registered_" + std::to_string(getpid()));
+  std::filesystem::create_directories(results);
+  std::ofstream(results / "schema.json") << schema::SchemaJson();
+  const std::string script =
+      "import sys; sys.path.insert(0, '" EVOSIG_REPORT_DIR
+      "'); import make_report as m; "
+      "m.load_schema('" +
+      results.string() +
+      "'); "
+      "print('|'.join(m.ordered(['static-pose', 'zzz', 'supg', 'direct'])), m.label('static-pose'), m.label('cpg-fb'))";
+  const auto out = testing::RunCommand("/usr/bin/python3 -c \"" + script + "\"");
+  EXPECT_EQ(out.exit_code, 0) << out.output;
+  EXPECT_EQ(out.output, "direct|supg|static-pose|zzz Static pose CPG-f/b\n");
+  std::filesystem::remove_all(results);
 }
 
 }  // namespace

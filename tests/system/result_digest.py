@@ -11,8 +11,9 @@ before them (tests/data/smoke_results.sha256, checked by tests/system/test_keep_
 Every file is hashed as it is, except: the added columns (declared in results/schema.json, listed in
 ADDED_COLUMNS) are cut from the CSVs that have them and from their headerless part files (where
 they are the last fields of each row); results/schema.json is compared without the added tables and
-columns, as canonical JSON; the added tables (ADDED_TABLES) are left out, but must be declared in
-schema.json. Anything else that differs, or any other new or missing file, is a failure.
+columns, as canonical JSON, and without the added keys (ADDED_KEYS, which must hold what they say);
+the added tables (ADDED_TABLES) are left out, but must be declared in schema.json. Anything else
+that differs, or any other new or missing file, is a failure.
 """
 
 import hashlib
@@ -29,6 +30,10 @@ ADDED_COLUMNS = {
 }
 PART_PREFIX = {"evolution_": "evolution.csv", "champion_": "champions.csv", "signature_": "signature.csv"}
 ADDED_TABLES = ["stats/unchanged_mutants.csv", "stats/signature_medians.csv"]
+# Issue 22's: the registered encodings, in order, with their labels (the report's order and names).
+ADDED_KEYS = {"encodings": [{"name": "direct", "label": "Direct"}, {"name": "cpg", "label": "CPG"},
+                            {"name": "cpg-fb", "label": "CPG-f/b"}, {"name": "ann", "label": "ANN"},
+                            {"name": "supg", "label": "SUPG"}]}
 
 
 def cut_columns(text, keep):
@@ -46,6 +51,9 @@ def canonical_bytes(results, relative, before=False):
         return data
     if relative == "schema.json":
         schema = json.loads(data)
+        for key, value in ADDED_KEYS.items():
+            if schema.pop(key, None) != value:
+                raise ValueError(f"schema.json: {key} is not {value}")
         for table in ADDED_TABLES:
             if table not in schema:
                 raise ValueError(f"schema.json does not declare the added table {table}")
