@@ -50,6 +50,9 @@ while [ $# -gt 0 ]; do
   esac
 done
 NB_GEN=${ORIGINAL_NB_GEN:-200}
+# The CPG-f/b program's population (Params::pop::size, 100 in the authors' code): another one builds
+# bin/hexa_coupledcpgwithfb_hyperneat_popN (the evolution oracle's --population N, both sides).
+CPGFB_POP=${ORIGINAL_CPGFB_POP:-100}
 ONLY=${ONLY:-oracle supg}
 VARIANTS=none "$HERE/build_original.sh" --work "$WORK" "${PASS[@]}" > /dev/null
 WORK=$(cd "$WORK" && pwd)
@@ -141,6 +144,13 @@ build_cpgfb() {
   patch_sed "$X/hexa_coupledcpgwithfb_hyperneat.cpp" \
     "s|static constexpr unsigned nb_gen = 10001; //10001;\$|static constexpr unsigned nb_gen = $NB_GEN; // evosig bench: was 10001|" \
     "generation count $NB_GEN instead of 10001 (evolution oracle)"
+  local BIN=hexa_coupledcpgwithfb_hyperneat
+  if [ "$CPGFB_POP" != 100 ]; then
+    patch_sed "$X/hexa_coupledcpgwithfb_hyperneat.cpp" \
+      "s|static constexpr unsigned size = 100; //population size\$|static constexpr unsigned size = $CPGFB_POP; // evosig bench: was 100|" \
+      "population $CPGFB_POP instead of 100 (evolution oracle, the same on evosig's side)"
+    BIN=${BIN}_pop$CPGFB_POP
+  fi
   cp "$HERE/evosig_population_log.hpp" "$X/"
   patch_sed "$X/pareto_front_constrsort.hpp" \
     's|show_all(\*(this->_log_file), ea.gen());|{ show_all(*(this->_log_file), ea.gen()); evosig_log_population(ea); }|' "evosig observer"
@@ -161,9 +171,9 @@ build_cpgfb() {
   for p in "${pids[@]}"; do wait "$p"; done
   for f in hexapod.cc simu.cpp controllerPhase.cpp; do $CXX $FLAGS $inc -c "$X/$f" -o "$O/${f%.*}.o"; done
   $CXX $FLAGS $inc '-DVERSION="0.tarapore_2016_gecco-5ff35cf"' -c "$X/hexa_coupledcpgwithfb_hyperneat.cpp" -o "$O/main.o"
-  $CXX $FLAGS -o "$WORK/bin/hexa_coupledcpgwithfb_hyperneat" "$O"/{main,hexapod,simu,controllerPhase,motor,servo,object,environment,environment_hexa}.o \
+  $CXX $FLAGS -o "$WORK/bin/$BIN" "$O"/{main,hexapod,simu,controllerPhase,motor,servo,object,environment,environment_hexa}.o \
     $ODE_LIBS -lboost_serialization -lboost_filesystem -lboost_program_options -lboost_system -lboost_thread -lpthread
-  echo "built $WORK/bin/hexa_coupledcpgwithfb_hyperneat (nb_gen $NB_GEN)"
+  echo "built $WORK/bin/$BIN (nb_gen $NB_GEN, population $CPGFB_POP)"
 }
 OBJ=$WORK/obj/programs
 for what in $ONLY; do

@@ -3,6 +3,7 @@
 
     /usr/bin/python3 bench/original/evolution_compare.py [--out /work/oracle-runs] [--every 50]
         [--plot timeline.png] [--markdown table.md] [--proto-dir proto] [--program supg|cpgfb]
+        [--population 100] [--archive bench/original/evolution_runs]
 
 Reads what bench/original/evolution_oracle.sh leaves in OUT:
   original/repNN/<resdir>/population.dat  (bench/original/evosig_population_log.hpp: the parents after
@@ -33,7 +34,7 @@ from scipy import stats
 HEADER = 28  # master/checkpoint/checkpoint_file.cc: magic, version, length, checksum
 
 
-def original_replicates(out, suffix=""):
+def original_replicates(out, suffix="", population=100):
     reps = {}
     for path in sorted(glob.glob(os.path.join(out, "original" + suffix, "rep*", "*", "population.dat"))):
         rep = path.split(os.sep)[-3]
@@ -46,7 +47,7 @@ def original_replicates(out, suffix=""):
             by_gen.setdefault(g, []).append(
                 {"obj0": float(f[2]), "obj1": float(f[3]), "obj2": float(f[4]), "dead": f[5] == "1",
                  "y": float(f[7]), "neurons": int(f[9]), "connections": int(f[10])})
-        reps[rep] = {g: metrics_of(pop) for g, pop in by_gen.items() if len(pop) == 100}
+        reps[rep] = {g: metrics_of(pop) for g, pop in by_gen.items() if len(pop) == population}
     return reps
 
 
@@ -92,7 +93,7 @@ def decode_checkpoint(path, proto_dir):
     return gen, parents
 
 
-def evosig_replicates(out, proto_dir, suffix="", encoding="supg"):
+def evosig_replicates(out, proto_dir, suffix="", encoding="supg", population=100):
     reps = {}
     for run in sorted(glob.glob(os.path.join(out, "evosig" + suffix, "rep*", "run"))):
         rep = run.split(os.sep)[-2]
@@ -116,7 +117,7 @@ def evosig_replicates(out, proto_dir, suffix="", encoding="supg"):
                 continue
             # A checkpoint is taken after at least interval_batches generations, so it may hold
             # generation 51 for 50: it stands for the nearest multiple of 50 within 2 generations.
-            if g is None or len(parents) != 100:
+            if g is None or len(parents) != population:
                 continue
             target = int(round(g / 50.0)) * 50
             key = target if target in m else g  # rows so far may end just before the target
@@ -188,11 +189,13 @@ def main():
     ap.add_argument("--markdown", default=None)
     ap.add_argument("--program", default="supg", choices=("supg", "cpgfb"))
     ap.add_argument("--archive", default=ARCHIVE)
+    ap.add_argument("--population", type=int, default=100, help="as given to evolution_oracle.sh")
     ap.add_argument("--proto-dir", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "proto"))
     args = ap.parse_args()
-    suffix = "" if args.program == "supg" else "-cpgfb"
-    orig = original_replicates(args.out, suffix)
-    evo = evosig_replicates(args.out, args.proto_dir, suffix, "supg" if args.program == "supg" else "cpg-fb")
+    suffix = ("" if args.program == "supg" else "-cpgfb") + ("" if args.population == 100 else "-pop%d" % args.population)
+    orig = original_replicates(args.out, suffix, args.population)
+    evo = evosig_replicates(args.out, args.proto_dir, suffix, "supg" if args.program == "supg" else "cpg-fb",
+                            args.population)
     orig = with_archive(orig, args.out, "original" + suffix, args.archive)
     evo = with_archive(evo, args.out, "evosig" + suffix, args.archive)
     gens = sorted({1} | set(range(args.every, 100001, args.every)))

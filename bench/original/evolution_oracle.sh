@@ -7,9 +7,10 @@
 #       [--replicates 5] [--parallel 1] [--program supg|cpgfb] [--population 100] [original|evosig|both]
 #
 # --program cpgfb runs GECCO16's hexa_coupledcpgwithfb_hyperneat (ONLY=cpgfb build_original_programs.sh)
-# and evosig's ENCODING_CPG_FB, in OUT/original-cpgfb and OUT/evosig-cpgfb. --population changes only
-# evosig's side: the authors' population is compiled in (Params::pop::size = 100; a smaller one needs a
-# patch of theirs too, not made).
+# and evosig's ENCODING_CPG_FB, in OUT/original-cpgfb and OUT/evosig-cpgfb. --population N (not 100)
+# changes both sides: evosig's config, and the authors' program built with ORIGINAL_CPGFB_POP=N
+# (bin/hexa_coupledcpgwithfb_hyperneat_popN, Params::pop::size patched); the runs go to
+# OUT/original-cpgfb-popN and OUT/evosig-cpgfb-popN. SUPG runs at the authors' 100 only.
 #
 # Resumable: a finished replicate has OUT/SIDE/repNN/DONE and is skipped. sferes2-2014 cannot resume a
 # run (its dumps hold only the Pareto front, no population or random state), so an unfinished original
@@ -55,6 +56,12 @@ case $PROGRAM in
   cpgfb) ORIGINAL=$WORK/bin/hexa_coupledcpgwithfb_hyperneat; ENCODING=ENCODING_CPG_FB; SUFFIX=-cpgfb ;;
   *) echo "unknown program $PROGRAM" >&2; exit 2 ;;
 esac
+if [ "$POP" != 100 ]; then
+  [ "$PROGRAM" = cpgfb ] || { echo "--population: SUPG runs at the authors' 100 only" >&2; exit 2; }
+  ORIGINAL=${ORIGINAL}_pop$POP
+  SUFFIX=$SUFFIX-pop$POP
+fi
+[ -x "$ORIGINAL" ] || [ "$SIDE" = evosig ] || { echo "no $ORIGINAL (bench/original/build_original_programs.sh)" >&2; exit 2; }
 MASTER=$BUILD/master/evosig-master
 
 run_original() {  # $1 = replicate number
