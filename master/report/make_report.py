@@ -18,6 +18,7 @@ exit status is 3. Any missing input gives a note in its section, never a crash.
 Exit status: 0 report complete, 3 report without figures, 2 bad usage.
 """
 
+import argparse
 import base64
 import csv
 import fnmatch
@@ -992,8 +993,8 @@ def replay_section(run, traces_dir):
     return text
 
 
-def build(run, out_dir, traces_dir=None, partial=None):
-    figs = Figures(out_dir, run.surrogate)
+def page_head(run, partial):
+    """The page's head, title, banners (surrogate, partial, figures skipped) and tools line."""
     name = esc(os.path.basename(os.path.abspath(run.dir)))
     parts = ["<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">",
              f"<title>{surrogate_title(f'evosig report: {name}', run.surrogate)}</title>",
@@ -1010,121 +1011,133 @@ def build(run, out_dir, traces_dir=None, partial=None):
                      f'imported ({esc(FIGURES_ERROR)}). Every table below is complete; install '
                      f'python3-matplotlib and rerun <code>evosig-master report</code> for the '
                      f'figures.</p>\n')
+    return parts
 
-    parts.append("<h2>1. This run against the paper</h2>\n" + headline_section(run))
-    parts.append("<h2>2. The paper's headline numbers beside this run</h2>\n" + paper_comparison_section(run))
-    parts.append("<h2>3. Experiment</h2>\n" + scale_section(run))
 
-    parts.append("<h2>4. Performance</h2>\n")
-    parts.append(figs.embed("fig-performance-timeline",
-                            "Performance timeline: median champion forward displacement per "
-                            "generation (band: interquartile range).",
-                            lambda: draw_performance_timeline(run)))
-    parts.append(figs.embed("fig-final-performance",
-                            "Final performance: champion forward displacement at the last "
-                            "generation, one point per replicate.",
-                            lambda: draw_samples_box(run, "final_displacement",
-                                                     "forward displacement (m)", "evolution")))
-    parts.append(kruskal_line(run, "final_displacement"))
-    parts.append(pairwise_section(run, "s1_final_performance", "Table S1 — final performance"))
+def performance_section(run, figs):
+    return [figs.embed("fig-performance-timeline",
+                       "Performance timeline: median champion forward displacement per "
+                       "generation (band: interquartile range).",
+                       lambda: draw_performance_timeline(run)),
+            figs.embed("fig-final-performance",
+                       "Final performance: champion forward displacement at the last "
+                       "generation, one point per replicate.",
+                       lambda: draw_samples_box(run, "final_displacement",
+                                                "forward displacement (m)", "evolution")),
+            kruskal_line(run, "final_displacement"),
+            pairwise_section(run, "s1_final_performance", "Table S1 — final performance")]
 
-    parts.append("<h2>5. Evolvability signatures</h2>\n")
-    parts.append(unchanged_section(run))
-    parts.append(genome_size_section(run, figs))
-    parts.append(figs.embed("fig-signature-density",
-                            "Evolvability signature per encoding (intensity 1): Gaussian kernel "
-                            "density of the pooled mutants (f2, f1), Scott's bandwidth, 100 × 100 "
-                            "grid; f1 clipped to the plot range so lethal mutants sit at the "
-                            "bottom edge; + = median; dotted line f1 = −1 (lethal below).",
-                            lambda: draw_signature_density(run)))
-    parts.append(figs.embed("fig-beneficial",
-                            "Beneficial mutations (f1 > −1 and f2 > 0.5) per replicate, "
-                            "intensity 1.",
-                            lambda: draw_samples_box(run, "beneficial_k1",
-                                                     "proportion of mutants", "signature")))
-    parts.append(kruskal_line(run, "beneficial_k1"))
-    parts.append(pairwise_section(run, "s2_beneficial_mutations",
-                                  "Table S2 — beneficial mutations (f1 > −1, f2 > 0.5)"))
-    parts.append(figs.embed("fig-beneficial-strict",
-                            "Highly beneficial mutations (f1 > −0.5 and f2 > 0.5) per "
-                            "replicate, intensity 1.",
-                            lambda: draw_samples_box(run, "beneficial_strict_k1",
-                                                     "proportion of mutants", "signature")))
-    parts.append(kruskal_line(run, "beneficial_strict_k1"))
-    parts.append(pairwise_section(run, "s2_beneficial_mutations_strict",
-                                  "Table S2 (strict) — highly beneficial mutations (f1 > −0.5, "
-                                  "f2 > 0.5)"))
-    parts.append(figs.embed("fig-signature-intensities",
-                            "Signature contours at each mutation intensity: the contour encloses "
-                            "the grid cells holding at least 0.025 % of the mutants each.",
-                            lambda: draw_signature_intensities(run)))
 
-    parts.append("<h2>6. Damage recovery</h2>\n")
-    parts.append(figs.embed("fig-recovery-timeline",
-                            "Recovery timeline: median proportion of the intact displacement per "
-                            "generation after damage (band: IQR; dotted: 85 %).",
-                            lambda: draw_recovery_timeline(run)))
-    parts.append(figs.embed("fig-recovery-proportion",
-                            "Proportion of the intact performance recovered at the last "
-                            "generation, per replicate.",
-                            lambda: draw_recovery_boxes(run, "final_proportion_scenario",
-                                                        "recovered proportion")))
-    parts.append(figs.embed("fig-recovery-generations",
-                            "Generations to recover 85 % of the intact performance (G_d when never "
-                            "reached), per replicate.",
-                            lambda: draw_recovery_boxes(run, "generations_to_85_scenario",
-                                                        "generations to 85 %")))
-    scenarios = run.scenarios() or [1, 2, 3]
-    for s in scenarios:
+def signature_section(run, figs):
+    return [unchanged_section(run),
+            genome_size_section(run, figs),
+            figs.embed("fig-signature-density",
+                       "Evolvability signature per encoding (intensity 1): Gaussian kernel "
+                       "density of the pooled mutants (f2, f1), Scott's bandwidth, 100 × 100 "
+                       "grid; f1 clipped to the plot range so lethal mutants sit at the "
+                       "bottom edge; + = median; dotted line f1 = −1 (lethal below).",
+                       lambda: draw_signature_density(run)),
+            figs.embed("fig-beneficial",
+                       "Beneficial mutations (f1 > −1 and f2 > 0.5) per replicate, "
+                       "intensity 1.",
+                       lambda: draw_samples_box(run, "beneficial_k1",
+                                                "proportion of mutants", "signature")),
+            kruskal_line(run, "beneficial_k1"),
+            pairwise_section(run, "s2_beneficial_mutations",
+                             "Table S2 — beneficial mutations (f1 > −1, f2 > 0.5)"),
+            figs.embed("fig-beneficial-strict",
+                       "Highly beneficial mutations (f1 > −0.5 and f2 > 0.5) per "
+                       "replicate, intensity 1.",
+                       lambda: draw_samples_box(run, "beneficial_strict_k1",
+                                                "proportion of mutants", "signature")),
+            kruskal_line(run, "beneficial_strict_k1"),
+            pairwise_section(run, "s2_beneficial_mutations_strict",
+                             "Table S2 (strict) — highly beneficial mutations (f1 > −0.5, "
+                             "f2 > 0.5)"),
+            figs.embed("fig-signature-intensities",
+                       "Signature contours at each mutation intensity: the contour encloses "
+                       "the grid cells holding at least 0.025 % of the mutants each.",
+                       lambda: draw_signature_intensities(run))]
+
+
+def recovery_section(run, figs):
+    parts = [figs.embed("fig-recovery-timeline",
+                        "Recovery timeline: median proportion of the intact displacement per "
+                        "generation after damage (band: IQR; dotted: 85 %).",
+                        lambda: draw_recovery_timeline(run)),
+             figs.embed("fig-recovery-proportion",
+                        "Proportion of the intact performance recovered at the last "
+                        "generation, per replicate.",
+                        lambda: draw_recovery_boxes(run, "final_proportion_scenario",
+                                                    "recovered proportion")),
+             figs.embed("fig-recovery-generations",
+                        "Generations to recover 85 % of the intact performance (G_d when never "
+                        "reached), per replicate.",
+                        lambda: draw_recovery_boxes(run, "generations_to_85_scenario",
+                                                    "generations to 85 %"))]
+    for s in run.scenarios() or [1, 2, 3]:
         parts.append(kruskal_line(run, f"generations_to_85_scenario{s}"))
-        key = (f"s{s + 2}_recovery_scenario{s}" if s in SUPPLEMENT_TABLE else None)
-        if key:
-            parts.append(pairwise_section(run, key, f"Table {SUPPLEMENT_TABLE[s]} — generations "
+        if s in SUPPLEMENT_TABLE:
+            parts.append(pairwise_section(run, f"s{s + 2}_recovery_scenario{s}",
+                                          f"Table {SUPPLEMENT_TABLE[s]} — generations "
                                           f"to recover 85 %, {SCENARIO[s].lower()}"))
+    return parts
 
-    parts.append("<h2>7. Gaits of the champions</h2>\n")
-    parts.append(figs.embed("fig-champion-gaits",
-                            "Contact diagrams of the champions (first replicate of each "
-                            "encoding): legs × control steps, black = foot on the ground.",
-                            lambda: draw_champion_gaits(run)))
 
-    parts.append(gait_frequency_section(run))
+def gaits_section(run, figs):
+    return [figs.embed("fig-champion-gaits",
+                       "Contact diagrams of the champions (first replicate of each "
+                       "encoding): legs × control steps, black = foot on the ground.",
+                       lambda: draw_champion_gaits(run)),
+            gait_frequency_section(run)]
 
-    parts.append("<h2>8. The champions walking (3-D replays)</h2>\n")
-    parts.append(replay_section(run, traces_dir))
 
-    parts.append("<h2>9. All statistics</h2>\n<h3>Kruskal–Wallis tests across encodings</h3>\n")
-    parts.append(kruskal_section(run))
-    parts.append("<h3>Medians ± IQR of every reported quantity</h3>\n"
-                 "<p>Quantiles by linear interpolation (numpy's default). signature_* are pooled "
-                 "over all mutants; replicate_median_* are per-replicate medians.</p>\n")
-    parts.append(medians_section(run))
-    parts.append("<h2>10. Configuration</h2>\n" + config_section(run))
+def statistics_section(run):
+    return ["<h3>Kruskal–Wallis tests across encodings</h3>\n", kruskal_section(run),
+            "<h3>Medians ± IQR of every reported quantity</h3>\n"
+            "<p>Quantiles by linear interpolation (numpy's default). signature_* are pooled "
+            "over all mutants; replicate_median_* are per-replicate medians.</p>\n",
+            medians_section(run)]
+
+
+def build(run, out_dir, traces_dir=None, partial=None):
+    """The whole page: the head, then the sections in the paper's order of reading."""
+    figs = Figures(out_dir, run.surrogate)
+    sections = [
+        ("1. This run against the paper", lambda: [headline_section(run)]),
+        ("2. The paper's headline numbers beside this run", lambda: [paper_comparison_section(run)]),
+        ("3. Experiment", lambda: [scale_section(run)]),
+        ("4. Performance", lambda: performance_section(run, figs)),
+        ("5. Evolvability signatures", lambda: signature_section(run, figs)),
+        ("6. Damage recovery", lambda: recovery_section(run, figs)),
+        ("7. Gaits of the champions", lambda: gaits_section(run, figs)),
+        ("8. The champions walking (3-D replays)", lambda: [replay_section(run, traces_dir)]),
+        ("9. All statistics", lambda: statistics_section(run)),
+        ("10. Configuration", lambda: [config_section(run)]),
+    ]
+    parts = page_head(run, partial)
+    for title, section in sections:
+        parts.append(f"<h2>{title}</h2>\n")
+        parts.extend(section())
     parts.append("</body></html>\n")
     return "".join(parts)
 
 
 def parse_args(argv):
-    """(run_dir, out_dir, traces_dir, partial), or None for bad usage."""
-    if len(argv) < 2 or not os.path.isdir(argv[1]):
-        return None
-    options = {"--out": None, "--traces": None, "--partial": None}
-    rest = argv[2:]
-    while rest:
-        if rest[0] not in options or len(rest) < 2:
-            return None
-        options[rest[0]] = rest[1]
-        rest = rest[2:]
-    return (argv[1], options["--out"] or os.path.join(argv[1], "report"), options["--traces"],
-            options["--partial"])
+    """The command line (argparse exits 2 with its usage on a bad one)."""
+    parser = argparse.ArgumentParser(prog="make_report.py", description="The HTML report of an evosig run.")
+    parser.add_argument("run_dir", metavar="RUN_DIR", help="the run directory (its results/ and config.textproto)")
+    parser.add_argument("--out", metavar="DIR", help="where index.html and figures/ go (default RUN_DIR/report)")
+    parser.add_argument("--traces", metavar="DIR", help="the replays' trace CSVs")
+    parser.add_argument("--partial", metavar="TEXT", help="the run has not finished: why (shown on the page)")
+    args = parser.parse_args(argv[1:])
+    if not os.path.isdir(args.run_dir):
+        parser.error(f"no run directory {args.run_dir}")
+    return args.run_dir, args.out or os.path.join(args.run_dir, "report"), args.traces, args.partial
 
 
 def main(argv):
-    parsed = parse_args(argv)
-    if parsed is None:
-        print("usage: make_report.py RUN_DIR [--out DIR] [--traces DIR] [--partial TEXT]", file=sys.stderr)
-        return 2
-    run_dir, out_dir, traces_dir, partial = parsed
+    run_dir, out_dir, traces_dir, partial = parse_args(argv)
     run = Run(run_dir)
     os.makedirs(out_dir, exist_ok=True)
     page = build(run, out_dir, traces_dir, partial)
