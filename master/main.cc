@@ -12,15 +12,15 @@
 #include <thread>
 
 #include "common/util/stderr_logger.h"
-#include "master/analysis/report_runner.h"
+#include "master/commands/merge_command.h"
+#include "master/commands/status_command.h"
 #include "master/config/config.h"
 #include "master/plan/plan_command.h"
 #include "master/replay/replay.h"
+#include "master/report/report_command.h"
+#include "master/report/report_script.h"
 #include "master/run/local_workers.h"
-#include "master/run/merge_command.h"
-#include "master/run/report_command.h"
 #include "master/run/runner.h"
-#include "master/run/status_command.h"
 
 namespace {
 
@@ -110,14 +110,14 @@ int main(int argc, char** argv) {
   resume_cmd->callback([&] { exit_code = Guarded([&] { return ResumeExperiment(serve, resume_config); }); });
 
   std::filesystem::path report_dir;
-  std::string python = analysis::kDefaultPython;
+  std::string python = kDefaultPython;
   CLI::App* report_cmd = app.add_subcommand("report", "Recompute the statistics and write DIR/report/index.html");
   report_cmd->add_option("dir", report_dir, "Run directory")->required()->check(CLI::ExistingDirectory);
   report_cmd->add_option("--python", python, "Interpreter with matplotlib")->capture_default_str();
   report_cmd->callback([&] { exit_code = Guarded([&] { return ReportCommand(report_dir, python); }); });
 
   MergeOptions merge;
-  merge.python = analysis::kDefaultPython;
+  merge.python = kDefaultPython;
   CLI::App* merge_cmd = app.add_subcommand(
       "merge", "Join the finished parts of one experiment split by encoding over several masters into one analysis");
   merge_cmd->add_option("out", merge.out, "New run directory for the whole experiment")->required();

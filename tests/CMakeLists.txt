@@ -24,17 +24,20 @@ evosig_unit_tests(moea evosig_moea evosig_hexapod)
 evosig_unit_tests(hexapod evosig_hexapod evosig_control)
 set(EXTRA_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/support/synthetic_run.cc)
 evosig_unit_tests(analysis evosig_analysis)
-unset(EXTRA_SOURCES)
 # The report test runs make_report.py with a real Python.
-target_compile_definitions(analysis_tests PRIVATE
+evosig_unit_tests(report evosig_report)
+target_compile_definitions(report_tests PRIVATE
   EVOSIG_TEST_PYTHON="/usr/bin/python3"
   EVOSIG_TEST_REPORT_SCRIPT="${PROJECT_SOURCE_DIR}/master/report/make_report.py")
-evosig_unit_tests(config evosig_config evosig_run)
+unset(EXTRA_SOURCES)
+evosig_unit_tests(config evosig_config evosig_accounting)
 evosig_unit_tests(jobs evosig_jobs evosig_eval)
 
 evosig_unit_tests(checkpoint evosig_checkpoint)
 evosig_unit_tests(cluster evosig_cluster)
 evosig_unit_tests(run evosig_run)
+evosig_unit_tests(scheduling evosig_scheduling)
+evosig_unit_tests(commands evosig_commands)
 evosig_unit_tests(plan evosig_plan evosig_config)
 evosig_unit_tests(replay evosig_replay)
 evosig_unit_tests(util evosig_util evosig_random)

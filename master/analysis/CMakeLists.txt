@@ -11,15 +11,9 @@ add_library(evosig_analysis STATIC
   rank_tests.cc
   recovery_metrics.cc
   result_tables.cc
-  report_runner.cc
   result_schema.cc
   signature_metrics.cc
   statistics_writer.cc)
 target_compile_features(evosig_analysis PUBLIC cxx_std_20)  # its headers use std::span
 target_link_libraries(evosig_analysis PUBLIC Eigen3::Eigen fmt::fmt evosig_util evosig_genome PRIVATE spdlog::spdlog Boost::headers)
-# The report script: EVOSIG_REPORT_SCRIPT if set, else the installed one beside an installed master
-# (PREFIX/share/evosig), else the source tree's.
-include(GNUInstallDirs)
-target_compile_definitions(evosig_analysis PRIVATE
-  EVOSIG_REPORT_SCRIPT_DEFAULT="${evosig_SOURCE_DIR}/master/report/make_report.py"
-  EVOSIG_REPORT_SCRIPT_INSTALLED="${CMAKE_INSTALL_DATADIR}/evosig/make_report.py")
+

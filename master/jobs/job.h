@@ -49,7 +49,7 @@ struct TaskSpec {
 };
 
 // A result the job already holds for a task it may hand out again (a parent's outcome, the
-// champion's): the scheduler reuses it instead of evaluating (master/run/evaluation_reuse.h).
+// champion's): the scheduler reuses it instead of evaluating (master/scheduling/evaluation_reuse.h).
 // The pointers stay valid until the job's next Complete.
 struct KnownResult {
   const v1::Genome* genome = nullptr;

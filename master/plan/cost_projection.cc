@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "common/genome/encoding.h"
+#include "master/accounting/planned_tasks.h"
 #include "master/plan/calibration.h"
-#include "master/run/planned_tasks.h"
 
 namespace evosig {
 
@@ -140,7 +140,7 @@ v1::CostPlan ProjectCost(const v1::ExperimentConfig& config, const std::vector<v
     // The master holds that state about three times (jobs, tasks at the broker, the checkpoint being
     // serialized) over what the measured run needed: the growth is what the model adds to the
     // measured run's own width (none at the same width: the prediction is then the measured peak).
-    // Tasks beyond the scheduler's admission window are not held (master/run/scheduler.h), so the
+    // Tasks beyond the scheduler's admission window are not held (master/scheduling/scheduler.h), so the
     // signature burst of a wider run adds nothing more.
     const double growth =
         std::max(0.0, (individuals - run->planned_individuals) * run->checkpoint_bytes_per_individual);

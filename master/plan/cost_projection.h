@@ -1,5 +1,5 @@
 // The bill of an experiment before it is booked: its exact task counts by stage and encoding
-// (master/run/planned_tasks.h), the evaluations left after reuse, their CPU cost on this machine,
+// (master/accounting/planned_tasks.h), the evaluations left after reuse, their CPU cost on this machine,
 // the wall time on N cores (or the cores for H hours), disk, master memory and the Slurm array.
 //
 // Costs: ms per evaluation = (CPU ms per physics step, calibrated per encoding) x (physics steps

@@ -5,8 +5,8 @@
 #include <iterator>
 
 #include "common/util/proto_io.h"
+#include "master/accounting/usage_file.h"
 #include "master/checkpoint/checkpoint_file.h"
-#include "master/run/usage_file.h"
 
 namespace evosig {
 

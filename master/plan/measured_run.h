@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "master/run/evaluation_tally.h"
+#include "master/accounting/evaluation_tally.h"
 #include "proto/experiment.pb.h"
 #include "proto/genome.pb.h"
 #include "proto/usage.pb.h"

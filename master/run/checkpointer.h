@@ -6,7 +6,7 @@
 #include <chrono>
 #include <filesystem>
 
-#include "master/run/scheduler.h"
+#include "master/scheduling/scheduler.h"
 #include "proto/checkpoint.pb.h"
 
 namespace evosig {

@@ -10,7 +10,7 @@
 #include "common/genome/encoding.h"
 #include "common/util/host_name.h"
 #include "common/util/proto_io.h"
-#include "master/run/planned_tasks.h"
+#include "master/accounting/planned_tasks.h"
 
 namespace evosig {
 namespace {

@@ -11,7 +11,7 @@
 #include "master/cluster/broker.h"
 #include "master/run/checkpointer.h"
 #include "master/run/console_sink.h"
-#include "master/run/scheduler.h"
+#include "master/scheduling/scheduler.h"
 #include "proto/status.pb.h"
 
 namespace evosig {

@@ -15,7 +15,8 @@
 #include "common/transport/protocol.h"
 #include "common/util/atomic_file.h"
 #include "common/util/disk_full.h"
-#include "master/analysis/report_runner.h"
+#include "master/accounting/planned_tasks.h"
+#include "master/accounting/usage_file.h"
 #include "master/checkpoint/checkpoint_file.h"
 #include "master/cluster/bind_address.h"
 #include "master/cluster/broker.h"
@@ -25,14 +26,13 @@
 #include "master/config/context.h"
 #include "master/jobs/evolution_job.h"
 #include "master/jobs/job_restore.h"
+#include "master/jobs/results_merge.h"
+#include "master/report/report_command.h"
+#include "master/report/report_script.h"
 #include "master/run/checkpointer.h"
 #include "master/run/local_workers.h"
-#include "master/run/planned_tasks.h"
 #include "master/run/progress.h"
-#include "master/run/report_command.h"
-#include "master/run/results_merge.h"
-#include "master/run/scheduler.h"
-#include "master/run/usage_file.h"
+#include "master/scheduling/scheduler.h"
 
 namespace evosig {
 namespace {

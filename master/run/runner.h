@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <string>
 
-#include "master/analysis/report_runner.h"
 #include "master/cluster/broker_settings.h"
+#include "master/report/report_script.h"
 #include "proto/experiment.pb.h"
 
 namespace evosig {
@@ -20,7 +20,7 @@ struct ServeOptions {
   bool curve = false;     // CURVE encryption + authorized worker keys (DIR/keys)
   bool insecure = false;  // allow a non-loopback bind without CURVE
   bool report = true;     // write the report at the end
-  std::string python = analysis::kDefaultPython;
+  std::string python = kDefaultPython;
 };
 
 // Exit codes: 0 finished, or stopped by a signal after a checkpoint (resumable); 1 failure;

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "master/run/planned_tasks.h"
+#include "master/accounting/planned_tasks.h"
 
 namespace evosig {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
+#include "master/accounting/planned_tasks.h"
 #include "master/config/config.h"
-#include "master/run/planned_tasks.h"
 
 namespace evosig {
 namespace {

@@ -12,8 +12,8 @@
 #include "common/sim/settings.h"
 #include "common/transport/protocol.h"
 #include "master/checkpoint/checkpoint_file.h"
-#include "tests/run/fake_evaluator.h"
-#include "tests/run/fake_job.h"
+#include "tests/support/fake_evaluator.h"
+#include "tests/support/fake_job.h"
 
 namespace evosig {
 namespace {

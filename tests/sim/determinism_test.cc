@@ -41,7 +41,7 @@ TEST(Determinism, SameTaskGivesIdenticalResultAfterManyOtherEvaluations) {
   }
 }
 
-// What makes evaluation reuse exact (master/run/evaluation_reuse.h): under dWorldStep the task
+// What makes evaluation reuse exact (master/scheduling/evaluation_reuse.h): under dWorldStep the task
 // seed reaches nothing, so two tasks that differ only in their seed have the same result.
 TEST(Determinism, UnderWorldStepTheSeedChangesNothing) {
   Rng rng(33);

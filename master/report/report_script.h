@@ -1,11 +1,11 @@
-// `evosig-master report DIR` and the end of `run`: rebuild the statistics, then the HTML report.
+// The report script (make_report.py): where it is, and running it after rebuilding the statistics.
 #pragma once
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
-namespace evosig::analysis {
+namespace evosig {
 
 // Exit code of make_report.py when it wrote the page but no figures (matplotlib not importable).
 inline constexpr int kReportWithoutFigures = 3;
@@ -25,4 +25,4 @@ inline constexpr const char* kDefaultPython = "/usr/bin/python3";
 int RunReport(const std::filesystem::path& run_dir, const std::string& python,
               const std::vector<std::string>& script_args = {});
 
-}  // namespace evosig::analysis
+}  // namespace evosig

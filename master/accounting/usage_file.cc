@@ -1,4 +1,4 @@
-#include "master/run/usage_file.h"
+#include "master/accounting/usage_file.h"
 
 #include <google/protobuf/text_format.h>
 #include <sys/resource.h>

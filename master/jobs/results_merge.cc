@@ -1,4 +1,4 @@
-#include "master/run/results_merge.h"
+#include "master/jobs/results_merge.h"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-#include "master/run/status_command.h"
+#include "master/commands/status_command.h"
 
 #include <fmt/format.h>
 #include <signal.h>

@@ -1,8 +1,8 @@
-// The Scheduler over an in-process fake evaluator (tests/run/fake_evaluator.h), with fake jobs. The
+// The Scheduler over an in-process fake evaluator (tests/support/fake_evaluator.h), with fake jobs. The
 // fake decides which tasks it holds to answer and in what order, so arrival order is the test's to
 // choose; nothing waits a fixed time, and a run that never ends is stopped after kBound. The broker
 // under a real scheduler is tested through the real binaries (tests/system).
-#include "master/run/scheduler.h"
+#include "master/scheduling/scheduler.h"
 
 #include <gtest/gtest.h>
 
@@ -15,8 +15,8 @@
 
 #include "common/sim/settings.h"
 #include "common/util/contact_bits.h"
-#include "tests/run/fake_evaluator.h"
-#include "tests/run/fake_job.h"
+#include "tests/support/fake_evaluator.h"
+#include "tests/support/fake_job.h"
 
 namespace evosig {
 namespace {

@@ -1,4 +1,4 @@
-#include "master/run/merge_command.h"
+#include "master/commands/merge_command.h"
 
 #include <fmt/format.h>
 #include <google/protobuf/util/message_differencer.h>
@@ -11,8 +11,8 @@
 #include "common/util/atomic_file.h"
 #include "master/config/config.h"
 #include "master/config/context.h"
-#include "master/run/report_command.h"
-#include "master/run/results_merge.h"
+#include "master/jobs/results_merge.h"
+#include "master/report/report_command.h"
 
 namespace evosig {
 namespace {

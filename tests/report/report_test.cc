@@ -6,12 +6,19 @@
 #include <filesystem>
 #include <string>
 
-#include "master/analysis/report_runner.h"
 #include "master/analysis/statistics_writer.h"
+#include "master/report/report_script.h"
 #include "tests/support/synthetic_run.h"
 
-namespace evosig::analysis {
+namespace evosig {
 namespace {
+
+// The synthetic run and its file helpers live with the analysis tests' support.
+using analysis::ReadText;
+using analysis::TempDir;
+using analysis::WriteStatistics;
+using analysis::WriteSyntheticRun;
+using analysis::WriteText;
 
 namespace fs = std::filesystem;
 
@@ -114,4 +121,4 @@ TEST_F(ReportTest, MissingInterpreterOrMalformedCsvFails) {
 }
 
 }  // namespace
-}  // namespace evosig::analysis
+}  // namespace evosig

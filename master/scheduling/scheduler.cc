@@ -1,4 +1,4 @@
-#include "master/run/scheduler.h"
+#include "master/scheduling/scheduler.h"
 
 #include <spdlog/spdlog.h>
 
@@ -8,7 +8,7 @@
 #include "common/sim/settings.h"
 #include "common/util/contact_bits.h"
 #include "master/jobs/task_of.h"
-#include "master/run/evaluation_reuse.h"
+#include "master/scheduling/evaluation_reuse.h"
 
 namespace evosig {
 

@@ -1,7 +1,7 @@
 // MergeResults over hand-written part files: the final tables are the header and the parts in the
 // config's order (encodings as listed, then replicate, then scenario), whatever order the jobs
 // wrote their parts in.
-#include "master/run/results_merge.h"
+#include "master/jobs/results_merge.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -5,7 +5,7 @@
 #include <unistd.h>
 
 #include "common/util/host_name.h"
-#include "master/run/status_command.h"
+#include "master/commands/status_command.h"
 
 namespace evosig {
 namespace {

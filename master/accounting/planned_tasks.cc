@@ -1,4 +1,4 @@
-#include "master/run/planned_tasks.h"
+#include "master/accounting/planned_tasks.h"
 
 namespace evosig {
 

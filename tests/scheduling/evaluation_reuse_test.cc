@@ -1,5 +1,5 @@
-// The identity of an evaluation and the reuse plan of a batch (master/run/evaluation_reuse.h).
-#include "master/run/evaluation_reuse.h"
+// The identity of an evaluation and the reuse plan of a batch (master/scheduling/evaluation_reuse.h).
+#include "master/scheduling/evaluation_reuse.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "master/run/report_command.h"
+#include "master/report/report_command.h"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -9,11 +9,11 @@
 #include "common/genome/encoding.h"
 #include "common/util/atomic_file.h"
 #include "common/util/proto_io.h"
-#include "master/analysis/report_runner.h"
 #include "master/config/config.h"
 #include "master/config/context.h"
+#include "master/jobs/results_merge.h"
 #include "master/replay/replay.h"
-#include "master/run/results_merge.h"
+#include "master/report/report_script.h"
 #include "proto/status.pb.h"
 
 namespace evosig {
@@ -123,7 +123,7 @@ int ReportCommand(const fs::path& run_dir, const std::string& python) {
     spdlog::error("report: {}", e.what());
     return 1;
   }
-  const int code = analysis::RunReport(source, python, args);
+  const int code = RunReport(source, python, args);
   // The page holds what it needs of the traces; `evosig-master replay` writes any of them again.
   if (code == 0) fs::remove_all(out / "traces");
   return code;

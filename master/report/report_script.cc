@@ -1,4 +1,4 @@
-#include "master/analysis/report_runner.h"
+#include "master/report/report_script.h"
 
 #include <spawn.h>
 #include <spdlog/spdlog.h>
@@ -16,7 +16,7 @@
 
 extern char** environ;
 
-namespace evosig::analysis {
+namespace evosig {
 namespace {
 
 long MaxRssKib(int who) {
@@ -64,7 +64,7 @@ int RunReport(const std::filesystem::path& run_dir, const std::string& python,
               const std::vector<std::string>& script_args) {
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    WriteStatistics(run_dir);
+    analysis::WriteStatistics(run_dir);
   } catch (const std::exception& e) {
     spdlog::error("report: statistics failed: {}", e.what());
     return 1;
@@ -108,4 +108,4 @@ int RunReport(const std::filesystem::path& run_dir, const std::string& python,
   return 0;
 }
 
-}  // namespace evosig::analysis
+}  // namespace evosig

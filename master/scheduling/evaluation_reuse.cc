@@ -1,4 +1,4 @@
-#include "master/run/evaluation_reuse.h"
+#include "master/scheduling/evaluation_reuse.h"
 
 #include <algorithm>
 #include <functional>

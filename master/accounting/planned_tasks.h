@@ -2,7 +2,7 @@
 // exactly the tasks the jobs will hand out (reused ones included).
 #pragma once
 
-#include "master/run/evaluation_tally.h"
+#include "master/accounting/evaluation_tally.h"
 #include "proto/experiment.pb.h"
 
 namespace evosig {

@@ -21,9 +21,9 @@
 #include <unordered_map>
 #include <vector>
 
+#include "master/accounting/evaluation_tally.h"
 #include "master/cluster/task_evaluator.h"
 #include "master/jobs/job.h"
-#include "master/run/evaluation_tally.h"
 #include "proto/experiment.pb.h"
 
 namespace evosig {

@@ -1,4 +1,4 @@
-#include "master/run/evaluation_tally.h"
+#include "master/accounting/evaluation_tally.h"
 
 #include <stdexcept>
 
