@@ -1,5 +1,5 @@
 // The identity of a genome: its deterministic protobuf serialization. Two genomes with equal bytes
-// develop into the same controller. Exact evaluation reuse (master/run/evaluation_reuse.h) builds its
+// develop into the same controller. Exact evaluation reuse (master/scheduling/evaluation_reuse.h) builds its
 // task identity on it, and the signature stage uses it to tell a mutant that no mutation changed.
 #pragma once
 
