@@ -62,7 +62,8 @@ endif()
 # (found by an installed master), the deployment files and docs beside it.
 include(GNUInstallDirs)
 install(TARGETS evosig-master evosig-worker RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES master/report/make_report.py master/report/replays.py DESTINATION ${CMAKE_INSTALL_DATADIR}/evosig)
+# The report's scripts and the paper's numbers they read (deploy/docker/stage-report.sh lays out the same).
+install(DIRECTORY master/report/ DESTINATION ${CMAKE_INSTALL_DATADIR}/evosig FILES_MATCHING PATTERN "*.py" PATTERN "*.json")
 install(DIRECTORY deploy/slurm deploy/k8s DESTINATION ${CMAKE_INSTALL_DATADIR}/evosig/deploy)
 install(FILES README.md docs/protocol.md docs/fidelity.md docs/architecture.md docs/deployment.md
   DESTINATION ${CMAKE_INSTALL_DOCDIR})

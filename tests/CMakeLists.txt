@@ -30,6 +30,8 @@ target_compile_definitions(report_tests PRIVATE
   EVOSIG_TEST_PYTHON="/usr/bin/python3"
   EVOSIG_TEST_REPORT_SCRIPT="${PROJECT_SOURCE_DIR}/master/report/make_report.py")
 unset(EXTRA_SOURCES)
+# The paper's numbers the report shows (master/report/paper_numbers.json) are docs/protocol.md §9's.
+add_test(NAME paper_numbers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/paper_numbers_test.py ${PROJECT_SOURCE_DIR})
 evosig_unit_tests(config evosig_config evosig_accounting)
 evosig_unit_tests(jobs evosig_jobs evosig_eval)
 

@@ -34,8 +34,7 @@ RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DEVOSIG_BUILD_TESTS=OFF -DE
  && cmake --build /build -j"$(nproc)" --target evosig-master evosig-worker \
  && install -D -m 755 /build/master/evosig-master /out/usr/local/bin/evosig-master \
  && install -D -m 755 /build/worker/evosig-worker /out/usr/local/bin/evosig-worker \
- && install -D -m 644 master/report/make_report.py /out/usr/local/share/evosig/make_report.py \
- && install -D -m 644 master/report/replays.py /out/usr/local/share/evosig/replays.py
+ && sh deploy/docker/stage-report.sh . /out
 
 # ---- runtime stage: only the shared libraries the binaries link, plus the report's Python ----
 FROM ${BASE} AS runtime

@@ -128,9 +128,7 @@ if [ -n "$binaries" ]; then
   trap 'rm -rf "$prebuilt"' EXIT
   install -D -m 755 "$binaries/master/evosig-master" "$prebuilt/usr/local/bin/evosig-master"
   install -D -m 755 "$binaries/worker/evosig-worker" "$prebuilt/usr/local/bin/evosig-worker"
-  for py in make_report.py replays.py; do
-    install -D -m 644 "$repo/master/report/$py" "$prebuilt/usr/local/share/evosig/$py"
-  done
+  sh "$repo/deploy/docker/stage-report.sh" "$repo" "$prebuilt"
   from=(--target prebuilt --build-context "binaries=$prebuilt")
   say "the programs from $binaries (target prebuilt), not compiled in the image"
 fi

@@ -59,15 +59,17 @@ SCENARIO = {1: "Scenario 1: right-middle leg removed",
             3: "Scenario 3: right-middle and left-rear legs removed"}
 SUPPLEMENT_TABLE = {1: "S3", 2: "S4", 3: "S5"}
 
-# protocol §9 / the paper's text: the numbers a reproduction is read against.
-PAPER_FINAL_DISPLACEMENT = {"direct": (1.92, 0.19), "cpg": (1.79, 0.08), "cpg-fb": (1.68, 0.13),
-                            "ann": (2.93, 1.60), "supg": (2.78, 1.43)}
-PAPER_SIGNATURE = {"direct": (11.9, 0.33), "cpg": (12.7, 0.36), "cpg-fb": (16.6, 0.74),
-                   "ann": (78.9, 0.95), "supg": (43.1, 0.99)}  # (performance decrement %, f2)
-PAPER_SUPG_RECOVERY = {1: 373, 2: 957, 3: 8466.5}  # median generations to 85 %
-# The paper's signature section (docs/protocol.md §9): median gait diversity f2 at the low intensity
-# (k = 0.25); the paper states it for ANN and SUPG only.
-PAPER_F2_LOW_INTENSITY = {"ann": 0.94, "supg": 0.99}
+# The paper's numbers a reproduction is read against, with their sources: paper_numbers.json (beside
+# this script; checked against docs/protocol.md §9 by tests/report/paper_numbers_test.py).
+with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "paper_numbers.json"), encoding="utf-8") as _f:
+    PAPER = json.load(_f)
+PAPER_FINAL_DISPLACEMENT = {e: tuple(v) for e, v in PAPER["final_displacement"]["values"].items()}
+PAPER_SIGNATURE = {e: tuple(v) for e, v in PAPER["signature_k1"]["values"].items()}  # (decrement %, f2)
+PAPER_SUPG_RECOVERY = {int(s): g for s, g in PAPER["supg_recovery_generations"]["values"].items()}
+PAPER_F2_LOW_INTENSITY = PAPER["f2_low_intensity"]["values"]
+PAPER_GAIT_FREQUENCY = {**{e: f"{hz} ({PAPER['gait_frequency']['fixed_note']})"
+                           for e, hz in PAPER["gait_frequency"]["fixed"].items()},
+                        **{e: f"{m:.2f} ± {iqr:.2f}" for e, (m, iqr) in PAPER["gait_frequency"]["values"].items()}}
 # The paper's Fig. 7: "contours encompass a 0.025 % or higher density of mutants" (per grid cell).
 CONTOUR_CELL_MASS = 0.00025
 
@@ -907,9 +909,6 @@ def kruskal_section(run):
 # The paper's gait frequencies (median ± IQR over 20 replicates, each averaged over 18 servos);
 # the CPG-based encodings oscillate at their fixed 1 Hz.
 # The paper calls the CPG's frequency fixed at 1 Hz; the authors' code integrates 0.02 s per 15 ms call.
-PAPER_GAIT_FREQUENCY = {"direct": "1 (fixed; 4/3 in the authors' code)", "cpg": "1 (fixed; 4/3 in the authors' code)",
-                        "cpg-fb": "1 (fixed; 4/3 in the authors' code)",
-                        "ann": "2.44 ± 1.95", "supg": "3.81 ± 0.73"}
 
 
 def gait_frequency_section(run):

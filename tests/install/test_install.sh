@@ -7,7 +7,7 @@ build=$(cd "$1" && pwd)
 work=$(mktemp -d /tmp/evosig_install_XXXXXX)
 trap 'rm -rf "$work"' EXIT
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
-for f in bin/evosig-master bin/evosig-worker share/evosig/make_report.py share/evosig/replays.py; do
+for f in bin/evosig-master bin/evosig-worker share/evosig/make_report.py share/evosig/replays.py share/evosig/paper_numbers.json; do
   [ -e "$work/prefix/$f" ] || { echo "FAIL: $f not installed"; exit 1; }
 done
 unset EVOSIG_REPORT_SCRIPT
