@@ -6,9 +6,9 @@
 
 #include "common/genome/encoding.h"
 #include "common/util/proto_io.h"
-#include "master/jobs/algorithm_state.h"
 #include "master/jobs/gait_job.h"
-#include "master/jobs/part_marks.h"
+#include "master/jobs/nsga2_state_message.h"
+#include "master/jobs/part_file_sizes.h"
 #include "master/jobs/recovery_job.h"
 #include "master/jobs/signature_job.h"
 
@@ -54,7 +54,7 @@ EvolutionJob::EvolutionJob(std::shared_ptr<const ExperimentContext> context, v1:
                {}, context->config.evolution().generations(), RowsPath(*context, encoding, replicate),
                saved ? Nsga2JobProgress{saved->evolution().told_initial(), saved->evolution().evaluations()}
                      : Nsga2JobProgress{},
-               saved ? MarkedBytes(*saved, RowsPath(*context, encoding, replicate)) : 0) {}
+               saved ? RecordedPartFileSize(*saved, RowsPath(*context, encoding, replicate)) : 0) {}
 
 std::string EvolutionJob::key() const { return Key(encoding_, replicate_); }
 
@@ -62,7 +62,7 @@ void EvolutionJob::Save(v1::JobState& state) {
   state.set_encoding(encoding_);
   state.set_replicate(replicate_);
   SaveAlgorithm(*state.mutable_evolution());
-  Mark(state, rows_);
+  RecordPartFileSize(state, rows_);
 }
 
 void EvolutionJob::RecordGeneration() {

@@ -1,6 +1,6 @@
 #include "master/jobs/nsga2_job.h"
 
-#include "master/jobs/algorithm_state.h"
+#include "master/jobs/nsga2_state_message.h"
 
 namespace evosig {
 
@@ -48,12 +48,12 @@ HexapodNsga2 Nsga2Job::RestoreAlgorithm(const ExperimentContext& context, v1::En
                                         const v1::Nsga2StateMessage& saved) {
   return HexapodNsga2::Restore(moea::Nsga2Settings{context.config.evolution().population_size()},
                                std::make_shared<hexapod::GenomeVariation>(encoding, context.variation, 1.0),
-                               context.objectives, FromMessage(saved));
+                               context.objectives, Nsga2StateFromMessage(saved));
 }
 
 template <typename M>
 void Nsga2Job::SaveAlgorithm(M& message) const {
-  *message.mutable_algorithm() = ToMessage(ea_.State());
+  *message.mutable_algorithm() = Nsga2StateToMessage(ea_.State());
   message.set_told_initial(progress_.told_initial);
   message.set_evaluations(progress_.evaluations);
 }

@@ -6,7 +6,7 @@
 
 #include "common/genome/encoding.h"
 #include "common/util/proto_io.h"
-#include "master/jobs/part_marks.h"
+#include "master/jobs/part_file_sizes.h"
 
 namespace evosig {
 
@@ -69,8 +69,8 @@ RecoveryJob::RecoveryJob(std::shared_ptr<const ExperimentContext> context, const
                context->config.recovery().generations(),
                RowsPath(*context, saved.encoding(), saved.replicate(), static_cast<int>(saved.recovery().scenario())),
                Nsga2JobProgress{saved.recovery().told_initial(), saved.recovery().evaluations()},
-               MarkedBytes(saved, RowsPath(*context, saved.encoding(), saved.replicate(),
-                                           static_cast<int>(saved.recovery().scenario())))),
+               RecordedPartFileSize(saved, RowsPath(*context, saved.encoding(), saved.replicate(),
+                                                    static_cast<int>(saved.recovery().scenario())))),
       scenario_(static_cast<int>(saved.recovery().scenario())),
       intact_displacement_(saved.recovery().intact_displacement()) {
   for (int g = 0; g < saved.recovery().proportions_size(); ++g)
@@ -87,7 +87,7 @@ void RecoveryJob::Save(v1::JobState& state) {
   for (const auto& point : proportions_) r->add_proportions(point.proportion);
   r->set_scenario(static_cast<std::uint32_t>(scenario_));
   r->set_intact_displacement(intact_displacement_);
-  Mark(state, rows_);
+  RecordPartFileSize(state, rows_);
 }
 
 void RecoveryJob::RecordGeneration() {

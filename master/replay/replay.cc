@@ -13,10 +13,10 @@
 #include "common/util/proto_io.h"
 #include "master/config/config.h"
 #include "master/config/context.h"
+#include "master/jobs/evaluation_task.h"
 #include "master/jobs/evolution_job.h"
 #include "master/jobs/recovery_job.h"
 #include "master/jobs/signature_job.h"
-#include "master/jobs/task_of.h"
 
 namespace evosig {
 namespace {
@@ -73,7 +73,7 @@ std::pair<v1::Genome, v1::EvaluationResult> Champion(const ExperimentContext& c,
 void PlanChampion(const ExperimentContext& c, const ReplayTarget& t, ReplayPlan& plan) {
   auto [genome, result] = Champion(c, t);
   plan.description = fmt::format("the champion of {} {}", EncodingName(t.encoding), ReplicateLabel(t.replicate));
-  plan.task = TaskOf({genome, {}}, c.config.simulation(), result.seed());
+  plan.task = MakeEvaluationTask({genome, {}}, c.config.simulation(), result.seed());
   plan.row_file = c.parts_dir / fmt::format("champion_{}.csv", RunLabel(t));
   const auto lines = CompleteLines(Required(plan.row_file, plan.description));
   if (lines.size() != 1) throw InvalidReplayTarget(plan.row_file.string() + " does not hold exactly one row");
@@ -103,8 +103,8 @@ void PlanMutant(std::shared_ptr<const ExperimentContext> c, const ReplayTarget& 
   plan.description = fmt::format("mutant {} at k = {} of the champion of {} {}", t.mutant, t.intensity,
                                  EncodingName(t.encoding), ReplicateLabel(t.replicate));
   // batch_number() is not const; a signature job has one batch, number 0.
-  plan.task = TaskOf({job->Mutants()[position], {}}, c->config.simulation(),
-                     TaskSeed(c->config.seed(), job->key(), 0, position));
+  plan.task = MakeEvaluationTask({job->Mutants()[position], {}}, c->config.simulation(),
+                                 TaskSeed(c->config.seed(), job->key(), 0, position));
   plan.row_file = c->parts_dir / fmt::format("signature_{}.csv", RunLabel(t));
   for (const auto& line : CompleteLines(Required(plan.row_file, plan.description + " (signature not finished?)"))) {
     const auto f = Fields(line);
@@ -141,7 +141,8 @@ void PlanRecoveryBest(const ExperimentContext& c, const ReplayTarget& t, ReplayP
   plan.result_file = stem.string() + ".result.json";
   plan.stored_result = ReadJsonFile<v1::EvaluationResult>(Required(plan.result_file, plan.description).string());
   const auto& legs = recovery.scenarios(static_cast<int>(t.scenario) - 1).removed_legs();
-  plan.task = TaskOf({genome, {legs.begin(), legs.end()}}, c.config.simulation(), plan.stored_result->seed());
+  plan.task =
+      MakeEvaluationTask({genome, {legs.begin(), legs.end()}}, c.config.simulation(), plan.stored_result->seed());
   const double intact = Champion(c, t).second.forward_displacement();
   plan.row_of = [t, intact, generations = recovery.generations()](const v1::EvaluationResult& r) {
     return RecoveryRow(t.encoding, t.replicate, static_cast<int>(t.scenario) - 1, generations, r.forward_displacement(),
@@ -167,8 +168,8 @@ ReplayPlan PlanReplay(const fs::path& run_dir, const ReplayTarget& target, const
   plan.surrogate = context->config.surrogate();
   if (target.kind == ReplayTarget::Kind::kGenomeFile) {
     plan.description = "the genome " + target.genome_file;
-    plan.task = TaskOf({ReadJsonFile<v1::Genome>(target.genome_file), genome_file_task.removed_legs},
-                       context->config.simulation(), genome_file_task.seed);
+    plan.task = MakeEvaluationTask({ReadJsonFile<v1::Genome>(target.genome_file), genome_file_task.removed_legs},
+                                   context->config.simulation(), genome_file_task.seed);
     return plan;
   }
   CheckRun(*context, target);

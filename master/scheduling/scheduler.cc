@@ -7,7 +7,7 @@
 #include "common/random/rng.h"
 #include "common/sim/settings.h"
 #include "common/util/contact_bits.h"
-#include "master/jobs/task_of.h"
+#include "master/jobs/evaluation_task.h"
 #include "master/scheduling/evaluation_reuse.h"
 
 namespace evosig {
@@ -75,8 +75,8 @@ void Scheduler::Admit() {
 void Scheduler::Submit(std::size_t index, std::size_t position) {
   Job& job = *jobs_[index];
   Running& running = running_.at(index);
-  v1::EvaluationTask task = TaskOf(std::move(running.specs[position]), config_.simulation(),
-                                   TaskSeed(seed_, job.key(), job.batch_number(), position));
+  v1::EvaluationTask task = MakeEvaluationTask(std::move(running.specs[position]), config_.simulation(),
+                                               TaskSeed(seed_, job.key(), job.batch_number(), position));
   const std::uint64_t id = id_prefix_ | (next_id_++ & 0xffffffffffffULL);
   task.set_task_id(id);
   owners_[id] = {index, position};

@@ -15,6 +15,6 @@ std::uint64_t TaskSeed(std::uint64_t experiment_seed, const std::string& job_key
                        std::uint64_t position);
 
 // `settings` complete (the experiment's simulation settings); the task id is left 0.
-v1::EvaluationTask TaskOf(TaskSpec spec, const v1::SimulationSettings& settings, std::uint64_t seed);
+v1::EvaluationTask MakeEvaluationTask(TaskSpec spec, const v1::SimulationSettings& settings, std::uint64_t seed);
 
 }  // namespace evosig

@@ -7,7 +7,7 @@
 namespace evosig {
 
 // Syncs the file and records its size in the job's state.
-inline void Mark(v1::JobState& state, PartFile& file) {
+inline void RecordPartFileSize(v1::JobState& state, PartFile& file) {
   file.Sync();
   auto* mark = state.add_parts();
   mark->set_name(file.path().filename().string());
@@ -15,7 +15,7 @@ inline void Mark(v1::JobState& state, PartFile& file) {
 }
 
 // The recorded size of the part file at `path`, 0 if the state has none.
-inline std::uint64_t MarkedBytes(const v1::JobState& state, const std::filesystem::path& path) {
+inline std::uint64_t RecordedPartFileSize(const v1::JobState& state, const std::filesystem::path& path) {
   const std::string name = path.filename().string();
   for (const auto& mark : state.parts())
     if (mark.name() == name) return mark.bytes();

@@ -1,4 +1,4 @@
-#include "master/jobs/task_of.h"
+#include "master/jobs/evaluation_task.h"
 
 #include "common/random/rng.h"
 #include "common/util/fnv1a.h"
@@ -10,7 +10,7 @@ std::uint64_t TaskSeed(std::uint64_t experiment_seed, const std::string& job_key
   return DeriveSeed(experiment_seed, Fnv1a(job_key), batch, position);
 }
 
-v1::EvaluationTask TaskOf(TaskSpec spec, const v1::SimulationSettings& settings, std::uint64_t seed) {
+v1::EvaluationTask MakeEvaluationTask(TaskSpec spec, const v1::SimulationSettings& settings, std::uint64_t seed) {
   v1::EvaluationTask task;
   *task.mutable_genome() = std::move(spec.genome);
   for (auto leg : spec.removed_legs) task.add_removed_legs(leg);

@@ -1,10 +1,10 @@
-#include "master/jobs/algorithm_state.h"
+#include "master/jobs/nsga2_state_message.h"
 
 #include <stdexcept>
 
 namespace evosig {
 
-v1::Nsga2StateMessage ToMessage(const HexapodNsga2::StateT& state) {
+v1::Nsga2StateMessage Nsga2StateToMessage(const HexapodNsga2::StateT& state) {
   v1::Nsga2StateMessage m;
   m.set_generation(state.generation);
   for (const auto& p : state.parents) {
@@ -20,7 +20,7 @@ v1::Nsga2StateMessage ToMessage(const HexapodNsga2::StateT& state) {
   return m;
 }
 
-HexapodNsga2::StateT FromMessage(const v1::Nsga2StateMessage& m) {
+HexapodNsga2::StateT Nsga2StateFromMessage(const v1::Nsga2StateMessage& m) {
   if (m.rng_size() != 4)
     throw std::invalid_argument("NSGA-II state has " + std::to_string(m.rng_size()) + " RNG words, not 4");
   HexapodNsga2::StateT state;
