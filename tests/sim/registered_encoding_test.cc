@@ -155,7 +155,7 @@ TEST(RegisteredEncoding, ResultTablesAndTheReportOrderAndLabelItAfterThePapersFi
   std::ofstream(results / "schema.json") << schema::SchemaJson();
   const std::string script =
       "import sys; sys.path.insert(0, '" EVOSIG_REPORT_DIR
-      "'); import make_report as m; "
+      "'); import report_reading as m; "
       "m.load_schema('" +
       results.string() +
       "'); "
