@@ -138,7 +138,7 @@ set_tests_properties(disk_full PROPERTIES TIMEOUT 900 LABELS "root")
 add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${PROJECT_SOURCE_DIR})
 # docs/architecture.md's rooms by floor are the include graph of the tree, which has no cycle.
 add_test(NAME architecture_floors COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/format/check_architecture_floors.py ${PROJECT_SOURCE_DIR})
-# No comment names a path of the repository that does not exist (files moved or renamed leave none).
+# No comment or document names a path of the repository that does not exist (moved files leave none).
 add_test(NAME comment_paths COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/format/check_comment_paths.py ${PROJECT_SOURCE_DIR})
 
 # Across hosts: network namespaces joined by a userspace link emulator (tests/netns), CURVE on, every

@@ -1,9 +1,11 @@
 #!/usr/bin/python3
-"""Every repository path a comment names exists (a moved or renamed file leaves none behind).
+"""Every repository path a comment or a Markdown document names exists (a moved or renamed file
+leaves none behind).
 
     /usr/bin/python3 tests/format/check_comment_paths.py REPO
 
-Looks at the comments of C++, protobuf, CMake, Python and shell files: a word starting with one of
+Looks at the comments of C++, protobuf, CMake, Python and shell files, and at every line of the
+Markdown documents (README.md, docs/, bench/*/README.md): a word starting with one of
 the top-level folders (master/, worker/, common/, proto/, deploy/, tests/, bench/, docs/) is a path
 and must name a file or folder of the repository. `a/{b.h,c.h}` names both; a word with a
 placeholder in capitals (RUN_DIR/, BUILD/...) or a glob is not checked beyond its fixed part, and
@@ -32,6 +34,10 @@ def comments(path, marker):
             yield number, line[at + len(marker):]
 
 
+def markdown_lines(path):
+    yield from enumerate(open(path, encoding="utf-8", errors="replace"), 1)
+
+
 def expand(word):
     m = re.search(r"\{([^{}]*)\}", word)
     if not m:
@@ -57,10 +63,12 @@ def main():
         marker = SUFFIXES.get(os.path.splitext(f)[1])
         if os.path.basename(f) == "CMakeLists.txt":
             marker = "#"
-        if marker is None or f.startswith("tests/data/"):
+        is_doc = f.endswith(".md")
+        if (marker is None and not is_doc) or f.startswith("tests/data/"):
             continue
-        for number, text in comments(os.path.join(repo, f), marker):
-            if not FOREIGN.search(text):
+        lines = markdown_lines(os.path.join(repo, f)) if is_doc else comments(os.path.join(repo, f), marker)
+        for number, text in lines:
+            if not is_doc and not FOREIGN.search(text):
                 for word in SHORT.findall(text):
                     bases = ("", os.path.dirname(f), f.split("/")[0], "master", "common")
                     if word.split("/")[0] not in TOP and not any(
