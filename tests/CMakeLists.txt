@@ -15,7 +15,9 @@ evosig_unit_tests(random evosig_random)
 evosig_unit_tests(genome evosig_genome)
 evosig_unit_tests(control evosig_control evosig_settings evosig_util)
 # registered_encoding_test also shows the tests-only encoding named by eval, replay, tables and report.
-evosig_unit_tests(sim evosig_eval evosig_util evosig_hexapod evosig_worker_lib evosig_replay evosig_analysis)
+set(EXTRA_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/support/synthetic_run.cc)
+evosig_unit_tests(sim evosig_eval evosig_util evosig_hexapod evosig_worker_lib evosig_replay evosig_report)
+unset(EXTRA_SOURCES)
 target_compile_definitions(sim_tests PRIVATE EVOSIG_WORKER_BIN="$<TARGET_FILE:evosig-worker>"
                                              EVOSIG_REPORT_DIR="${PROJECT_SOURCE_DIR}/master/report")
 add_dependencies(sim_tests evosig-worker)

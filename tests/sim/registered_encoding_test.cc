@@ -21,7 +21,9 @@
 #include "master/analysis/result_tables.h"
 #include "master/hexapod/cppn_mutation.h"
 #include "master/replay/replay_target.h"
+#include "master/report/report_script.h"
 #include "tests/support/run_command.h"
+#include "tests/support/synthetic_run.h"
 #include "worker/eval_command.h"
 
 namespace evosig {
@@ -164,6 +166,21 @@ TEST(RegisteredEncoding, ResultTablesAndTheReportOrderAndLabelItAfterThePapersFi
   EXPECT_EQ(out.exit_code, 0) << out.output;
   EXPECT_EQ(out.output, "direct|supg|static-pose|zzz Static pose CPG-f/b\n");
   std::filesystem::remove_all(results);
+}
+
+TEST(RegisteredEncoding, AReportOfARunWithItShowsItsRowsLabelledAfterThePapersFive) {
+  const analysis::TempDir dir;
+  analysis::WriteSyntheticRun(
+      dir.path(),
+      {.replicates = 2, .generations = 3, .mutants = 4, .encodings = {"static-pose", "supg"}});  // written out of order
+  ASSERT_EQ(RunReport(dir.path(), "/usr/bin/python3"), 0);  // the statistics, then make_report.py
+  const std::string page = analysis::ReadText(dir.path() / "report" / "index.html");
+  const auto headline = page.find("1. This run against the paper");
+  ASSERT_NE(headline, std::string::npos);
+  const auto supg = page.find(">SUPG<", headline), static_pose = page.find(">Static pose<", headline);
+  ASSERT_NE(static_pose, std::string::npos) << "the headline table has no row for the registered encoding";
+  EXPECT_LT(supg, static_pose) << "the registered encoding comes after the paper's five";
+  EXPECT_EQ(page.find(">static-pose<"), std::string::npos) << "shown by its name, not its label";
 }
 
 }  // namespace

@@ -18,7 +18,6 @@
 namespace evosig::analysis {
 namespace {
 
-constexpr std::array<const char*, 5> kEncodings = {"direct", "cpg", "cpg-fb", "ann", "supg"};
 constexpr std::size_t kEntries = 334 * 6;
 
 // A tripod-like gait with a per-individual phase; `flips` random entries changed.
@@ -87,13 +86,14 @@ void WriteSyntheticRun(const std::filesystem::path& run_dir, const SyntheticRunS
   std::mt19937_64 clones(7);
   std::string recovery = "encoding,replicate,scenario,generation,best_displacement,proportion\n";
   std::string summary = "encoding,replicate,scenario,generations_to_85,final_proportion\n";
-  for (std::size_t e = 0; e < kEncodings.size(); ++e) {
-    const char* encoding = kEncodings[e];
+  for (std::size_t e = 0; e < shape.encodings.size(); ++e) {
+    const std::string& encoding = shape.encodings[e];
+    const bool cppn = encoding != "direct";
     for (int r = 0; r < shape.replicates; ++r) {
       const double final_displacement = 1.5 + 0.3 * static_cast<double>(e) + 0.2 * unit(rng);
       for (int g = 0; g <= shape.generations; ++g) {
         const double d = final_displacement * (g + 1.0) / (shape.generations + 1.0);
-        const int neurons = e == 0 ? 0 : 8 + g / 2, connections = e == 0 ? 0 : 15 + g;
+        const int neurons = cppn ? 8 + g / 2 : 0, connections = cppn ? 15 + g : 0;
         evolution +=
             fmt::format("{},{},{},{:.6f},{:.3f},{:.2f},{:.3f},{},{},{},{},{}\n", encoding, r, g, d, 0.5 * unit(rng),
                         -(25 - d), 300 + 10 * unit(rng), 100 * (g + 1), neurons, connections, neurons, connections - 1);
@@ -101,7 +101,7 @@ void WriteSyntheticRun(const std::filesystem::path& run_dir, const SyntheticRunS
       const std::string parent_gait = Gait(r, 0, rng);
       champions +=
           fmt::format("{},{},{:.6f},0.2,{},{},{}\n", encoding, r, final_displacement, HexFromPacked(parent_gait),
-                      e == 0 ? 0 : 8 + shape.generations / 2, e == 0 ? 0 : 15 + shape.generations);
+                      cppn ? 8 + shape.generations / 2 : 0, cppn ? 15 + shape.generations : 0);
       for (double k : {0.25, 1.0, 4.0}) {
         for (int m = 0; m < shape.mutants; ++m) {
           // Generative encodings (larger e) change the gait more, as in the paper.

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace evosig::analysis {
 
@@ -28,10 +29,11 @@ struct SyntheticRunShape {
   int mutants = 25;              // per replicate and intensity
   int recovery_generations = 8;  // G_d
   bool champions = true;
+  std::vector<std::string> encodings = {"direct", "cpg", "cpg-fb", "ann", "supg"};  // by name, in this order
 };
 
 // Writes config.textproto and results/{evolution,signature,recovery,recovery_summary}.csv (and
-// champions.csv) for the five encodings; f1 and f2 are computed from the written displacements and
+// champions.csv) for `shape.encodings` (the five by default); f1 and f2 are computed from the written displacements and
 // gaits with the library's own functions, as the orchestration does.
 void WriteSyntheticRun(const std::filesystem::path& run_dir, const SyntheticRunShape& shape = {});
 
