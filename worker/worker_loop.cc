@@ -222,9 +222,12 @@ class WorkerLoop {
     }
   }
 
-  // A resume follows: try every kFirstBackoff, from a second from now, with no backoff.
+  // A resume follows: start the backoff again from kFirstBackoff, a second from now. The backoff still
+  // grows: each attempt's socket must live long enough for a CURVE handshake and a welcome from a
+  // master that is still restoring its checkpoint on a busy machine (a fixed 1 s cadence never let
+  // two of four workers in).
   void OnRestarting(const v1::Restarting& restarting) {
-    spdlog::info("the master is restarting ({}); trying again every {} ms until it is back", restarting.reason(),
+    spdlog::info("the master is restarting ({}); trying again from {} ms until it is back", restarting.reason(),
                  kFirstBackoff.count());
     restarting_ = true;
     backoff_ = kFirstBackoff;
@@ -258,7 +261,7 @@ class WorkerLoop {
       spdlog::warn("no word from the master for a while; reconnecting (next attempt in {} ms)", backoff_.count());
     master_.Open();
     next_attempt_ = now + backoff_;
-    if (!restarting_) backoff_ = std::min(backoff_ * 2, kMaxBackoff);
+    backoff_ = std::min(backoff_ * 2, kMaxBackoff);
   }
 
   const WorkerOptions& options_;
@@ -267,7 +270,7 @@ class WorkerLoop {
   std::deque<v1::Envelope> unsent_;  // outcomes finished while the master was away
   Clock::time_point last_contact_;
   milliseconds backoff_ = kFirstBackoff;
-  bool restarting_ = false;  // the master said a resume follows: retry every kFirstBackoff
+  bool restarting_ = false;  // the master said a resume follows (the backoff started again)
   Clock::time_point next_attempt_;
   int exit_code_ = 0;
 };

@@ -138,10 +138,10 @@ TEST_F(ResumeTest, SigtermCheckpointsAndExitsZeroThenResumesWithAnotherWorkerCou
   ExpectSameResults(dir);
 }
 
-// A master stopped by a signal tells its workers a resume follows: they retry every second (no
-// backoff, which reached 32 s while a replaced Kubernetes master pod came back on a busy machine, and
-// a short resumed run had finished before they rejoined) and rejoin the resumed master.
-TEST_F(ResumeTest, WorkersToldOfARestartRetryEverySecondAndRejoinTheResumedMaster) {
+// A master stopped by a signal tells its workers a resume follows: their backoff starts again from
+// one second (it had reached 32 s while a replaced Kubernetes master pod came back on a busy machine,
+// and a short resumed run finished before they rejoined), and they rejoin the resumed master.
+TEST_F(ResumeTest, WorkersToldOfARestartStartTheirBackoffAgainAndRejoinTheResumedMaster) {
   const auto dir = FreshRunDir("restart");
   std::filesystem::create_directories(dir);
   const auto worker_out = dir.parent_path() / (dir.filename().string() + "-worker.out");
@@ -157,7 +157,7 @@ TEST_F(ResumeTest, WorkersToldOfARestartRetryEverySecondAndRejoinTheResumedMaste
     master.Signal(SIGTERM);
     ASSERT_EQ(master.Wait(std::chrono::seconds(30)), 0) << ReadFile(dir / "master.out");
   }
-  // Events: the notice, then four attempts while no master is there.
+  // Events: the notice, then two attempts while no master is there.
   const auto attempts_after_notice = [&] {
     const std::string out = ReadFile(worker_out);
     const auto notice = out.find("the master is restarting");
@@ -168,9 +168,11 @@ TEST_F(ResumeTest, WorkersToldOfARestartRetryEverySecondAndRejoinTheResumedMaste
       waits.push_back(out.substr(at + marker.size(), out.find(')', at) - at - marker.size()));
     return waits;
   };
-  ASSERT_TRUE(WaitUntil([&] { return attempts_after_notice().size() >= 4; }, std::chrono::seconds(120)))
+  ASSERT_TRUE(WaitUntil([&] { return attempts_after_notice().size() >= 2; }, std::chrono::seconds(120)))
       << ReadFile(worker_out);
-  for (const std::string& wait : attempts_after_notice()) EXPECT_EQ(wait, "1000 ms") << ReadFile(worker_out);
+  const auto waits = attempts_after_notice();
+  EXPECT_EQ(waits[0], "1000 ms") << ReadFile(worker_out);
+  EXPECT_EQ(waits[1], "2000 ms") << ReadFile(worker_out);
 
   std::vector<std::string> resume = Resume(dir, 0);
   resume.insert(resume.end(), {"--bind", endpoint});
