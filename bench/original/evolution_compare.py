@@ -144,16 +144,20 @@ def seed_of(out, side, rep):
 
 
 def archive(reps, out, side, directory):
-    """Writes each finished replicate's metrics to DIRECTORY/SIDE/seedN.csv."""
+    """Writes each finished replicate's metrics to DIRECTORY/SIDE/seedN.csv; returns the unfinished
+    ones (no seed yet), by replicate."""
+    unfinished = {}
     for rep, by_gen in reps.items():
         seed = seed_of(out, side, rep)
         if seed is None:
+            unfinished[rep] = by_gen
             continue
         os.makedirs(os.path.join(directory, side), exist_ok=True)
         with open(os.path.join(directory, side, "seed%s.csv" % seed), "w") as f:
             f.write("generation," + ",".join(METRICS) + "\n")
             for g in sorted(by_gen):
                 f.write("%d,%s\n" % (g, ",".join("%.6g" % by_gen[g][k] if k in by_gen[g] else "" for k in METRICS)))
+    return unfinished
 
 
 def archived(directory, side):
@@ -172,12 +176,9 @@ def archived(directory, side):
 
 def with_archive(reps, out, side, directory):
     """The replicates in OUT (the finished ones archived) and those archived before, each once."""
-    archive(reps, out, side, directory)
+    unfinished = archive(reps, out, side, directory)
     merged = archived(directory, side)
-    for rep, by_gen in reps.items():
-        seed = seed_of(out, side, rep)
-        if seed is None:
-            merged["unfinished-" + rep] = by_gen
+    merged.update({"unfinished-" + rep: by_gen for rep, by_gen in unfinished.items()})
     return merged
 
 
