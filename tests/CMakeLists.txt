@@ -52,7 +52,7 @@ evosig_unit_tests(worker evosig_worker_lib)
 # real sockets (SIGKILL, SIGSTOP, malformed peers, resume). Each suite is one CTest entry, since a
 # suite shares one reference run instead of repeating it per test.
 add_executable(system_tests system/cluster_test.cc system/resume_test.cc system/observe_test.cc system/plan_test.cc
-  system/surrogate_test.cc system/merge_test.cc)
+  system/surrogate_test.cc system/merge_test.cc system/reconnect_test.cc)
 target_link_libraries(system_tests PRIVATE evosig_transport evosig_checkpoint evosig_util GTest::gtest_main)
 target_compile_definitions(system_tests PRIVATE EVOSIG_MASTER_BIN="$<TARGET_FILE:evosig-master>"
   EVOSIG_WORKER_BIN="$<TARGET_FILE:evosig-worker>" EVOSIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -62,7 +62,8 @@ add_dependencies(system_tests evosig-master evosig-worker)
 # RedrawResumeTest: a resume in the middle of a signature.unchanged_mutants REDRAW signature.
 # MergeTest: one experiment split by encoding over two masters, merged, equals one master's run.
 # SurrogateTest: the rehearsals' surrogate evaluation never mixes with physics and is marked everywhere.
-foreach(suite Cluster ResumeTest RedrawResumeTest ReplayTest StatusTest SurrogateTest MergeTest)
+# ReconnectTest: a worker in a long backoff finds a master that appears in the middle of it.
+foreach(suite Cluster ResumeTest RedrawResumeTest ReplayTest StatusTest SurrogateTest MergeTest ReconnectTest)
   add_test(NAME system_${suite} COMMAND system_tests --gtest_filter=${suite}.*)
   set_tests_properties(system_${suite} PROPERTIES TIMEOUT 1200)
 endforeach()

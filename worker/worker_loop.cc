@@ -56,8 +56,11 @@ class MasterConnection {
     socket_ = std::make_unique<zmq::socket_t>(context_, zmq::socket_type::dealer);
     socket_->set(zmq::sockopt::linger, 0);
     socket_->set(zmq::sockopt::maxmsgsize, kMaxMessageBytes);
+    // ZeroMQ retries a refused or unresolvable endpoint by itself every 1-2 s (its own jitter) for as
+    // long as this socket lives. No exponential backoff inside the socket (reconnect_ivl_max unset):
+    // the backoff below only spaces fresh sockets, and a doubling one in here kept a worker away
+    // from a restarted master for up to 30 s, past the end of a short resumed run.
     socket_->set(zmq::sockopt::reconnect_ivl, 1000);
-    socket_->set(zmq::sockopt::reconnect_ivl_max, 32000);
     if (!master_key_.empty()) {
       socket_->set(zmq::sockopt::curve_serverkey, master_key_);
       socket_->set(zmq::sockopt::curve_publickey, public_key_);
