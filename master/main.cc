@@ -27,7 +27,7 @@ namespace {
 using namespace evosig;
 
 // The options run and resume share: where to serve workers and which to start locally.
-void AddServeOptions(CLI::App* cmd, ServeOptions& o) {
+void AddServeOptions(CLI::App* cmd, run::ServeOptions& o) {
   cmd->add_option("--bind", o.bind, "Endpoint workers connect to")->capture_default_str();
   cmd->add_option("--local-workers", o.local_workers, "Worker processes to start on this machine")
       ->capture_default_str()
@@ -44,16 +44,17 @@ struct ExperimentSource {
   std::string preset, config_file;
 
   void AddOptions(CLI::App* cmd) {
-    auto* preset_opt = cmd->add_option("--preset", preset, "smoke, demo or paper")->check(CLI::IsMember(PresetNames()));
+    auto* preset_opt =
+        cmd->add_option("--preset", preset, "smoke, demo or paper")->check(CLI::IsMember(config::PresetNames()));
     auto* config_opt =
         cmd->add_option("--config", config_file, "ExperimentConfig in protobuf text format")->check(CLI::ExistingFile);
     preset_opt->excludes(config_opt);
   }
   // The validated config; InvalidConfig when neither was given or it is bad.
   v1::ExperimentConfig Load() const {
-    if (preset.empty() && config_file.empty()) throw InvalidConfig("give --preset NAME or --config FILE");
-    v1::ExperimentConfig config = config_file.empty() ? Preset(preset) : LoadConfigFile(config_file);
-    ValidateConfig(config);
+    if (preset.empty() && config_file.empty()) throw config::InvalidConfig("give --preset NAME or --config FILE");
+    v1::ExperimentConfig config = config_file.empty() ? config::Preset(preset) : config::LoadConfigFile(config_file);
+    config::ValidateConfig(config);
     return config;
   }
 };
@@ -63,7 +64,7 @@ template <typename F>
 int Guarded(F&& body) {
   try {
     return body();
-  } catch (const InvalidConfig& e) {
+  } catch (const config::InvalidConfig& e) {
     spdlog::error("{}", e.what());
     return 2;
   } catch (const std::exception& e) {
@@ -75,14 +76,14 @@ int Guarded(F&& body) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  LogToStderr("evosig-master");  // run and resume add the log file
+  util::LogToStderr("evosig-master");  // run and resume add the log file
   CLI::App app{"evosig master: the evolvability-signature experiments of Tarapore & Mouret (2015)"};
   app.require_subcommand(1);
   int exit_code = 0;
 
-  ServeOptions serve;
+  run::ServeOptions serve;
   serve.local_workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  serve.worker_binary = DefaultWorkerBinary();
+  serve.worker_binary = run::DefaultWorkerBinary();
 
   ExperimentSource run_source;
   CLI::App* run_cmd = app.add_subcommand("run", "Run an experiment from a preset or a config file");
@@ -97,7 +98,7 @@ int main(int argc, char** argv) {
     exit_code = Guarded([&] {
       v1::ExperimentConfig config = run_source.Load();
       if (surrogate) config.set_surrogate(true);
-      return RunExperiment(config, serve);
+      return run::RunExperiment(config, serve);
     });
   });
 
@@ -107,17 +108,17 @@ int main(int argc, char** argv) {
   resume_cmd->add_option("--config", resume_config, "A changed config (only safe changes are accepted)")
       ->check(CLI::ExistingFile);
   AddServeOptions(resume_cmd, serve);
-  resume_cmd->callback([&] { exit_code = Guarded([&] { return ResumeExperiment(serve, resume_config); }); });
+  resume_cmd->callback([&] { exit_code = Guarded([&] { return run::ResumeExperiment(serve, resume_config); }); });
 
   std::filesystem::path report_dir;
-  std::string python = kDefaultPython;
+  std::string python = report::kDefaultPython;
   CLI::App* report_cmd = app.add_subcommand("report", "Recompute the statistics and write DIR/report/index.html");
   report_cmd->add_option("dir", report_dir, "Run directory")->required()->check(CLI::ExistingDirectory);
   report_cmd->add_option("--python", python, "Interpreter with matplotlib")->capture_default_str();
-  report_cmd->callback([&] { exit_code = Guarded([&] { return ReportCommand(report_dir, python); }); });
+  report_cmd->callback([&] { exit_code = Guarded([&] { return report::ReportCommand(report_dir, python); }); });
 
-  MergeOptions merge;
-  merge.python = kDefaultPython;
+  commands::MergeOptions merge;
+  merge.python = report::kDefaultPython;
   CLI::App* merge_cmd = app.add_subcommand(
       "merge", "Join the finished parts of one experiment split by encoding over several masters into one analysis");
   merge_cmd->add_option("out", merge.out, "New run directory for the whole experiment")->required();
@@ -128,16 +129,16 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   merge_cmd->add_flag("!--no-report", merge.report, "Do not write the report");
   merge_cmd->add_option("--python", merge.python, "Interpreter with matplotlib for the report")->capture_default_str();
-  merge_cmd->callback([&] { exit_code = Guarded([&] { return MergeCommand(merge); }); });
+  merge_cmd->callback([&] { exit_code = Guarded([&] { return commands::MergeCommand(merge); }); });
 
   std::filesystem::path status_dir;
   CLI::App* status_cmd = app.add_subcommand("status", "Print DIR/status.json readably: a running master's progress");
   status_cmd->add_option("dir", status_dir, "Run directory")->required()->check(CLI::ExistingDirectory);
-  status_cmd->callback([&] { exit_code = Guarded([&] { return StatusCommand(status_dir); }); });
+  status_cmd->callback([&] { exit_code = Guarded([&] { return commands::StatusCommand(status_dir); }); });
 
   std::filesystem::path replay_dir;
   std::string replay_what;
-  ReplayOptions replay;
+  replay::ReplayOptions replay;
   std::vector<std::uint32_t> replay_damage;
   CLI::App* replay_cmd = app.add_subcommand(
       "replay", "Evaluate one individual of a run again, write its trace, and check it against the stored row");
@@ -156,11 +157,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   replay_cmd->callback([&] {
     replay.genome_file_task.removed_legs = replay_damage;
-    exit_code = Guarded([&] { return ReplayCommand(replay_dir, replay_what, replay); });
+    exit_code = Guarded([&] { return replay::ReplayCommand(replay_dir, replay_what, replay); });
   });
 
   ExperimentSource plan_source;
-  PlanOptions plan;
+  plan::PlanOptions plan;
   CLI::App* plan_cmd = app.add_subcommand(
       "plan", "The bill of an experiment: evaluations per stage, core-hours, wall time, disk, memory, Slurm array");
   plan_source.AddOptions(plan_cmd);
@@ -177,7 +178,7 @@ int main(int argc, char** argv) {
                    "A finished run whose reuse share, steps per evaluation, champions and sizes to measure")
       ->check(CLI::ExistingDirectory);
   plan_cmd->add_flag("--json", plan.json, "Print the plan as JSON (proto/usage.proto CostPlan)");
-  plan_cmd->callback([&] { exit_code = Guarded([&] { return RunPlan(plan_source.Load(), plan); }); });
+  plan_cmd->callback([&] { exit_code = Guarded([&] { return plan::RunPlan(plan_source.Load(), plan); }); });
 
   CLI11_PARSE(app, argc, argv);
   return exit_code;

@@ -18,7 +18,7 @@
 #include "common/util/disk_full.h"
 #include "common/util/proto_io.h"
 
-namespace evosig {
+namespace evosig::worker {
 namespace {
 
 struct EvalOptions {
@@ -35,35 +35,35 @@ struct EvalOptions {
 int RunEval(const EvalOptions& o) {
   v1::Genome genome;
   if (!o.genome_file.empty()) {
-    genome = ReadJsonFile<v1::Genome>(o.genome_file);
-    if (!o.encoding.empty() && EncodingName(genome.encoding()) != o.encoding)
+    genome = util::ReadJsonFile<v1::Genome>(o.genome_file);
+    if (!o.encoding.empty() && genome::EncodingName(genome.encoding()) != o.encoding)
       throw std::runtime_error("--encoding " + o.encoding + " does not match the genome file's encoding " +
-                               std::string(EncodingName(genome.encoding())));
+                               std::string(genome::EncodingName(genome.encoding())));
   } else {
-    auto encoding = EncodingFromName(o.encoding);
-    if (!encoding) throw std::runtime_error("--random-genome needs --encoding " + EncodingChoices());
-    Rng rng(o.seed);
-    genome = RandomGenome(*encoding, rng);
+    auto encoding = genome::EncodingFromName(o.encoding);
+    if (!encoding) throw std::runtime_error("--random-genome needs --encoding " + genome::EncodingChoices());
+    random::Rng rng(o.seed);
+    genome = genome::RandomGenome(*encoding, rng);
   }
-  if (!o.save_genome.empty()) WriteJsonFile(o.save_genome, genome);
+  if (!o.save_genome.empty()) util::WriteJsonFile(o.save_genome, genome);
 
   v1::EvaluationTask task;
   *task.mutable_genome() = genome;
   v1::SimulationSettings overrides;
-  if (!o.settings_file.empty()) overrides = ReadTextFile<v1::SimulationSettings>(o.settings_file);
-  *task.mutable_settings() = CompleteSimulationSettings(overrides);
+  if (!o.settings_file.empty()) overrides = util::ReadTextFile<v1::SimulationSettings>(o.settings_file);
+  *task.mutable_settings() = sim::CompleteSimulationSettings(overrides);
   for (int leg : o.damage) {
     if (leg < 0 || leg > 5) throw std::runtime_error("--damage: leg " + std::to_string(leg) + " is not in 0..5");
     task.add_removed_legs(static_cast<std::uint32_t>(leg));
   }
   task.set_seed(o.seed);
 
-  StartStateCache cache;
-  std::unique_ptr<CsvTraceWriter> trace;
-  if (!o.trace_file.empty()) trace = std::make_unique<CsvTraceWriter>(o.trace_file);
-  const v1::EvaluationResult result = Evaluate(task, cache, trace.get());
+  sim::StartStateCache cache;
+  std::unique_ptr<eval::CsvTraceWriter> trace;
+  if (!o.trace_file.empty()) trace = std::make_unique<eval::CsvTraceWriter>(o.trace_file);
+  const v1::EvaluationResult result = eval::Evaluate(task, cache, trace.get());
   if (trace) trace->Close();
-  std::cout << ToJson(result) << std::endl;
+  std::cout << util::ToJson(result) << std::endl;
   return 0;
 }
 
@@ -72,7 +72,8 @@ int RunEval(const EvalOptions& o) {
 void AddEvalCommand(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<EvalOptions>();
   CLI::App* cmd = app.add_subcommand("eval", "Evaluate one genome on the hexapod and print the result as JSON");
-  cmd->add_option("--encoding", options->encoding, EncodingChoices())->check(CLI::IsMember(EncodingNames()));
+  cmd->add_option("--encoding", options->encoding, genome::EncodingChoices())
+      ->check(CLI::IsMember(genome::EncodingNames()));
   auto* genome = cmd->add_option("--genome", options->genome_file, "Genome as protobuf JSON")->check(CLI::ExistingFile);
   auto* random = cmd->add_flag("--random-genome", options->random_genome, "Draw a random initial genome");
   genome->excludes(random);
@@ -88,7 +89,7 @@ void AddEvalCommand(CLI::App& app, int& exit_code) {
       throw CLI::ValidationError("eval", "give --genome FILE or --random-genome");
     try {
       exit_code = RunEval(*options);
-    } catch (const DiskFull& e) {  // not bad input: the same command succeeds once there is space
+    } catch (const util::DiskFull& e) {  // not bad input: the same command succeeds once there is space
       spdlog::error("{}; no trace was left behind: free space and run the same command again", e.what());
       exit_code = 1;
     } catch (const std::exception& e) {
@@ -98,4 +99,4 @@ void AddEvalCommand(CLI::App& app, int& exit_code) {
   });
 }
 
-}  // namespace evosig
+}  // namespace evosig::worker

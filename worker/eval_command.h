@@ -3,9 +3,9 @@
 
 #include <CLI/CLI.hpp>
 
-namespace evosig {
+namespace evosig::worker {
 
 // Adds the subcommand; its callback sets `exit_code`.
 void AddEvalCommand(CLI::App& app, int& exit_code);
 
-}  // namespace evosig
+}  // namespace evosig::worker

@@ -11,10 +11,10 @@
 #include "common/util/contact_bits.h"
 #include "proto/wire.pb.h"
 
-namespace evosig {
+namespace evosig::worker {
 namespace {
 
-v1::TaskOutcome EvaluateOne(const v1::EvaluationTask& task, StartStateCache& cache, EvaluatorMode mode) {
+v1::TaskOutcome EvaluateOne(const v1::EvaluationTask& task, sim::StartStateCache& cache, EvaluatorMode mode) {
   v1::TaskOutcome outcome;
   const auto start = std::chrono::steady_clock::now();
   try {
@@ -22,16 +22,16 @@ v1::TaskOutcome EvaluateOne(const v1::EvaluationTask& task, StartStateCache& cac
       // A plausible living result without simulating, for measuring the master alone.
       auto* r = outcome.mutable_result();
       r->set_task_id(task.task_id());
-      const int rows = ControlSteps(task.settings());
+      const int rows = sim::ControlSteps(task.settings());
       r->set_contact_rows(rows);
       r->set_contact_legs(6);
-      r->set_contacts(std::string(PackedBytes(static_cast<std::size_t>(rows) * 6), '\0'));
+      r->set_contacts(std::string(util::PackedBytes(static_cast<std::size_t>(rows) * 6), '\0'));
       r->set_y(0.01 * static_cast<double>(task.seed() % 100));
       r->set_forward_displacement(r->y());
     } else if (mode == EvaluatorMode::kSurrogate) {
-      *outcome.mutable_result() = SurrogateEvaluate(task);
+      *outcome.mutable_result() = eval::SurrogateEvaluate(task);
     } else {
-      *outcome.mutable_result() = Evaluate(task, cache);
+      *outcome.mutable_result() = eval::Evaluate(task, cache);
     }
   } catch (const std::exception& e) {
     outcome.mutable_failure()->set_task_id(task.task_id());
@@ -47,7 +47,7 @@ v1::TaskOutcome EvaluateOne(const v1::EvaluationTask& task, StartStateCache& cac
 void RunEvaluator(zmq::context_t& context, const std::atomic<bool>& stop, EvaluatorMode mode) {
   zmq::socket_t pipe(context, zmq::socket_type::pair);
   pipe.connect(kEvaluatorPipe);
-  StartStateCache cache;
+  sim::StartStateCache cache;
   while (!stop) {
     zmq::message_t frame;
     if (!pipe.recv(frame)) continue;
@@ -65,4 +65,4 @@ void RunEvaluator(zmq::context_t& context, const std::atomic<bool>& stop, Evalua
   }
 }
 
-}  // namespace evosig
+}  // namespace evosig::worker

@@ -6,7 +6,7 @@
 #include <string>
 #include <zmq.hpp>
 
-namespace evosig {
+namespace evosig::worker {
 
 inline constexpr const char* kEvaluatorPipe = "inproc://evaluator";
 
@@ -19,4 +19,4 @@ enum class EvaluatorMode {
 // Runs until an empty frame arrives or `stop` is set (checked between tasks).
 void RunEvaluator(zmq::context_t& context, const std::atomic<bool>& stop, EvaluatorMode mode);
 
-}  // namespace evosig
+}  // namespace evosig::worker

@@ -10,12 +10,12 @@
 #include "worker/worker_loop.h"
 
 int main(int argc, char** argv) {
-  evosig::LogToStderr("evosig-worker");
+  evosig::util::LogToStderr("evosig-worker");
   CLI::App app{
       "evosig worker: hexapod evaluations for the evosig master.\n"
       "  evosig-worker --connect tcp://MASTER:5555   serve a master\n"
       "  evosig-worker eval ...                      evaluate one genome locally"};
-  evosig::WorkerOptions options;
+  evosig::worker::WorkerOptions options;
   app.add_option("--connect", options.endpoint, "The master's endpoint, e.g. tcp://10.0.0.1:5555");
   app.add_option("--endpoint-file", options.endpoint_file,
                  "The master's rendezvous file (RUN_DIR/master.endpoint), read again at every reconnection");
@@ -39,12 +39,12 @@ int main(int argc, char** argv) {
   CLI::App* keygen = app.add_subcommand("keygen", "Make a CURVE key pair: PREFIX.key (secret) and PREFIX.pub");
   keygen->add_option("--out", keygen_prefix, "Path prefix of the two files")->required();
   keygen->callback([&] {
-    evosig::WriteKeyPair(keygen_prefix, evosig::GenerateCurveKeyPair());
+    evosig::transport::WriteKeyPair(keygen_prefix, evosig::transport::GenerateCurveKeyPair());
     std::printf("wrote %s.key (keep it secret) and %s.pub (give it to the master's keys/authorized/)\n",
                 keygen_prefix.c_str(), keygen_prefix.c_str());
   });
   int exit_code = 0;
-  evosig::AddEvalCommand(app, exit_code);
+  evosig::worker::AddEvalCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    return evosig::RunWorker(options);
+    return evosig::worker::RunWorker(options);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

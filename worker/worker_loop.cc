@@ -18,7 +18,7 @@
 #include "common/util/host_name.h"
 #include "worker/evaluator_thread.h"
 
-namespace evosig {
+namespace evosig::worker {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -33,16 +33,16 @@ class MasterConnection {
   MasterConnection(zmq::context_t& context, const WorkerOptions& options)
       : context_(context), options_(options), endpoint_(options.endpoint) {
     if (!options.master_key_file.empty()) {
-      master_key_ = ReadKeyFile(options.master_key_file);
-      secret_key_ = ReadKeyFile(options.key_file);
-      public_key_ = PublicKeyOf(secret_key_);
+      master_key_ = transport::ReadKeyFile(options.master_key_file);
+      secret_key_ = transport::ReadKeyFile(options.key_file);
+      public_key_ = transport::PublicKeyOf(secret_key_);
     }
   }
 
   // The endpoint to use now: the rendezvous file's if it names one.
   std::string Wanted() const {
     if (options_.endpoint_file.empty()) return endpoint_;
-    const std::string named = ReadEndpointFile(options_.endpoint_file);
+    const std::string named = transport::ReadEndpointFile(options_.endpoint_file);
     return named.empty() ? endpoint_ : named;
   }
   bool Moved() const { return Wanted() != endpoint_; }
@@ -55,7 +55,7 @@ class MasterConnection {
     }
     socket_ = std::make_unique<zmq::socket_t>(context_, zmq::socket_type::dealer);
     socket_->set(zmq::sockopt::linger, 0);
-    socket_->set(zmq::sockopt::maxmsgsize, kMaxMessageBytes);
+    socket_->set(zmq::sockopt::maxmsgsize, transport::kMaxMessageBytes);
     // ZeroMQ retries a refused or unresolvable endpoint by itself every 1-2 s (its own jitter) for as
     // long as this socket lives. No exponential backoff inside the socket (reconnect_ivl_max unset):
     // the backoff below only spaces fresh sockets, and a doubling one in here kept a worker away
@@ -68,23 +68,23 @@ class MasterConnection {
     }
     std::random_device entropy;  // routing ids only need to differ, not to be reproducible
     socket_->set(zmq::sockopt::routing_id,
-                 "w-" + HostName() + "-" + std::to_string(getpid()) + "-" + std::to_string(entropy()));
+                 "w-" + util::HostName() + "-" + std::to_string(getpid()) + "-" + std::to_string(entropy()));
     socket_->connect(endpoint_);
     welcomed_ = false;
     last_heard_ = Clock::now();
-    auto hello = MakeEnvelope();
+    auto hello = transport::MakeEnvelope();
     auto* h = hello.mutable_hello();
-    h->set_build_id(BuildId());
-    h->set_default_settings_hash(EvaluatorSettingsHash(options_.surrogate));
+    h->set_build_id(transport::BuildId());
+    h->set_default_settings_hash(eval::EvaluatorSettingsHash(options_.surrogate));
     h->set_surrogate(options_.surrogate);
     h->set_capacity(options_.capacity);
-    h->set_host(HostName());
+    h->set_host(util::HostName());
     h->set_pid(static_cast<std::uint32_t>(getpid()));
     Send(hello);
   }
 
   void Send(const v1::Envelope& e) {
-    socket_->send(Pack(e), zmq::send_flags::dontwait);
+    socket_->send(transport::Pack(e), zmq::send_flags::dontwait);
     last_sent_ = Clock::now();
   }
   // Any message is a sign of life to the master: heartbeats only when nothing else went out.
@@ -152,7 +152,7 @@ class WorkerLoop {
       if (items[0].revents & ZMQ_POLLIN) OnMasterMessages();
       if (items[1].revents & ZMQ_POLLIN) OnOutcomes();
       if (master_.BeatDue()) {
-        auto beat = MakeEnvelope();
+        auto beat = transport::MakeEnvelope();
         beat.mutable_heartbeat();
         master_.Send(beat);
       }
@@ -172,9 +172,10 @@ class WorkerLoop {
     zmq::message_t frame;
     while (!g_signalled && master_.socket().recv(frame, zmq::recv_flags::dontwait)) {
       std::string error;
-      auto envelope = Unpack(frame, error);
-      if (!envelope || !VersionMismatch(*envelope).empty()) {
-        spdlog::warn("dropped a malformed message from the master: {}", envelope ? VersionMismatch(*envelope) : error);
+      auto envelope = transport::Unpack(frame, error);
+      if (!envelope || !transport::VersionMismatch(*envelope).empty()) {
+        spdlog::warn("dropped a malformed message from the master: {}",
+                     envelope ? transport::VersionMismatch(*envelope) : error);
         continue;
       }
       master_.Heard();
@@ -242,7 +243,7 @@ class WorkerLoop {
   void OnOutcomes() {
     zmq::message_t frame;
     while (pipe_.recv(frame, zmq::recv_flags::dontwait)) {
-      auto envelope = MakeEnvelope();
+      auto envelope = transport::MakeEnvelope();
       envelope.mutable_outcome()->ParseFromArray(frame.data(), static_cast<int>(frame.size()));
       if (master_.welcomed())
         master_.Send(envelope);
@@ -304,4 +305,4 @@ int RunWorker(const WorkerOptions& options) {
   return exit_code;
 }
 
-}  // namespace evosig
+}  // namespace evosig::worker

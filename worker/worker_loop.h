@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-namespace evosig {
+namespace evosig::worker {
 
 struct WorkerOptions {
   std::string endpoint;  // tcp://HOST:PORT of the master's ROUTER
@@ -24,4 +24,4 @@ struct WorkerOptions {
 // Exit codes: 0 shutdown (by the master, a signal or master silence), 3 refused by the master.
 int RunWorker(const WorkerOptions& options);
 
-}  // namespace evosig
+}  // namespace evosig::worker

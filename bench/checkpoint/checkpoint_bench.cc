@@ -13,9 +13,9 @@
 int main() {
   using namespace evosig;
   using Clock = std::chrono::steady_clock;
-  Rng rng(1);
+  random::Rng rng(1);
   v1::Checkpoint checkpoint;
-  checkpoint.set_format_version(kCheckpointFormatVersion);
+  checkpoint.set_format_version(checkpoint::kCheckpointFormatVersion);
   auto result = [&] {
     v1::EvaluationResult r;
     r.set_x(rng.Uniform(-1, 1));
@@ -30,7 +30,7 @@ int main() {
     r.set_contacts(gait);
     return r;
   };
-  for (auto encoding : AllEncodings())
+  for (auto encoding : genome::AllEncodings())
     for (int replicate = 0; replicate < 20; ++replicate) {
       auto* job = checkpoint.add_jobs();
       job->set_encoding(encoding);
@@ -39,11 +39,11 @@ int main() {
       algorithm->set_generation(4000);
       for (int i = 0; i < 100; ++i) {
         auto* parent = algorithm->add_parents();
-        *parent->mutable_genome() = RandomGenome(encoding, rng);
+        *parent->mutable_genome() = genome::RandomGenome(encoding, rng);
         *parent->mutable_outcome() = result();
         for (int k = 0; k < 3; ++k) parent->add_objectives(rng.Uniform(-30, 0));
         parent->set_crowding(rng.Uniform01());
-        *algorithm->add_pending() = RandomGenome(encoding, rng);
+        *algorithm->add_pending() = genome::RandomGenome(encoding, rng);
       }
       for (int i = 0; i < 4; ++i) algorithm->add_rng(rng.NextU64());
       for (int i = 0; i < 50; ++i) {
@@ -55,18 +55,18 @@ int main() {
   const auto dir = std::filesystem::temp_directory_path() / "evosig_checkpoint_bench";
   std::filesystem::remove_all(dir);
   const auto t0 = Clock::now();
-  const std::string bytes = EncodeCheckpoint(checkpoint);
+  const std::string bytes = checkpoint::EncodeCheckpoint(checkpoint);
   const auto t1 = Clock::now();
   double write_seconds = 0;
   const int repeats = 5;
   for (int i = 0; i < repeats; ++i) {
     checkpoint.set_sequence(i);
     const auto w0 = Clock::now();
-    WriteCheckpoint(dir, checkpoint, 3);
+    checkpoint::WriteCheckpoint(dir, checkpoint, 3);
     write_seconds += std::chrono::duration<double>(Clock::now() - w0).count();
   }
   const auto r0 = Clock::now();
-  const auto back = LoadNewestCheckpoint(dir);
+  const auto back = checkpoint::LoadNewestCheckpoint(dir);
   const auto r1 = Clock::now();
   const double encode = std::chrono::duration<double>(t1 - t0).count();
   const double write = write_seconds / repeats;

@@ -61,15 +61,15 @@ class Swarm {
   // Reads the keys at once, so a wrong path is reported before the master is waited for.
   explicit Swarm(const Options& o)
       : o_(o),
-        master_key_(evosig::ReadKeyFile(o.master_key_file)),
-        secret_(evosig::ReadKeyFile(o.key_file)),
-        public_key_(evosig::PublicKeyOf(secret_)),
+        master_key_(evosig::transport::ReadKeyFile(o.master_key_file)),
+        secret_(evosig::transport::ReadKeyFile(o.key_file)),
+        public_key_(evosig::transport::PublicKeyOf(secret_)),
         conns_(o.connections),
         items_(o.connections) {
     context_.set(zmq::ctxopt::max_sockets, o.connections + 16);
-    auto beat = evosig::MakeEnvelope();
+    auto beat = evosig::transport::MakeEnvelope();
     beat.mutable_heartbeat();
-    beat_frame_ = evosig::Pack(beat);
+    beat_frame_ = evosig::transport::Pack(beat);
   }
 
   void Open(const std::string& endpoint) {
@@ -83,15 +83,15 @@ class Swarm {
       c.socket->set(zmq::sockopt::curve_secretkey, secret_);
       c.socket->set(zmq::sockopt::routing_id, o_.name + "-" + std::to_string(getpid()) + "-" + std::to_string(i));
       c.socket->connect(endpoint);
-      auto hello = evosig::MakeEnvelope();
+      auto hello = evosig::transport::MakeEnvelope();
       auto* h = hello.mutable_hello();
-      h->set_build_id(evosig::BuildId());
-      h->set_default_settings_hash(evosig::EvaluatorSettingsHash(o_.surrogate));
+      h->set_build_id(evosig::transport::BuildId());
+      h->set_default_settings_hash(evosig::eval::EvaluatorSettingsHash(o_.surrogate));
       h->set_surrogate(o_.surrogate);
       h->set_capacity(o_.capacity);
       h->set_host(o_.name + "-" + std::to_string(i));
       h->set_pid(static_cast<std::uint32_t>(getpid()));
-      c.socket->send(evosig::Pack(hello), zmq::send_flags::dontwait);
+      c.socket->send(evosig::transport::Pack(hello), zmq::send_flags::dontwait);
       items_[i] = {c.socket->handle(), 0, ZMQ_POLLIN, 0};
     }
   }
@@ -118,7 +118,7 @@ class Swarm {
     zmq::message_t frame;
     while (c.socket->recv(frame, zmq::recv_flags::dontwait)) {
       std::string error;
-      auto envelope = evosig::Unpack(frame, error);
+      auto envelope = evosig::transport::Unpack(frame, error);
       if (!envelope) continue;
       switch (envelope->body_case()) {
         case evosig::v1::Envelope::kWelcome:
@@ -131,7 +131,7 @@ class Swarm {
           ++counters_.heartbeats_in;
           break;
         case evosig::v1::Envelope::kTask:
-          c.socket->send(evosig::Pack(OutcomeOf(envelope->task())), zmq::send_flags::dontwait);
+          c.socket->send(evosig::transport::Pack(OutcomeOf(envelope->task())), zmq::send_flags::dontwait);
           c.last_beat = now;  // any message counts as a sign of life
           ++counters_.answered;
           break;
@@ -149,10 +149,10 @@ class Swarm {
 
   // The surrogate evaluation, or a plausible living result at once.
   evosig::v1::Envelope OutcomeOf(const evosig::v1::EvaluationTask& task) const {
-    auto outcome = evosig::MakeEnvelope();
+    auto outcome = evosig::transport::MakeEnvelope();
     if (o_.surrogate) {
       try {
-        *outcome.mutable_outcome()->mutable_result() = evosig::SurrogateEvaluate(task);
+        *outcome.mutable_outcome()->mutable_result() = evosig::eval::SurrogateEvaluate(task);
       } catch (const std::exception& e) {
         outcome.mutable_outcome()->mutable_failure()->set_task_id(task.task_id());
         outcome.mutable_outcome()->mutable_failure()->set_message(e.what());
@@ -161,10 +161,10 @@ class Swarm {
     }
     auto* r = outcome.mutable_outcome()->mutable_result();
     r->set_task_id(task.task_id());
-    const int rows = evosig::ControlSteps(task.settings());
+    const int rows = evosig::sim::ControlSteps(task.settings());
     r->set_contact_rows(rows);
     r->set_contact_legs(6);
-    r->set_contacts(std::string(evosig::PackedBytes(static_cast<std::size_t>(rows) * 6), '\0'));
+    r->set_contacts(std::string(evosig::util::PackedBytes(static_cast<std::size_t>(rows) * 6), '\0'));
     r->set_y(0.01 * static_cast<double>(task.seed() % 100));
     r->set_forward_displacement(r->y());
     return outcome;
@@ -255,7 +255,7 @@ int main(int argc, char** argv) {
 
   Swarm swarm(o);
   std::string endpoint;
-  while ((endpoint = evosig::ReadEndpointFile(o.endpoint_file)).empty())
+  while ((endpoint = evosig::transport::ReadEndpointFile(o.endpoint_file)).empty())
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   swarm.Open(endpoint);
   swarm.Run();

@@ -28,15 +28,15 @@ constexpr std::size_t kMerged = 200;
 constexpr std::size_t kGaitBits = 334 * 6;
 
 // A living individual a few metres from the start with a random gait.
-v1::EvaluationResult RandomResult(Rng& rng) {
+v1::EvaluationResult RandomResult(random::Rng& rng) {
   v1::EvaluationResult r;
   r.set_x(rng.Uniform(-0.5, 0.5));
   r.set_y(rng.Uniform(0.0, 3.0));
   r.set_angle_degrees(rng.Uniform(-20.0, 20.0));
   r.set_dead(rng.Bernoulli(0.05));
-  std::string bits(PackedBytes(kGaitBits), '\0');
+  std::string bits(util::PackedBytes(kGaitBits), '\0');
   for (std::size_t k = 0; k < kGaitBits; ++k)
-    if (rng.Bernoulli(0.5)) SetBit(bits, k);
+    if (rng.Bernoulli(0.5)) util::SetBit(bits, k);
   r.set_contacts(std::move(bits));
   return r;
 }
@@ -50,7 +50,7 @@ struct Merged {
 const Merged& MergedPopulation() {
   static const Merged merged = [] {
     Merged m;
-    Rng rng(1);
+    random::Rng rng(1);
     for (std::size_t i = 0; i < kMerged; ++i) m.results.push_back(RandomResult(rng));
     for (const auto& r : m.results) m.pointers.push_back(&r);
     m.objectives = HexapodObjectives(m.pointers, {});
@@ -61,10 +61,10 @@ const Merged& MergedPopulation() {
 
 // CPPN genomes of a realistic size: 200 mutations away from the initial genome.
 std::vector<v1::Genome> EvolvedCppns(v1::Encoding encoding) {
-  Rng rng(2);
+  random::Rng rng(2);
   std::vector<v1::Genome> genomes;
   for (std::size_t i = 0; i < kParents; ++i) {
-    v1::Genome g = RandomGenome(encoding, rng);
+    v1::Genome g = genome::RandomGenome(encoding, rng);
     for (int m = 0; m < 200; ++m) MutateCppn(g, {}, 1.0, rng);
     genomes.push_back(std::move(g));
   }
@@ -113,7 +113,7 @@ void BM_TournamentSelection(benchmark::State& state) {
     parents.push_back(m.objectives[i]);
     crowding.push_back(ranking.crowding[i]);
   }
-  Rng rng(3);
+  random::Rng rng(3);
   for (auto _ : state) benchmark::DoNotOptimize(SelectMatingPairs(parents, crowding, rng));
 }
 BENCHMARK(BM_TournamentSelection)->Unit(benchmark::kMicrosecond);
@@ -121,7 +121,7 @@ BENCHMARK(BM_TournamentSelection)->Unit(benchmark::kMicrosecond);
 // 50 crossovers into 100 children, then 100 mutations.
 void Variation(benchmark::State& state, const std::vector<v1::Genome>& parents) {
   const GenomeVariationSettings settings;
-  Rng rng(4);
+  random::Rng rng(4);
   for (auto _ : state) {
     std::vector<v1::Genome> children;
     children.reserve(kParents);
@@ -136,9 +136,9 @@ void Variation(benchmark::State& state, const std::vector<v1::Genome>& parents) 
 }
 
 void BM_VariationDirect(benchmark::State& state) {
-  Rng rng(5);
+  random::Rng rng(5);
   std::vector<v1::Genome> parents;
-  for (std::size_t i = 0; i < kParents; ++i) parents.push_back(RandomGenome(v1::ENCODING_DIRECT, rng));
+  for (std::size_t i = 0; i < kParents; ++i) parents.push_back(genome::RandomGenome(v1::ENCODING_DIRECT, rng));
   Variation(state, parents);
 }
 BENCHMARK(BM_VariationDirect)->Unit(benchmark::kMicrosecond);
@@ -156,11 +156,11 @@ BENCHMARK(BM_VariationCppn)->Unit(benchmark::kMicrosecond);
 // the merged 200, ranking, survival) with ready-made results.
 void BM_WholeGenerationCppn(benchmark::State& state) {
   using Ea = Nsga2<v1::Genome, v1::EvaluationResult>;
-  Rng rng(6);
+  random::Rng rng(6);
   std::vector<v1::EvaluationResult> results;
   for (std::size_t i = 0; i < kParents; ++i) results.push_back(RandomResult(rng));
   Ea ea({kParents}, std::make_shared<GenomeVariation>(v1::ENCODING_SUPG, GenomeVariationSettings{}),
-        std::make_shared<HexapodObjectiveFunction>(), Rng(7), EvolvedCppns(v1::ENCODING_SUPG));
+        std::make_shared<HexapodObjectiveFunction>(), random::Rng(7), EvolvedCppns(v1::ENCODING_SUPG));
   ea.Ask();
   ea.Tell(results);
   for (auto _ : state) {

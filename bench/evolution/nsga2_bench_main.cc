@@ -21,7 +21,8 @@ int Run(const BenchmarkProblem& problem, std::size_t population, std::size_t gen
   namespace ev = evosig::moea;
   auto variation = std::make_shared<ev::RealVectorVariation>(problem.variables, variation_settings);
   auto objectives = std::make_shared<ev::MinimisedObjectives>(problem.objectives);
-  ev::Nsga2<std::vector<double>, std::vector<double>> ea({population}, variation, objectives, evosig::Rng(seed));
+  ev::Nsga2<std::vector<double>, std::vector<double>> ea({population}, variation, objectives,
+                                                         evosig::random::Rng(seed));
   // The initial population, then `generations` batches of children.
   for (std::size_t g = 0; g <= generations; ++g) {
     const auto& batch = ea.Ask();

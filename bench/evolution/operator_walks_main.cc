@@ -29,8 +29,8 @@
 
 namespace {
 
-using evosig::Rng;
 using evosig::hexapod::GenomeVariationSettings;
+using evosig::random::Rng;
 namespace v1 = evosig::v1;
 
 [[noreturn]] void Fail(const std::string& what) {
@@ -172,14 +172,14 @@ int main(int argc, char** argv) {
   if (args.empty()) Fail("no command");
   GenomeVariationSettings settings;
   try {
-    settings = evosig::VariationSettings(evosig::ConfigFromText(config_text, "--config-text"));
+    settings = evosig::config::VariationSettings(evosig::config::ConfigFromText(config_text, "--config-text"));
   } catch (const std::exception& e) {
     Fail(std::string("bad --config-text: ") + e.what());
   }
   const std::string cmd = args[0];
   if (cmd == "init-cppn" && args.size() == 2) {
     for (int i = 0; i < std::atoi(args[1].c_str()); ++i)
-      PrintCppn(i, 0, 0, evosig::RandomGenome(v1::ENCODING_SUPG, rng), nullptr);
+      PrintCppn(i, 0, 0, evosig::genome::RandomGenome(v1::ENCODING_SUPG, rng), nullptr);
   } else if (cmd == "walks" && args.size() >= 4) {
     const std::vector<v1::Genome> starts = ReadStarts(args[1]);
     const int walks = std::atoi(args[2].c_str());
@@ -198,7 +198,7 @@ int main(int argc, char** argv) {
     }
   } else if (cmd == "init-direct" && args.size() == 2) {
     for (int i = 0; i < std::atoi(args[1].c_str()); ++i)
-      PrintDirect(-1, "init", i, 0, evosig::RandomGenome(v1::ENCODING_DIRECT, rng));
+      PrintDirect(-1, "init", i, 0, evosig::genome::RandomGenome(v1::ENCODING_DIRECT, rng));
   } else if (cmd == "direct" && args.size() == 3) {
     const auto pairs = ReadPairs(args[1]);
     const int n = std::atoi(args[2].c_str());

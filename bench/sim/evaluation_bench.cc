@@ -19,23 +19,23 @@ namespace {
 int TimeGenomeFiles(const std::vector<std::string>& files, int repeat, const std::string& settings_file) {
   using namespace evosig;
   v1::SimulationSettings overrides;
-  if (!settings_file.empty()) overrides = ReadTextFile<v1::SimulationSettings>(settings_file);
-  const v1::SimulationSettings settings = CompleteSimulationSettings(overrides);
+  if (!settings_file.empty()) overrides = util::ReadTextFile<v1::SimulationSettings>(settings_file);
+  const v1::SimulationSettings settings = sim::CompleteSimulationSettings(overrides);
   std::vector<v1::EvaluationTask> tasks;
   for (const auto& f : files) {
     v1::EvaluationTask task;
-    *task.mutable_genome() = ReadJsonFile<v1::Genome>(f);
+    *task.mutable_genome() = util::ReadJsonFile<v1::Genome>(f);
     *task.mutable_settings() = settings;
     task.set_seed(1);
     tasks.push_back(std::move(task));
   }
-  StartStateCache cache;
+  sim::StartStateCache cache;
   cache.Get(settings, {});
   double seconds = 0;
   long evaluations = 0;
   for (const auto& task : tasks) {
     const auto start = std::chrono::steady_clock::now();
-    for (int r = 0; r < repeat; ++r) Evaluate(task, cache);
+    for (int r = 0; r < repeat; ++r) eval::Evaluate(task, cache);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     evaluations += repeat;
   }
@@ -67,9 +67,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (!genome_files.empty()) return TimeGenomeFiles(genome_files, repeat, settings_file);
 
-  v1::SimulationSettings settings = DefaultSimulationSettings();
+  v1::SimulationSettings settings = sim::DefaultSimulationSettings();
   if (quick) settings.set_stepper(v1::STEPPER_QUICK_STEP);
-  StartStateCache cache;
+  sim::StartStateCache cache;
   cache.Get(settings, {});  // the settled pose is computed once per worker, not per evaluation
 
   std::printf("stepper: %s, control step %.3f s, %d random genomes per encoding\n",
@@ -78,28 +78,28 @@ int main(int argc, char** argv) {
               "dead");
   double total_ms = 0;
   int total = 0;
-  for (auto encoding : AllEncodings()) {
-    Rng rng(seed);
+  for (auto encoding : genome::AllEncodings()) {
+    random::Rng rng(seed);
     std::vector<v1::EvaluationTask> tasks;
     for (int i = 0; i < genomes; ++i) {
       v1::EvaluationTask task;
-      *task.mutable_genome() = RandomGenome(encoding, rng);
+      *task.mutable_genome() = genome::RandomGenome(encoding, rng);
       *task.mutable_settings() = settings;
       task.set_seed(i);
       tasks.push_back(std::move(task));
     }
-    PhysicsTimers timers;
+    sim::PhysicsTimers timers;
     std::uint64_t steps = 0;
     int dead = 0;
     const auto start = std::chrono::steady_clock::now();
     for (const auto& task : tasks) {
-      const auto r = Evaluate(task, cache, nullptr, &timers);
+      const auto r = eval::Evaluate(task, cache, nullptr, &timers);
       steps += r.physics_steps();
       dead += r.dead();
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double ode = timers.collision_seconds + timers.step_seconds;
-    std::printf("%-8s %10.1f %10.2f %10.1f %12.1f %9.1f%% %8d\n", std::string(EncodingName(encoding)).c_str(),
+    std::printf("%-8s %10.1f %10.2f %10.1f %12.1f %9.1f%% %8d\n", std::string(genome::EncodingName(encoding)).c_str(),
                 genomes / seconds, 1e3 * seconds / genomes, double(steps) / genomes, 1e6 * seconds / steps,
                 100.0 * ode / seconds, dead);
     total_ms += 1e3 * seconds;

@@ -6,7 +6,7 @@
 
 #include "proto/genome.pb.h"
 
-namespace evosig {
+namespace evosig::control {
 
 inline double Activate(v1::Activation function, double p) {
   switch (function) {
@@ -25,4 +25,4 @@ inline double Activate(v1::Activation function, double p) {
   }
 }
 
-}  // namespace evosig
+}  // namespace evosig::control

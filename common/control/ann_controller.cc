@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace evosig {
+namespace evosig::control {
 
 namespace {
 constexpr int kSubSamples = 4;
@@ -81,4 +81,4 @@ void AnnController::Step(double t, const FootContacts& /*contacts*/, JointTarget
   }
 }
 
-}  // namespace evosig
+}  // namespace evosig::control

@@ -7,7 +7,7 @@
 #include "common/control/controller.h"
 #include "common/control/cppn.h"
 
-namespace evosig {
+namespace evosig::control {
 
 inline constexpr int kAnnInputs = 14;
 inline constexpr int kAnnHidden = 14;
@@ -40,4 +40,4 @@ class AnnController : public Controller {
   Eigen::Matrix<double, kAnnOutputs, 1> previous_;
 };
 
-}  // namespace evosig
+}  // namespace evosig::control

@@ -9,7 +9,7 @@
 #include "proto/evaluation.pb.h"
 #include "proto/genome.pb.h"
 
-namespace evosig {
+namespace evosig::control {
 
 class Controller {
  public:
@@ -30,7 +30,7 @@ std::unique_ptr<Controller> Develop(const v1::Genome& genome, const v1::Simulati
 // and evaluation then handle it. Call before any evaluation starts (not thread-safe); throws if the
 // number or name is taken. The five built-in encodings sit in the tables of encoding.cc and develop.cc.
 using ControllerFactory = std::unique_ptr<Controller> (*)(const v1::Genome&, const v1::SimulationSettings&);
-void RegisterEncoding(const EncodingTraits& traits, ControllerFactory develop);
+void RegisterEncoding(const genome::EncodingTraits& traits, ControllerFactory develop);
 
 // Tracks touchdown edges (no contact -> contact) of the six feet. The first observation only sets
 // the baseline, so feet already down in the start pose do not count as touching down.
@@ -51,4 +51,4 @@ class TouchdownDetector {
   bool primed_ = false;
 };
 
-}  // namespace evosig
+}  // namespace evosig::control

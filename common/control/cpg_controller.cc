@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <numbers>
 
-namespace evosig {
+namespace evosig::control {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
@@ -85,4 +85,4 @@ void CpgController::Step(double t, const FootContacts& contacts, JointTargets& t
   }
 }
 
-}  // namespace evosig
+}  // namespace evosig::control

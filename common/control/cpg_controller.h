@@ -6,7 +6,7 @@
 #include "common/control/cpg_network.h"
 #include "common/control/cppn.h"
 
-namespace evosig {
+namespace evosig::control {
 
 // The oscillator amplitudes' upper bounds: s1 oscillators get s1_range, s2 oscillators s2_range.
 std::array<double, kOscillators> OscillatorAmplitudeBounds(const v1::SimulationSettings& settings);
@@ -36,4 +36,4 @@ class CpgController : public Controller {
   TouchdownDetector touchdowns_;
 };
 
-}  // namespace evosig
+}  // namespace evosig::control

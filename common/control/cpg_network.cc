@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace evosig {
+namespace evosig::control {
 
 namespace {
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
@@ -59,4 +59,4 @@ void CpgNetwork::Advance(double dt) {
   }
 }
 
-}  // namespace evosig
+}  // namespace evosig::control

@@ -8,7 +8,7 @@
 
 #include "common/control/layout.h"
 
-namespace evosig {
+namespace evosig::control {
 
 struct CpgParameters {
   std::array<double, kOscillators> amplitude{};    // A_i, radians
@@ -41,4 +41,4 @@ class CpgNetwork {
   std::array<double, kOscillators> theta_{}, alpha_{}, alpha_rate_{};
 };
 
-}  // namespace evosig
+}  // namespace evosig::control

@@ -4,7 +4,7 @@
 
 #include "common/control/activation.h"
 
-namespace evosig {
+namespace evosig::control {
 
 Cppn::Cppn(const v1::Cppn& genome) {
   const int n = genome.neurons_size();
@@ -75,4 +75,4 @@ void Cppn::Query(std::span<const double> inputs, std::span<double> outputs) cons
   for (std::size_t o = 0; o < output_slots_.size(); ++o) outputs[o] = values_[output_slots_[o]];
 }
 
-}  // namespace evosig
+}  // namespace evosig::control

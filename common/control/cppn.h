@@ -8,7 +8,7 @@
 
 #include "proto/genome.pb.h"
 
-namespace evosig {
+namespace evosig::control {
 
 class Cppn {
  public:
@@ -35,4 +35,4 @@ class Cppn {
   mutable std::vector<double> values_;
 };
 
-}  // namespace evosig
+}  // namespace evosig::control

@@ -8,7 +8,7 @@
 #include "common/control/cpg_controller.h"
 #include "common/control/supg_controller.h"
 
-namespace evosig {
+namespace evosig::control {
 namespace {
 
 double CpgStep(const v1::SimulationSettings& s) {
@@ -44,9 +44,9 @@ std::map<int, ControllerFactory>& Factories() {
 
 }  // namespace
 
-void RegisterEncoding(const EncodingTraits& traits, ControllerFactory develop) {
+void RegisterEncoding(const genome::EncodingTraits& traits, ControllerFactory develop) {
   if (develop == nullptr) throw std::invalid_argument("RegisterEncoding: no controller factory");
-  RegisterEncodingTraits(traits);
+  genome::RegisterEncodingTraits(traits);
   Factories()[traits.encoding] = develop;
 }
 
@@ -57,4 +57,4 @@ std::unique_ptr<Controller> Develop(const v1::Genome& genome, const v1::Simulati
   return it->second(genome, settings);
 }
 
-}  // namespace evosig
+}  // namespace evosig::control

@@ -4,7 +4,7 @@
 
 #include <array>
 
-namespace evosig {
+namespace evosig::control {
 
 inline constexpr int kLegs = 6;
 inline constexpr int kControlledJoints = 12;  // per leg: s1 (hip), s2 (s3 follows as -s2)
@@ -42,4 +42,4 @@ inline constexpr std::array<std::array<Point2, 2>, kLegs> kServoPositions = {{
 using JointTargets = std::array<std::array<double, 2>, kLegs>;
 using FootContacts = std::array<bool, kLegs>;
 
-}  // namespace evosig
+}  // namespace evosig::control

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace evosig {
+namespace evosig::control {
 
 namespace {
 constexpr double kTimerMax = 1.0;
@@ -48,4 +48,4 @@ void SupgController::Step(double t, const FootContacts& contacts, JointTargets& 
   }
 }
 
-}  // namespace evosig
+}  // namespace evosig::control

@@ -5,7 +5,7 @@
 #include "common/control/controller.h"
 #include "common/control/cppn.h"
 
-namespace evosig {
+namespace evosig::control {
 
 class SupgController : public Controller {
  public:
@@ -23,4 +23,4 @@ class SupgController : public Controller {
   TouchdownDetector touchdowns_;
 };
 
-}  // namespace evosig
+}  // namespace evosig::control

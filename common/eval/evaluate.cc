@@ -15,7 +15,7 @@
 #include "common/sim/stillness.h"
 #include "common/util/contact_bits.h"
 
-namespace evosig {
+namespace evosig::eval {
 
 namespace {
 
@@ -30,12 +30,13 @@ void Kill(v1::EvaluationResult& result, v1::DeathReason reason, const std::strin
   result.set_death_detail(detail);
 }
 
-TraceSample Sample(double t, const JointTargets& targets, const HexapodWorld& world, const FootContacts& contacts) {
+TraceSample Sample(double t, const control::JointTargets& targets, const sim::HexapodWorld& world,
+                   const control::FootContacts& contacts) {
   TraceSample s;
   s.time = t;
-  for (int leg = 0; leg < kLegs; ++leg) {
+  for (int leg = 0; leg < control::kLegs; ++leg) {
     const double joint_targets[3] = {targets[leg][0], targets[leg][1], -targets[leg][1]};
-    for (int j = 0; j < kJointsPerLeg; ++j) {
+    for (int j = 0; j < sim::kJointsPerLeg; ++j) {
       s.targets[3 * leg + j] = joint_targets[j];
       s.angles[3 * leg + j] = world.has_leg(leg) ? world.JointAngle(leg, j) : std::numeric_limits<double>::quiet_NaN();
     }
@@ -47,7 +48,7 @@ TraceSample Sample(double t, const JointTargets& targets, const HexapodWorld& wo
   return s;
 }
 
-void KillOnContactFlags(v1::EvaluationResult& result, const StepOutcome& flags, double t) {
+void KillOnContactFlags(v1::EvaluationResult& result, const sim::StepOutcome& flags, double t) {
   if (flags.torso_touched_ground)
     Kill(result, v1::DEATH_REASON_TORSO_CONTACT, "torso touched the ground at t = " + std::to_string(t));
   if (flags.legs_touched) Kill(result, v1::DEATH_REASON_LEG_COLLISION, "two legs touched at t = " + std::to_string(t));
@@ -65,25 +66,25 @@ bool DriftedTooFar(const std::array<double, 3>& from, const std::array<double, 3
 // the result; may throw OdeError.
 class Simulation {
  public:
-  Simulation(const v1::EvaluationTask& task, const RobotState& start, v1::EvaluationResult& result, TraceSink* trace,
-             PhysicsTimers* timers)
+  Simulation(const v1::EvaluationTask& task, const sim::RobotState& start, v1::EvaluationResult& result,
+             TraceSink* trace, sim::PhysicsTimers* timers)
       : task_(task),
         s_(task.settings()),
         result_(result),
         trace_(trace),
         world_(s_, RemovedLegs(task)),
-        rows_(ControlSteps(s_)),
+        rows_(sim::ControlSteps(s_)),
         dt_(s_.control_step()),
         rows_before_step_(s_.contact_rows() == v1::CONTACT_ROWS_BEFORE_STEP),
-        packed_(PackedBytes(static_cast<std::size_t>(rows_) * kLegs), '\0') {
+        packed_(util::PackedBytes(static_cast<std::size_t>(rows_) * control::kLegs), '\0') {
     world_.set_timers(timers);
     world_.Restore(start, s_.start_at_rest());
-    controller_ = Develop(task.genome(), s_);
+    controller_ = control::Develop(task.genome(), s_);
     controller_->Reset();
     // BEFORE_STEP: row k, the death tests and the controller at step k all read the flags of
     // physics step k - 1; at k = 0 those of a fresh world, where nothing touches yet (the authors'
     // robot is cloned into a new environment for every evaluation).
-    contacts_ = rows_before_step_ ? FootContacts{} : start.contacts;
+    contacts_ = rows_before_step_ ? control::FootContacts{} : start.contacts;
   }
 
   void Run() {
@@ -117,7 +118,7 @@ class Simulation {
         }
         RecordRow(k);
       }
-      const StepOutcome out = world_.Step(targets_, dt_);
+      const sim::StepOutcome out = world_.Step(targets_, dt_);
       ++steps_;
       if (!(finite_ = out.finite)) return;
       contacts_ = out.feet;
@@ -138,10 +139,10 @@ class Simulation {
   std::array<double, 3> Settle() {
     const auto origin = world_.TorsoPosition();
     const bool drift_every_step = s_.settle_drift_check() == v1::SETTLE_DRIFT_EVERY_STEP;
-    StillnessCounter stillness(origin, s_.settle_stable_tolerance(), s_.settle_stable_steps());
+    sim::StillnessCounter stillness(origin, s_.settle_stable_tolerance(), s_.settle_stable_steps());
     torso_on_ground_ = previous_.torso_touched_ground;
     for (std::uint32_t i = 0; i < s_.settle_max_steps(); ++i) {
-      const StepOutcome out = world_.Step(targets_, dt_);
+      const sim::StepOutcome out = world_.Step(targets_, dt_);
       ++steps_;
       if (!(finite_ = out.finite)) break;
       torso_on_ground_ = out.torso_touched_ground;
@@ -161,7 +162,7 @@ class Simulation {
   }
 
   void CheckFlip() {
-    const FlipCheckOutcome flip = RunFlipCheck(world_, torso_on_ground_, s_.flip_check_steps(), dt_);
+    const sim::FlipCheckOutcome flip = sim::RunFlipCheck(world_, torso_on_ground_, s_.flip_check_steps(), dt_);
     steps_ += flip.steps;
     finite_ = flip.finite;
     if (flip.finite && flip.flipped)
@@ -192,8 +193,8 @@ class Simulation {
   }
 
   void RecordRow(int k) {
-    for (int leg = 0; leg < kLegs; ++leg)
-      if (contacts_[leg]) SetBit(packed_, static_cast<std::size_t>(k) * kLegs + leg);
+    for (int leg = 0; leg < control::kLegs; ++leg)
+      if (contacts_[leg]) util::SetBit(packed_, static_cast<std::size_t>(k) * control::kLegs + leg);
     ++recorded_;
   }
 
@@ -201,15 +202,15 @@ class Simulation {
   const v1::SimulationSettings& s_;
   v1::EvaluationResult& result_;
   TraceSink* trace_;
-  HexapodWorld world_;
-  std::unique_ptr<Controller> controller_;
+  sim::HexapodWorld world_;
+  std::unique_ptr<control::Controller> controller_;
   const int rows_;
   const double dt_;
   const bool rows_before_step_;
   std::string packed_;
-  FootContacts contacts_{};
-  StepOutcome previous_;  // flags of the last physics step; none before the first
-  JointTargets targets_{};
+  control::FootContacts contacts_{};
+  sim::StepOutcome previous_;  // flags of the last physics step; none before the first
+  control::JointTargets targets_{};
   std::uint32_t steps_ = 0, recorded_ = 0;
   bool finite_ = true, stopped_ = false, torso_on_ground_ = false;
 };
@@ -218,36 +219,36 @@ class Simulation {
 
 void ValidateTask(const v1::EvaluationTask& task) {
   try {
-    ValidateSimulationSettings(task.settings());
-  } catch (const InvalidSettings& e) {
+    sim::ValidateSimulationSettings(task.settings());
+  } catch (const sim::InvalidSettings& e) {
     throw InvalidTask(std::string("invalid task: ") + e.what());
   }
   std::set<std::uint32_t> seen;
   for (std::uint32_t leg : task.removed_legs()) {
-    if (leg >= static_cast<std::uint32_t>(kLegs))
+    if (leg >= static_cast<std::uint32_t>(control::kLegs))
       throw InvalidTask("invalid task: removed leg " + std::to_string(leg) + " is not in 0..5");
     if (!seen.insert(leg).second)
       throw InvalidTask("invalid task: removed leg " + std::to_string(leg) + " is listed twice");
   }
 }
 
-v1::EvaluationResult Evaluate(const v1::EvaluationTask& task, StartStateCache& start_states, TraceSink* trace,
-                              PhysicsTimers* timers) {
+v1::EvaluationResult Evaluate(const v1::EvaluationTask& task, sim::StartStateCache& start_states, TraceSink* trace,
+                              sim::PhysicsTimers* timers) {
   ValidateTask(task);
-  ValidateGenome(task.genome());
-  EnsureOdeInitialized();
+  genome::ValidateGenome(task.genome());
+  sim::EnsureOdeInitialized();
 
   const auto& s = task.settings();
   v1::EvaluationResult result;
   result.set_task_id(task.task_id());
   result.set_seed(task.seed());
-  result.set_contact_rows(static_cast<std::uint32_t>(ControlSteps(s)));
-  result.set_contact_legs(kLegs);
+  result.set_contact_rows(static_cast<std::uint32_t>(sim::ControlSteps(s)));
+  result.set_contact_legs(control::kLegs);
 
-  const RobotState* start = nullptr;
+  const sim::RobotState* start = nullptr;
   try {
     start = &start_states.Get(s, RemovedLegs(task));
-  } catch (const OdeError& e) {
+  } catch (const sim::OdeError& e) {
     throw InvalidTask(std::string("invalid task: the settings do not give a stable start pose (") + e.what() + ")");
   }
   // ODE's process-global seed (used by QuickStep's constraint shuffling) is part of the task, so
@@ -255,16 +256,16 @@ v1::EvaluationResult Evaluate(const v1::EvaluationTask& task, StartStateCache& s
   dRandSetSeed(static_cast<unsigned long>(task.seed()));
   try {
     Simulation(task, *start, result, trace, timers).Run();
-  } catch (const OdeError& e) {
+  } catch (const sim::OdeError& e) {
     result.set_dead(false);
     Kill(result, v1::DEATH_REASON_NON_FINITE, e.what());
     result.set_x(0);
     result.set_y(0);
-    result.set_contacts(std::string(PackedBytes(result.contact_rows() * kLegs), '\0'));
+    result.set_contacts(std::string(util::PackedBytes(result.contact_rows() * control::kLegs), '\0'));
   }
   result.set_forward_displacement(result.y());
   result.set_angle_degrees(std::atan2(-result.x(), result.y()) * 180.0 / std::numbers::pi);
   return result;
 }
 
-}  // namespace evosig
+}  // namespace evosig::eval

@@ -11,7 +11,7 @@
 #include "common/sim/start_state.h"
 #include "proto/evaluation.pb.h"
 
-namespace evosig {
+namespace evosig::eval {
 
 // A task that cannot be evaluated (bad settings, bad leg numbers). Genome problems raise
 // InvalidGenome (genome/validate.h).
@@ -25,9 +25,9 @@ struct TraceSample {
   std::array<double, 18> targets;  // per leg: s1, s2, s3 (radians)
   std::array<double, 18> angles;   // NaN for removed legs
   std::array<double, 3> torso_position;
-  std::array<double, 4> torso_quaternion;      // (w, x, y, z)
-  std::array<BodyPose, kTracedBodies> bodies;  // torso, then each leg's coxa, femur, tibia; NaN if removed
-  FootContacts contacts;
+  std::array<double, 4> torso_quaternion;                // (w, x, y, z)
+  std::array<sim::BodyPose, sim::kTracedBodies> bodies;  // torso, then each leg's coxa, femur, tibia; NaN if removed
+  control::FootContacts contacts;
 };
 
 class TraceSink {
@@ -40,10 +40,10 @@ class TraceSink {
 // stored result names the exact task that reproduces it. A simulation that blows up is not an error:
 // it returns dead with DEATH_REASON_NON_FINITE and ODE's message in death_detail.
 // `timers`, when given, accumulates the time spent inside ODE (for the benchmark).
-v1::EvaluationResult Evaluate(const v1::EvaluationTask& task, StartStateCache& start_states, TraceSink* trace = nullptr,
-                              PhysicsTimers* timers = nullptr);
+v1::EvaluationResult Evaluate(const v1::EvaluationTask& task, sim::StartStateCache& start_states,
+                              TraceSink* trace = nullptr, sim::PhysicsTimers* timers = nullptr);
 
 // Checks the task's settings and removed legs; throws InvalidTask naming the problem.
 void ValidateTask(const v1::EvaluationTask& task);
 
-}  // namespace evosig
+}  // namespace evosig::eval

@@ -16,7 +16,7 @@
 #include "common/util/contact_bits.h"
 #include "common/util/fnv1a.h"
 
-namespace evosig {
+namespace evosig::eval {
 namespace {
 
 // Shape of the made-up outcomes; none of these is a fact about hexapods.
@@ -38,8 +38,8 @@ std::uint64_t IndividualKey(const v1::EvaluationTask& task) {
   }
   std::vector<std::uint32_t> legs(task.removed_legs().begin(), task.removed_legs().end());
   std::sort(legs.begin(), legs.end());
-  std::uint64_t h = Fnv1a(bytes);
-  for (std::uint32_t leg : legs) h = Fnv1a(&leg, sizeof leg, h ^ 0x9e3779b97f4a7c15ULL);
+  std::uint64_t h = util::Fnv1a(bytes);
+  for (std::uint32_t leg : legs) h = util::Fnv1a(&leg, sizeof leg, h ^ 0x9e3779b97f4a7c15ULL);
   return h;
 }
 
@@ -54,24 +54,24 @@ struct ServoWave {
 }  // namespace
 
 std::uint64_t EvaluatorSettingsHash(bool surrogate) {
-  const std::uint64_t physics = SimulationSettingsHash(DefaultSimulationSettings());
-  return surrogate ? Fnv1a(std::string_view("evosig surrogate evaluation v1"), physics) : physics;
+  const std::uint64_t physics = sim::SimulationSettingsHash(sim::DefaultSimulationSettings());
+  return surrogate ? util::Fnv1a(std::string_view("evosig surrogate evaluation v1"), physics) : physics;
 }
 
 v1::EvaluationResult SurrogateEvaluate(const v1::EvaluationTask& task, TraceSink* trace) {
   ValidateTask(task);
-  ValidateGenome(task.genome());
+  genome::ValidateGenome(task.genome());
   const auto& s = task.settings();
-  Rng rng(IndividualKey(task));
+  random::Rng rng(IndividualKey(task));
 
   v1::EvaluationResult result;
   result.set_task_id(task.task_id());
   result.set_seed(task.seed());
-  const int rows = ControlSteps(s);
+  const int rows = sim::ControlSteps(s);
   result.set_contact_rows(static_cast<std::uint32_t>(rows));
-  result.set_contact_legs(kLegs);
+  result.set_contact_legs(control::kLegs);
 
-  std::array<bool, kLegs> removed{};
+  std::array<bool, control::kLegs> removed{};
   for (std::uint32_t leg : task.removed_legs()) removed[leg] = true;
   const double scale = std::max(0.0, 1.0 - kLossPerRemovedLeg * task.removed_legs_size());
   const double y = scale * rng.Uniform(kMinForward, kMaxForward);
@@ -88,18 +88,18 @@ v1::EvaluationResult SurrogateEvaluate(const v1::EvaluationTask& task, TraceSink
   result.set_x(x * end);
   result.set_y(y * end);
 
-  std::array<LegGait, kLegs> gaits;
+  std::array<LegGait, control::kLegs> gaits;
   for (auto& g : gaits) g = {rng.Uniform(20, 60), rng.Uniform(0.3, 0.8), 0};
   for (auto& g : gaits) g.phase = rng.Uniform(0, g.period);
-  std::string packed(PackedBytes(static_cast<std::size_t>(rows) * kLegs), '\0');
+  std::string packed(util::PackedBytes(static_cast<std::size_t>(rows) * control::kLegs), '\0');
   auto on_ground = [&](int k, int leg) {
     const LegGait& g = gaits[leg];
     return std::fmod(k + g.phase, g.period) < g.duty * g.period;
   };
   for (int k = 0; k < recorded; ++k)
-    for (int leg = 0; leg < kLegs; ++leg)
+    for (int leg = 0; leg < control::kLegs; ++leg)
       if (!removed[leg] && (on_ground(k, leg) != rng.Bernoulli(kContactNoise)))
-        SetBit(packed, static_cast<std::size_t>(k) * kLegs + leg);
+        util::SetBit(packed, static_cast<std::size_t>(k) * control::kLegs + leg);
   result.set_contacts(std::move(packed));
   result.set_contact_rows_recorded(static_cast<std::uint32_t>(recorded));
   result.set_physics_steps(static_cast<std::uint32_t>(recorded));  // one made-up step per control step
@@ -130,9 +130,9 @@ v1::EvaluationResult SurrogateEvaluate(const v1::EvaluationTask& task, TraceSink
       const double along = (k + 1) / static_cast<double>(rows);
       sample.torso_position = {x * along, y * along, s.initial_torso_height()};
       sample.torso_quaternion = {1, 0, 0, 0};
-      sample.bodies.fill(BodyPose{{nan, nan, nan}, {nan, nan, nan, nan}});
+      sample.bodies.fill(sim::BodyPose{{nan, nan, nan}, {nan, nan, nan, nan}});
       sample.bodies[0] = {sample.torso_position, sample.torso_quaternion};
-      for (int leg = 0; leg < kLegs; ++leg) sample.contacts[leg] = !removed[leg] && on_ground(k, leg);
+      for (int leg = 0; leg < control::kLegs; ++leg) sample.contacts[leg] = !removed[leg] && on_ground(k, leg);
       trace->OnControlStep(sample);
     }
   }
@@ -141,4 +141,4 @@ v1::EvaluationResult SurrogateEvaluate(const v1::EvaluationTask& task, TraceSink
   return result;
 }
 
-}  // namespace evosig
+}  // namespace evosig::eval

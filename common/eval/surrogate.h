@@ -15,7 +15,7 @@
 #include "common/eval/evaluate.h"
 #include "proto/evaluation.pb.h"
 
-namespace evosig {
+namespace evosig::eval {
 
 // The settings hash a worker sends in its hello and a master expects: the protocol defaults' hash
 // for physics (unchanged), a different one for the surrogate.
@@ -33,4 +33,4 @@ inline constexpr const char* kSurrogateMarkerText =
 // targets and angles from the same stream, the legs' segments NaN (there are no bodies).
 v1::EvaluationResult SurrogateEvaluate(const v1::EvaluationTask& task, TraceSink* trace = nullptr);
 
-}  // namespace evosig
+}  // namespace evosig::eval

@@ -9,9 +9,9 @@
 
 #include "common/eval/evaluate.h"
 
-namespace evosig {
+namespace evosig::eval {
 
-inline constexpr const char* kSegmentNames[kJointsPerLeg] = {"coxa", "femur", "tibia"};
+inline constexpr const char* kSegmentNames[sim::kJointsPerLeg] = {"coxa", "femur", "tibia"};
 
 class CsvTraceWriter : public TraceSink {
  public:
@@ -30,4 +30,4 @@ class CsvTraceWriter : public TraceSink {
   int error_ = 0;            // errno of the first failed write
 };
 
-}  // namespace evosig
+}  // namespace evosig::eval

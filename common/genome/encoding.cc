@@ -4,7 +4,7 @@
 #include <deque>
 #include <stdexcept>
 
-namespace evosig {
+namespace evosig::genome {
 namespace {
 
 using v1::Activation;
@@ -88,4 +88,4 @@ std::size_t EncodingRank(std::string_view name) {
   return registry.size();
 }
 
-}  // namespace evosig
+}  // namespace evosig::genome

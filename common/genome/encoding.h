@@ -10,7 +10,7 @@
 
 #include "proto/genome.pb.h"
 
-namespace evosig {
+namespace evosig::genome {
 
 inline constexpr int kDirectGeneCount = 23;  // 12 amplitudes + 11 phase biases
 inline constexpr int kDirectAmplitudeGenes = 12;
@@ -47,4 +47,4 @@ std::size_t EncodingRank(std::string_view name);
 // before any evaluation starts; throws std::invalid_argument if the number or name is taken.
 void RegisterEncodingTraits(const EncodingTraits& traits);
 
-}  // namespace evosig
+}  // namespace evosig::genome

@@ -3,7 +3,7 @@
 #include <google/protobuf/io/coded_stream.h>
 #include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 
-namespace evosig {
+namespace evosig::genome {
 
 std::string GenomeIdentity(const v1::Genome& genome) {
   std::string bytes;
@@ -16,4 +16,4 @@ std::string GenomeIdentity(const v1::Genome& genome) {
   return bytes;
 }
 
-}  // namespace evosig
+}  // namespace evosig::genome

@@ -7,10 +7,10 @@
 
 #include "proto/genome.pb.h"
 
-namespace evosig {
+namespace evosig::genome {
 
 std::string GenomeIdentity(const v1::Genome& genome);
 
 inline bool SameGenome(const v1::Genome& a, const v1::Genome& b) { return GenomeIdentity(a) == GenomeIdentity(b); }
 
-}  // namespace evosig
+}  // namespace evosig::genome

@@ -2,14 +2,14 @@
 
 #include "common/genome/encoding.h"
 
-namespace evosig {
+namespace evosig::genome {
 
-v1::Activation RandomActivation(v1::Encoding encoding, Rng& rng) {
+v1::Activation RandomActivation(v1::Encoding encoding, random::Rng& rng) {
   const auto& functions = TraitsOf(encoding).activations;
   return functions[rng.Below(functions.size())];
 }
 
-v1::Genome RandomGenome(v1::Encoding encoding, Rng& rng) {
+v1::Genome RandomGenome(v1::Encoding encoding, random::Rng& rng) {
   const EncodingTraits& traits = TraitsOf(encoding);
   v1::Genome genome;
   genome.set_encoding(encoding);
@@ -42,4 +42,4 @@ v1::Genome RandomGenome(v1::Encoding encoding, Rng& rng) {
   return genome;
 }
 
-}  // namespace evosig
+}  // namespace evosig::genome

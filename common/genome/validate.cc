@@ -6,7 +6,7 @@
 
 #include "common/genome/encoding.h"
 
-namespace evosig {
+namespace evosig::genome {
 namespace {
 
 [[noreturn]] void Fail(const std::string& what) { throw InvalidGenome("invalid genome: " + what); }
@@ -116,4 +116,4 @@ void ValidateGenome(const v1::Genome& genome) {
     ValidateDirect(genome);
 }
 
-}  // namespace evosig
+}  // namespace evosig::genome

@@ -7,7 +7,7 @@
 
 #include "proto/genome.pb.h"
 
-namespace evosig {
+namespace evosig::genome {
 
 class InvalidGenome : public std::runtime_error {
  public:
@@ -23,4 +23,4 @@ inline constexpr int kMaxCppnConnections = 20000;
 // forbidden activation function, a connection into an input, or a cycle.
 void ValidateGenome(const v1::Genome& genome);
 
-}  // namespace evosig
+}  // namespace evosig::genome

@@ -4,7 +4,7 @@
 #include <numbers>
 #include <numeric>
 
-namespace evosig {
+namespace evosig::random {
 
 std::uint64_t SplitMix64(std::uint64_t& state) {
   std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
@@ -75,4 +75,4 @@ std::vector<std::size_t> Rng::Permutation(std::size_t n) {
   return p;
 }
 
-}  // namespace evosig
+}  // namespace evosig::random

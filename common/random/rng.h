@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-namespace evosig {
+namespace evosig::random {
 
 // SplitMix64 step: used to expand seeds and to derive independent keyed seeds.
 std::uint64_t SplitMix64(std::uint64_t& state);
@@ -59,4 +59,4 @@ class Rng {
   State state_{};
 };
 
-}  // namespace evosig
+}  // namespace evosig::random

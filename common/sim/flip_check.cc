@@ -1,10 +1,10 @@
 #include "common/sim/flip_check.h"
 
-namespace evosig {
+namespace evosig::sim {
 
 FlipCheckOutcome RunFlipCheck(HexapodWorld& world, bool torso_on_ground, std::uint32_t max_steps, double dt) {
   FlipCheckOutcome outcome;
-  const JointTargets neutral{};
+  const control::JointTargets neutral{};
   for (std::uint32_t i = 0; i < max_steps && !torso_on_ground; ++i) {
     const StepOutcome step = world.Step(neutral, dt);
     ++outcome.steps;
@@ -15,4 +15,4 @@ FlipCheckOutcome RunFlipCheck(HexapodWorld& world, bool torso_on_ground, std::ui
   return outcome;
 }
 
-}  // namespace evosig
+}  // namespace evosig::sim

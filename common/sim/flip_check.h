@@ -7,7 +7,7 @@
 
 #include "common/sim/hexapod_world.h"
 
-namespace evosig {
+namespace evosig::sim {
 
 struct FlipCheckOutcome {
   bool flipped = false;  // the torso touched the ground
@@ -19,4 +19,4 @@ struct FlipCheckOutcome {
 // before its first step, so a torso already down is flipped without stepping.
 FlipCheckOutcome RunFlipCheck(HexapodWorld& world, bool torso_on_ground, std::uint32_t max_steps, double dt);
 
-}  // namespace evosig
+}  // namespace evosig::sim

@@ -6,7 +6,7 @@
 #include <limits>
 #include <numbers>
 
-namespace evosig {
+namespace evosig::sim {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -14,7 +14,7 @@ constexpr double kPi = std::numbers::pi;
 struct HipLayout {
   double x, y, angle;  // hip anchor relative to the torso centre, leg direction from +y
 };
-constexpr std::array<HipLayout, kLegs> kHips = {{
+constexpr std::array<HipLayout, control::kLegs> kHips = {{
     {+0.06, +0.12, 3 * kPi / 8},
     {+0.10, 0.0, kPi / 2},
     {+0.06, -0.12, 5 * kPi / 8},
@@ -78,10 +78,10 @@ HexapodWorld::HexapodWorld(const v1::SimulationSettings& settings, const std::ve
   ground_ = dCreatePlane(nullptr, 0, 0, 1, 0);
   contact_group_ = dJointGroupCreate(0);
   contact_buffer_.resize(settings.max_contacts_per_pair());
-  for (int leg = 0; leg < kLegs; ++leg) legs_[leg].present = true;
+  for (int leg = 0; leg < control::kLegs; ++leg) legs_[leg].present = true;
   for (int leg : removed_legs) legs_[leg].present = false;
   BuildTorso();
-  for (int leg = 0; leg < kLegs; ++leg)
+  for (int leg = 0; leg < control::kLegs; ++leg)
     if (legs_[leg].present) BuildLeg(leg);
 }
 
@@ -141,7 +141,7 @@ void HexapodWorld::BuildLeg(int index) {
   for (dBodyID b : leg.bodies) bodies_.push_back(b);
 }
 
-RobotState HexapodWorld::Capture(const FootContacts& contacts) const {
+RobotState HexapodWorld::Capture(const control::FootContacts& contacts) const {
   RobotState state;
   state.contacts = contacts;
   for (dBodyID b : bodies_) {
@@ -157,7 +157,7 @@ RobotState HexapodWorld::Capture(const FootContacts& contacts) const {
     state.bodies.push_back(bs);
   }
   if (previous_angles_valid_)
-    for (int leg = 0; leg < kLegs; ++leg)
+    for (int leg = 0; leg < control::kLegs; ++leg)
       if (legs_[leg].present)
         for (int j = 0; j < kJointsPerLeg; ++j)
           state.servo_angle_bias[leg][j] = previous_angles_[leg][j] - dJointGetHingeAngle(legs_[leg].joints[j]);
@@ -185,11 +185,11 @@ void HexapodWorld::Restore(const RobotState& state, bool at_rest) {
       settings_.servo_angle() == v1::SERVO_ANGLE_PREVIOUS_STEP ? state.servo_angle_bias : decltype(angle_bias_){};
 }
 
-void HexapodWorld::DriveServos(const JointTargets& targets) {
+void HexapodWorld::DriveServos(const control::JointTargets& targets) {
   const double gain = settings_.servo_gain();
   const double max_velocity = settings_.servo_max_velocity();
   const bool stale = settings_.servo_angle() == v1::SERVO_ANGLE_PREVIOUS_STEP && previous_angles_valid_;
-  for (int index = 0; index < kLegs; ++index) {
+  for (int index = 0; index < control::kLegs; ++index) {
     const Leg& leg = legs_[index];
     if (!leg.present) continue;
     // s3 = −s2 keeps the tibia vertical.
@@ -227,7 +227,7 @@ void HexapodWorld::CollideWithGround(StepOutcome& outcome) {
     return n > 0;
   };
   outcome.torso_touched_ground = collide(torso_geom_);
-  for (int index = 0; index < kLegs; ++index) {
+  for (int index = 0; index < control::kLegs; ++index) {
     Leg& leg = legs_[index];
     if (!leg.present) continue;
     for (int j = 0; j < kJointsPerLeg; ++j) {
@@ -239,9 +239,9 @@ void HexapodWorld::CollideWithGround(StepOutcome& outcome) {
 
 bool HexapodWorld::LegsTouch() const {
   dContactGeom scratch;
-  for (int a = 0; a < kLegs; ++a) {
+  for (int a = 0; a < control::kLegs; ++a) {
     if (!legs_[a].present) continue;
-    for (int b = a + 1; b < kLegs; ++b) {
+    for (int b = a + 1; b < control::kLegs; ++b) {
       if (!legs_[b].present) continue;
       for (int i = 0; i < kJointsPerLeg; ++i)
         for (int j = 0; j < kJointsPerLeg; ++j) {
@@ -267,7 +267,7 @@ bool HexapodWorld::StateIsSane() const {
   return true;
 }
 
-StepOutcome HexapodWorld::Step(const JointTargets& targets, double dt) {
+StepOutcome HexapodWorld::Step(const control::JointTargets& targets, double dt) {
   using Clock = std::chrono::steady_clock;
   StepOutcome outcome;
   DriveServos(targets);
@@ -308,11 +308,11 @@ std::array<BodyPose, kTracedBodies> HexapodWorld::BodyPoses() const {
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   std::array<BodyPose, kTracedBodies> poses;
   poses[0] = pose(torso_);
-  for (int leg = 0; leg < kLegs; ++leg)
+  for (int leg = 0; leg < control::kLegs; ++leg)
     for (int j = 0; j < kJointsPerLeg; ++j)
       poses[1 + kJointsPerLeg * leg + j] =
           legs_[leg].present ? pose(legs_[leg].bodies[j]) : BodyPose{{nan, nan, nan}, {nan, nan, nan, nan}};
   return poses;
 }
 
-}  // namespace evosig
+}  // namespace evosig::sim

@@ -11,11 +11,11 @@
 #include "common/control/layout.h"
 #include "proto/evaluation.pb.h"
 
-namespace evosig {
+namespace evosig::sim {
 
 inline constexpr int kJointsPerLeg = 3;
 // The torso, then coxa, femur and tibia of each leg (in leg order): what a trace shows.
-inline constexpr int kTracedBodies = 1 + kLegs * kJointsPerLeg;
+inline constexpr int kTracedBodies = 1 + control::kLegs * kJointsPerLeg;
 
 struct BodyPose {
   std::array<double, 3> position;
@@ -31,16 +31,16 @@ struct BodyState {
 
 // Everything that differs between a settled robot and a freshly built one.
 struct RobotState {
-  std::vector<BodyState> bodies;  // torso, then (coxa, femur, tibia) of each present leg
-  FootContacts contacts{};        // feet touching the ground in the last step
+  std::vector<BodyState> bodies;     // torso, then (coxa, femur, tibia) of each present leg
+  control::FootContacts contacts{};  // feet touching the ground in the last step
   // Previous-step angle minus current angle of every joint when captured. A robdyn clone's servo
   // offset is the settled robot's AMotor angle, which is the angle at the start of its last step,
   // so with SERVO_ANGLE_PREVIOUS_STEP every reading of a world restored from this state carries it.
-  std::array<std::array<double, 3>, kLegs> servo_angle_bias{};
+  std::array<std::array<double, 3>, control::kLegs> servo_angle_bias{};
 };
 
 struct StepOutcome {
-  FootContacts feet{};
+  control::FootContacts feet{};
   bool torso_touched_ground = false;
   bool legs_touched = false;
   bool finite = true;  // false: a non-finite or runaway value after the step
@@ -61,7 +61,7 @@ class HexapodWorld {
   HexapodWorld& operator=(const HexapodWorld&) = delete;
 
   bool has_leg(int leg) const { return legs_[leg].present; }
-  RobotState Capture(const FootContacts& contacts) const;
+  RobotState Capture(const control::FootContacts& contacts) const;
   // Also forgets the previous-step angles, and takes the state's servo_angle_bias (previous-step
   // servo angle only); `at_rest` restores positions and orientations with zero velocities.
   void Restore(const RobotState& state, bool at_rest = false);
@@ -71,7 +71,7 @@ class HexapodWorld {
   // the servo law reads each joint's angle as it was at the start of the previous step (robdyn's
   // AMotor angle, which ODE refreshes only inside dWorldStep); on the first step of a new or
   // restored world there is no previous step and the current angle stands in for it.
-  StepOutcome Step(const JointTargets& targets, double dt);
+  StepOutcome Step(const control::JointTargets& targets, double dt);
 
   // Optional: when set, the time spent in collision detection and in the stepper is added to it.
   void set_timers(PhysicsTimers* timers) { timers_ = timers; }
@@ -94,7 +94,7 @@ class HexapodWorld {
 
   void BuildTorso();
   void BuildLeg(int leg);
-  void DriveServos(const JointTargets& targets);
+  void DriveServos(const control::JointTargets& targets);
   void CollideWithGround(StepOutcome& outcome);
   bool LegsTouch() const;
   bool StateIsSane() const;
@@ -105,13 +105,13 @@ class HexapodWorld {
   dJointGroupID contact_group_ = nullptr;
   dBodyID torso_ = nullptr;
   dGeomID torso_geom_ = nullptr;
-  std::array<Leg, kLegs> legs_{};
+  std::array<Leg, control::kLegs> legs_{};
   std::vector<dBodyID> bodies_;  // the order of RobotState::bodies
   std::vector<dContact> contact_buffer_;
-  std::array<std::array<double, kJointsPerLeg>, kLegs> previous_angles_{};
+  std::array<std::array<double, kJointsPerLeg>, control::kLegs> previous_angles_{};
   bool previous_angles_valid_ = false;
-  std::array<std::array<double, kJointsPerLeg>, kLegs> angle_bias_{};
+  std::array<std::array<double, kJointsPerLeg>, control::kLegs> angle_bias_{};
   PhysicsTimers* timers_ = nullptr;
 };
 
-}  // namespace evosig
+}  // namespace evosig::sim

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <mutex>
 
-namespace evosig {
+namespace evosig::sim {
 namespace {
 
 std::string Format(const char* prefix, int errnum, const char* msg, va_list ap) {
@@ -46,4 +46,4 @@ void EnsureOdeInitialized() {
   }
 }
 
-}  // namespace evosig
+}  // namespace evosig::sim

@@ -5,7 +5,7 @@
 
 #include <stdexcept>
 
-namespace evosig {
+namespace evosig::sim {
 
 class OdeError : public std::runtime_error {
  public:
@@ -17,4 +17,4 @@ class OdeError : public std::runtime_error {
 // one process non-deterministic, so evosig runs one simulating thread per process.
 void EnsureOdeInitialized();
 
-}  // namespace evosig
+}  // namespace evosig::sim

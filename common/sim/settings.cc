@@ -10,7 +10,7 @@
 
 #include "common/util/fnv1a.h"
 
-namespace evosig {
+namespace evosig::sim {
 
 v1::SimulationSettings DefaultSimulationSettings() {
   constexpr double pi = std::numbers::pi;
@@ -147,8 +147,8 @@ void ValidateSimulationSettings(const v1::SimulationSettings& s) {
 }
 
 std::uint64_t SimulationSettingsHash(const v1::SimulationSettings& s) {
-  std::uint64_t h = kFnv1aOffset;
-  auto mix = [&h](const void* data, std::size_t n) { h = Fnv1a(data, n, h); };
+  std::uint64_t h = util::kFnv1aOffset;
+  auto mix = [&h](const void* data, std::size_t n) { h = util::Fnv1a(data, n, h); };
   const auto* descriptor = s.GetDescriptor();
   const auto* reflection = s.GetReflection();
   for (int i = 0; i < descriptor->field_count(); ++i) {
@@ -191,4 +191,4 @@ int ControlSteps(const v1::SimulationSettings& s) {
   return static_cast<int>(std::ceil(s.duration() / s.control_step() - 1e-9));
 }
 
-}  // namespace evosig
+}  // namespace evosig::sim

@@ -7,7 +7,7 @@
 
 #include "proto/evaluation.pb.h"
 
-namespace evosig {
+namespace evosig::sim {
 
 class InvalidSettings : public std::runtime_error {
  public:
@@ -30,4 +30,4 @@ std::uint64_t SimulationSettingsHash(const v1::SimulationSettings& settings);
 // Number of control steps in one run: the steps at t = 0, dt, 2dt, ... while t < duration (334).
 int ControlSteps(const v1::SimulationSettings& settings);
 
-}  // namespace evosig
+}  // namespace evosig::sim

@@ -8,13 +8,13 @@
 #include "common/sim/settings.h"
 #include "common/sim/stillness.h"
 
-namespace evosig {
+namespace evosig::sim {
 
 RobotState SettleStartState(const v1::SimulationSettings& settings, const std::vector<int>& removed_legs) {
   EnsureOdeInitialized();
   dRandSetSeed(0);
   HexapodWorld world(settings, removed_legs);
-  const JointTargets build_pose{};
+  const control::JointTargets build_pose{};
   StillnessCounter stillness(world.TorsoPosition(), settings.drop_stable_tolerance(), settings.drop_stable_steps());
   StepOutcome outcome;
   std::uint32_t step = 0;
@@ -38,4 +38,4 @@ const RobotState& StartStateCache::Get(const v1::SimulationSettings& settings, c
   return it->second;
 }
 
-}  // namespace evosig
+}  // namespace evosig::sim

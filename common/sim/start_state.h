@@ -10,7 +10,7 @@
 
 #include "common/sim/hexapod_world.h"
 
-namespace evosig {
+namespace evosig::sim {
 
 // Drops a freshly built robot with zero targets at `drop_step` until more than `drop_stable_steps`
 // consecutive steps move the torso less than `drop_stable_tolerance` (at most `drop_max_steps`).
@@ -26,4 +26,4 @@ class StartStateCache {
   std::map<std::pair<std::uint64_t, unsigned>, RobotState> states_;
 };
 
-}  // namespace evosig
+}  // namespace evosig::sim

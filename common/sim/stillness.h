@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdint>
 
-namespace evosig {
+namespace evosig::sim {
 
 class StillnessCounter {
  public:
@@ -29,4 +29,4 @@ class StillnessCounter {
   std::uint32_t still_ = 0;
 };
 
-}  // namespace evosig
+}  // namespace evosig::sim

@@ -5,7 +5,7 @@
 
 #include <fstream>
 
-namespace evosig {
+namespace evosig::transport {
 
 CurveKeyPair GenerateCurveKeyPair() {
   char public_key[41], secret_key[41];
@@ -46,4 +46,4 @@ void WriteKeyPair(const std::filesystem::path& prefix, const CurveKeyPair& pair)
   pub << pair.public_key << '\n';
 }
 
-}  // namespace evosig
+}  // namespace evosig::transport

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace evosig {
+namespace evosig::transport {
 
 class KeyError : public std::runtime_error {
  public:
@@ -25,4 +25,4 @@ std::string ReadKeyFile(const std::filesystem::path& path);
 // Writes PREFIX.pub and PREFIX.key.
 void WriteKeyPair(const std::filesystem::path& prefix, const CurveKeyPair& pair);
 
-}  // namespace evosig
+}  // namespace evosig::transport

@@ -2,7 +2,7 @@
 
 #include <fstream>
 
-namespace evosig {
+namespace evosig::transport {
 
 std::string ReadEndpointFile(const std::string& path) {
   std::ifstream in(path);
@@ -11,4 +11,4 @@ std::string ReadEndpointFile(const std::string& path) {
   return line;
 }
 
-}  // namespace evosig
+}  // namespace evosig::transport

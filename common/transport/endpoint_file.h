@@ -4,9 +4,9 @@
 
 #include <string>
 
-namespace evosig {
+namespace evosig::transport {
 
 // The file's first line, or "" while the file is missing or empty.
 std::string ReadEndpointFile(const std::string& path);
 
-}  // namespace evosig
+}  // namespace evosig::transport

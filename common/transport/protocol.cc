@@ -1,6 +1,6 @@
 #include "common/transport/protocol.h"
 
-namespace evosig {
+namespace evosig::transport {
 
 std::string BuildId() { return EVOSIG_BUILD_ID; }
 
@@ -35,4 +35,4 @@ std::string VersionMismatch(const v1::Envelope& e) {
          std::to_string(kProtocolVersion);
 }
 
-}  // namespace evosig
+}  // namespace evosig::transport

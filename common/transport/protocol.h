@@ -8,7 +8,7 @@
 
 #include "proto/wire.pb.h"
 
-namespace evosig {
+namespace evosig::transport {
 
 inline constexpr std::uint32_t kProtocolVersion = 1;
 // Larger frames are refused by the socket itself (ZMQ_MAXMSGSIZE), so a peer cannot exhaust memory.
@@ -25,4 +25,4 @@ std::string VersionMismatch(const v1::Envelope& envelope);  // empty when it mat
 
 v1::Envelope MakeEnvelope();  // protocol_version set, no body
 
-}  // namespace evosig
+}  // namespace evosig::transport

@@ -10,7 +10,7 @@
 
 #include "common/util/disk_full.h"
 
-namespace evosig {
+namespace evosig::util {
 
 void SyncDirectory(const std::filesystem::path& dir) {
   const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY);
@@ -69,4 +69,4 @@ void AtomicFileWriter::Commit(const std::function<void()>& before_rename) {
   SyncDirectory(path_.parent_path());
 }
 
-}  // namespace evosig
+}  // namespace evosig::util

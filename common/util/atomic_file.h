@@ -8,7 +8,7 @@
 #include <functional>
 #include <string_view>
 
-namespace evosig {
+namespace evosig::util {
 
 // Creates the parent directory if needed. Throws std::runtime_error naming the file on failure.
 // `before_rename`, when given, runs between the fsync and the rename (a test hook).
@@ -38,4 +38,4 @@ class AtomicFileWriter {
 // fsync of a directory, so a rename or an unlink in it is durable.
 void SyncDirectory(const std::filesystem::path& dir);
 
-}  // namespace evosig
+}  // namespace evosig::util

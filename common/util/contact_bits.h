@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-namespace evosig {
+namespace evosig::util {
 
 inline std::size_t PackedBytes(std::size_t entries) { return (entries + 7) / 8; }
 
@@ -34,4 +34,4 @@ inline std::uint32_t HammingDistance(std::string_view a, std::string_view b) {
   return d;
 }
 
-}  // namespace evosig
+}  // namespace evosig::util

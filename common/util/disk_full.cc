@@ -5,7 +5,7 @@
 #include <cerrno>
 #include <string>
 
-namespace evosig {
+namespace evosig::util {
 
 namespace {
 
@@ -30,4 +30,4 @@ std::uint64_t FreeBytes(const std::filesystem::path& path) {
   return static_cast<std::uint64_t>(s.f_bavail) * s.f_frsize;
 }
 
-}  // namespace evosig
+}  // namespace evosig::util

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-namespace evosig {
+namespace evosig::util {
 
 class DiskFull : public std::runtime_error {
  public:
@@ -28,4 +28,4 @@ bool IsNoSpace(int error);
 // existing parent); 0 when it cannot be asked.
 std::uint64_t FreeBytes(const std::filesystem::path& path);
 
-}  // namespace evosig
+}  // namespace evosig::util

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string_view>
 
-namespace evosig {
+namespace evosig::util {
 
 inline constexpr std::uint64_t kFnv1aOffset = 1469598103934665603ULL;
 
@@ -20,4 +20,4 @@ inline std::uint64_t Fnv1a(std::string_view text, std::uint64_t h = kFnv1aOffset
   return Fnv1a(text.data(), text.size(), h);
 }
 
-}  // namespace evosig
+}  // namespace evosig::util

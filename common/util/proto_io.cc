@@ -10,7 +10,7 @@
 #include "common/util/atomic_file.h"
 #include "common/util/disk_full.h"
 
-namespace evosig {
+namespace evosig::util {
 
 std::string ToJson(const google::protobuf::Message& message, bool multiline) {
   google::protobuf::util::JsonPrintOptions options;
@@ -70,4 +70,4 @@ void WriteJsonFile(const std::string& path, const google::protobuf::Message& mes
   }
 }
 
-}  // namespace evosig
+}  // namespace evosig::util

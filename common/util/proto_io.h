@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace evosig {
+namespace evosig::util {
 
 class ProtoIoError : public std::runtime_error {
  public:
@@ -33,4 +33,4 @@ M ReadTextFile(const std::string& path) {
 }
 void WriteJsonFile(const std::string& path, const google::protobuf::Message& message);
 
-}  // namespace evosig
+}  // namespace evosig::util

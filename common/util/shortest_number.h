@@ -6,7 +6,7 @@
 #include <charconv>
 #include <string>
 
-namespace evosig {
+namespace evosig::util {
 
 inline std::string ShortestNumber(double value) {
   char buffer[32];  // the longest shortest form of a double is 24 characters
@@ -14,4 +14,4 @@ inline std::string ShortestNumber(double value) {
   return error == std::errc() ? std::string(buffer, end) : std::string("nan");
 }
 
-}  // namespace evosig
+}  // namespace evosig::util

@@ -7,8 +7,8 @@
 
 #include <string>
 
-namespace evosig {
+namespace evosig::util {
 
 inline void LogToStderr(const std::string& name) { spdlog::set_default_logger(spdlog::stderr_color_mt(name)); }
 
-}  // namespace evosig
+}  // namespace evosig::util

@@ -2,14 +2,14 @@
 
 #include <stdexcept>
 
-namespace evosig {
+namespace evosig::accounting {
 
 void SaveTallies(const EvaluationTallies& tallies,
                  google::protobuf::RepeatedPtrField<v1::EvaluationTallyMessage>* messages) {
   messages->Clear();
   for (const auto& [key, t] : tallies) {
     auto* m = messages->Add();
-    m->set_stage(StageName(key.first));
+    m->set_stage(jobs::StageName(key.first));
     m->set_encoding(key.second);
     m->set_tasks(t.tasks);
     m->set_reused(t.reused);
@@ -22,8 +22,8 @@ void SaveTallies(const EvaluationTallies& tallies,
 EvaluationTallies LoadTallies(const google::protobuf::RepeatedPtrField<v1::EvaluationTallyMessage>& messages) {
   EvaluationTallies tallies;
   for (const auto& m : messages) {
-    Stage stage;
-    if (!StageFromName(m.stage(), stage))
+    jobs::Stage stage;
+    if (!jobs::StageFromName(m.stage(), stage))
       throw std::invalid_argument("evaluation tally of unknown stage '" + m.stage() + "'");
     if (m.reused() > m.tasks()) throw std::invalid_argument("evaluation tally reuses more than its tasks");
     EvaluationTally& t = tallies[{stage, m.encoding()}];
@@ -36,4 +36,4 @@ EvaluationTallies LoadTallies(const google::protobuf::RepeatedPtrField<v1::Evalu
   return tallies;
 }
 
-}  // namespace evosig
+}  // namespace evosig::accounting

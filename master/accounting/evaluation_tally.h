@@ -12,7 +12,7 @@
 #include "master/jobs/job.h"
 #include "proto/usage.pb.h"
 
-namespace evosig {
+namespace evosig::accounting {
 
 struct EvaluationTally {
   std::uint64_t tasks = 0;          // results told to jobs
@@ -24,11 +24,11 @@ struct EvaluationTally {
 
   std::uint64_t evaluated() const { return tasks - reused; }
 };
-using EvaluationTallies = std::map<std::pair<Stage, v1::Encoding>, EvaluationTally>;
+using EvaluationTallies = std::map<std::pair<jobs::Stage, v1::Encoding>, EvaluationTally>;
 
 void SaveTallies(const EvaluationTallies& tallies,
                  google::protobuf::RepeatedPtrField<v1::EvaluationTallyMessage>* messages);
 // Throws std::invalid_argument naming an unknown stage.
 EvaluationTallies LoadTallies(const google::protobuf::RepeatedPtrField<v1::EvaluationTallyMessage>& messages);
 
-}  // namespace evosig
+}  // namespace evosig::accounting

@@ -9,7 +9,7 @@
 
 #include "common/util/atomic_file.h"
 
-namespace evosig {
+namespace evosig::accounting {
 
 namespace {
 double Seconds(const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); }
@@ -30,7 +30,7 @@ std::uint64_t PeakResidentBytes() {
 void WriteUsage(const std::filesystem::path& run_dir, const v1::RunUsage& usage) {
   std::string text;
   google::protobuf::TextFormat::PrintToString(usage, &text);
-  WriteFileAtomically(run_dir / kUsageFileName, "# evosig run usage (proto/usage.proto)\n" + text);
+  util::WriteFileAtomically(run_dir / kUsageFileName, "# evosig run usage (proto/usage.proto)\n" + text);
 }
 
 v1::RunUsage ReadUsage(const std::filesystem::path& run_dir) {
@@ -45,4 +45,4 @@ v1::RunUsage ReadUsage(const std::filesystem::path& run_dir) {
   return usage;
 }
 
-}  // namespace evosig
+}  // namespace evosig::accounting

@@ -6,7 +6,7 @@
 
 #include "proto/usage.pb.h"
 
-namespace evosig {
+namespace evosig::accounting {
 
 inline constexpr const char* kUsageFileName = "usage.textproto";
 
@@ -19,4 +19,4 @@ void WriteUsage(const std::filesystem::path& run_dir, const v1::RunUsage& usage)
 // Throws std::runtime_error naming the file when it is missing or unreadable.
 v1::RunUsage ReadUsage(const std::filesystem::path& run_dir);
 
-}  // namespace evosig
+}  // namespace evosig::accounting

@@ -2,7 +2,7 @@
 
 #include "common/genome/encoding.h"
 
-namespace evosig::schema {
+namespace evosig::analysis::schema {
 
 std::string HeaderLine(const Table& table) {
   std::string line;
@@ -24,11 +24,11 @@ std::string SchemaJson() {
   }
   // The encodings the tables may name, in the order and with the labels the report shows them.
   json += "  \"" + std::string(kEncodingsKey) + "\": [";
-  const auto encodings = RegisteredEncodings();
+  const auto encodings = genome::RegisteredEncodings();
   for (std::size_t i = 0; i < encodings.size(); ++i)
     json += (i ? ", " : "") + std::string("{\"name\": \"") + std::string(encodings[i]->name) + "\", \"label\": \"" +
             std::string(encodings[i]->label.empty() ? encodings[i]->name : encodings[i]->label) + "\"}";
   return json + "]\n}\n";
 }
 
-}  // namespace evosig::schema
+}  // namespace evosig::analysis::schema

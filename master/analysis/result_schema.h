@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-namespace evosig::schema {
+namespace evosig::analysis::schema {
 
 struct Table {
   std::string_view file;  // under results/; '*' and '?' as in a shell pattern
@@ -174,4 +174,4 @@ std::string HeaderLine(const Table& table);
 inline constexpr const char* kEncodingsKey = "encodings";
 std::string SchemaJson();
 
-}  // namespace evosig::schema
+}  // namespace evosig::analysis::schema

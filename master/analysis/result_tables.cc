@@ -23,7 +23,7 @@ bool ReadFlag(const CsvReader& reader, std::size_t column) {
 }  // namespace
 
 EncodingKey::EncodingKey(std::string_view encoding_name)
-    : rank(static_cast<int>(EncodingRank(encoding_name))), name(encoding_name) {}
+    : rank(static_cast<int>(genome::EncodingRank(encoding_name))), name(encoding_name) {}
 
 EvolutionTable ReadEvolution(const std::filesystem::path& csv) {
   CsvReader reader(csv, {column::kEncoding, column::kReplicate, column::kGeneration, column::kChampionDisplacement,

@@ -11,7 +11,7 @@ namespace evosig::analysis {
 namespace {
 
 void RequireBits(std::string_view packed, std::size_t entries, const char* which) {
-  if (packed.size() < PackedBytes(entries))
+  if (packed.size() < util::PackedBytes(entries))
     throw std::invalid_argument(std::string("GaitDiversity: ") + which + " has " + std::to_string(packed.size() * 8) +
                                 " bits, need " + std::to_string(entries));
 }
@@ -36,13 +36,13 @@ Histogram FromCounts(const std::array<std::size_t, K>& counts, std::size_t n) {
 
 Histogram BitHistogram(std::string_view packed, std::size_t entries) {
   std::array<std::size_t, 2> counts{};
-  for (std::size_t k = 0; k < entries; ++k) ++counts[GetBit(packed, k)];
+  for (std::size_t k = 0; k < entries; ++k) ++counts[util::GetBit(packed, k)];
   return FromCounts(counts, entries);
 }
 
 Histogram PairHistogram(std::string_view a, std::string_view b, std::size_t entries) {
   std::array<std::size_t, 4> counts{};
-  for (std::size_t k = 0; k < entries; ++k) ++counts[2 * GetBit(a, k) + GetBit(b, k)];
+  for (std::size_t k = 0; k < entries; ++k) ++counts[2 * util::GetBit(a, k) + util::GetBit(b, k)];
   return FromCounts(counts, entries);
 }
 
@@ -91,7 +91,7 @@ double GaitDiversity(std::string_view a, std::string_view b, std::size_t entries
   const double h_max = std::max(ha, hb);
   if (h_max == 0.0) {
     // Both constant: equal gaits carry no diversity, different constant gaits are fully diverse.
-    return GetBit(a, 0) == GetBit(b, 0) ? 0.0 : 1.0;
+    return util::GetBit(a, 0) == util::GetBit(b, 0) ? 0.0 : 1.0;
   }
   const double mutual_information = ha + hb - CorrectedJointEntropy(a, b, entries);
   return 1.0 - mutual_information / h_max;

@@ -28,7 +28,7 @@ namespace fs = std::filesystem;
 using Outputs = std::map<fs::path, std::string>;
 
 // Round-trip precision, locale-free: identical inputs give identical bytes.
-std::string Num(double v) { return ShortestNumber(v); }
+std::string Num(double v) { return util::ShortestNumber(v); }
 std::string Header(const schema::Table& table) { return schema::HeaderLine(table) + "\n"; }
 std::string IntensityLabel(double k) { return fmt::format("{:g}", k); }
 
@@ -355,11 +355,11 @@ void WriteStatistics(const fs::path& run_dir, const StatisticsOptions& options) 
     out["stats/kruskal_wallis.csv"] = KruskalWallisTable(quantities);
     out["stats/samples.csv"] = SamplesTable(quantities);
   }
-  for (const auto& [relative, content] : out) WriteFileAtomically(results / relative, content);
+  for (const auto& [relative, content] : out) util::WriteFileAtomically(results / relative, content);
   RemoveStaleOutputs(results, out);
   // The one declaration of every table, beside them, for the report script and any other reader.
   std::error_code error;
-  if (fs::is_directory(results, error)) WriteFileAtomically(results / "schema.json", schema::SchemaJson());
+  if (fs::is_directory(results, error)) util::WriteFileAtomically(results / "schema.json", schema::SchemaJson());
   spdlog::info("statistics: wrote {} files under {}", out.size(), results.string());
 }
 

@@ -13,7 +13,7 @@
 #include "common/util/fnv1a.h"
 #include "common/util/proto_io.h"
 
-namespace evosig {
+namespace evosig::checkpoint {
 namespace {
 
 constexpr char kMagic[8] = {'E', 'V', 'O', 'S', 'I', 'G', 'C', 'K'};
@@ -60,7 +60,7 @@ std::string EncodeCheckpoint(const v1::Checkpoint& checkpoint) {
   std::string out(kMagic, sizeof kMagic);
   Put<std::uint32_t>(out, kCheckpointFormatVersion);
   Put<std::uint64_t>(out, payload.size());
-  Put<std::uint64_t>(out, Fnv1a(payload.data(), payload.size()));
+  Put<std::uint64_t>(out, util::Fnv1a(payload.data(), payload.size()));
   out += payload;
   return out;
 }
@@ -81,7 +81,7 @@ v1::Checkpoint DecodeCheckpoint(const std::string& bytes, const std::string& nam
   if (bytes.size() - kHeaderBytes != length)
     throw CheckpointError(
         fmt::format("{} is truncated: {} payload bytes of {}", name, bytes.size() - kHeaderBytes, length));
-  if (Fnv1a(bytes.data() + kHeaderBytes, length) != checksum) throw CheckpointError(name + " fails its checksum");
+  if (util::Fnv1a(bytes.data() + kHeaderBytes, length) != checksum) throw CheckpointError(name + " fails its checksum");
   v1::Checkpoint checkpoint;
   if (!checkpoint.ParseFromArray(bytes.data() + kHeaderBytes, static_cast<int>(length)))
     throw CheckpointError(name + " does not parse as a Checkpoint");
@@ -93,11 +93,11 @@ std::filesystem::path WriteCheckpoint(const std::filesystem::path& dir, const v1
                                       std::uint32_t keep, const std::function<void()>& before_rename) {
   std::filesystem::create_directories(dir);
   const auto path = dir / fmt::format("ckpt-{:010d}.pb", checkpoint.sequence());
-  WriteFileAtomically(path, EncodeCheckpoint(checkpoint), before_rename);
+  util::WriteFileAtomically(path, EncodeCheckpoint(checkpoint), before_rename);
   auto files = CheckpointFiles(dir);
   if (files.size() > keep) {
     for (std::size_t i = 0; i + keep < files.size(); ++i) std::filesystem::remove(files[i].second);
-    SyncDirectory(dir);
+    util::SyncDirectory(dir);
   }
   return path;
 }
@@ -109,7 +109,7 @@ v1::Checkpoint LoadNewestCheckpoint(const std::filesystem::path& dir) {
   for (auto it = files.rbegin(); it != files.rend(); ++it) {
     const std::string name = it->second.string();
     try {
-      return DecodeCheckpoint(ReadWholeFile(name), name);
+      return DecodeCheckpoint(util::ReadWholeFile(name), name);
     } catch (const CheckpointError& e) {
       if (std::string(e.what()).find("newer than this evosig") != std::string::npos) throw;
       spdlog::error("{}; trying the previous checkpoint", e.what());
@@ -118,4 +118,4 @@ v1::Checkpoint LoadNewestCheckpoint(const std::filesystem::path& dir) {
   throw CheckpointError("no valid checkpoint in " + dir.string() + " (every file is corrupt)");
 }
 
-}  // namespace evosig
+}  // namespace evosig::checkpoint

@@ -14,7 +14,7 @@
 
 #include "proto/checkpoint.pb.h"
 
-namespace evosig {
+namespace evosig::checkpoint {
 
 inline constexpr std::uint32_t kCheckpointFormatVersion = 1;
 
@@ -39,4 +39,4 @@ v1::Checkpoint LoadNewestCheckpoint(const std::filesystem::path& dir);
 // The checkpoint files ckpt-N.pb in DIR with their sequence numbers N, oldest first.
 std::vector<std::pair<std::uint64_t, std::filesystem::path>> CheckpointFiles(const std::filesystem::path& dir);
 
-}  // namespace evosig
+}  // namespace evosig::checkpoint

@@ -4,7 +4,7 @@
 #include <ifaddrs.h>
 #include <netinet/in.h>
 
-namespace evosig {
+namespace evosig::cluster {
 
 bool IsLoopbackEndpoint(const std::string& endpoint) {
   if (endpoint.rfind("ipc://", 0) == 0 || endpoint.rfind("inproc://", 0) == 0) return true;
@@ -34,4 +34,4 @@ std::string AdvertisedEndpoint(const std::string& bound) {
   return out;
 }
 
-}  // namespace evosig
+}  // namespace evosig::cluster

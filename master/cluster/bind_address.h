@@ -3,7 +3,7 @@
 
 #include <string>
 
-namespace evosig {
+namespace evosig::cluster {
 
 // tcp://127.x.y.z:..., tcp://localhost:..., tcp://[::1]:..., ipc:// and inproc:// stay on this machine.
 bool IsLoopbackEndpoint(const std::string& endpoint);
@@ -12,4 +12,4 @@ bool IsLoopbackEndpoint(const std::string& endpoint);
 // non-loopback IPv4 address (node names may not resolve on a cluster), or 127.0.0.1 without one.
 std::string AdvertisedEndpoint(const std::string& bound_endpoint);
 
-}  // namespace evosig
+}  // namespace evosig::cluster

@@ -9,7 +9,7 @@
 #include "common/util/contact_bits.h"
 #include "master/cluster/bind_address.h"
 
-namespace evosig {
+namespace evosig::cluster {
 
 namespace {
 
@@ -21,11 +21,11 @@ std::string Printable(const std::string& identity) {
 
 // A result must describe the task it answers; anything else is the worker's failure.
 std::string CheckResult(const v1::EvaluationTask& task, const v1::EvaluationResult& r) {
-  const std::uint32_t rows = static_cast<std::uint32_t>(ControlSteps(task.settings()));
+  const std::uint32_t rows = static_cast<std::uint32_t>(sim::ControlSteps(task.settings()));
   if (r.contact_rows() != rows || r.contact_legs() != 6)
     return "result has a " + std::to_string(r.contact_rows()) + "x" + std::to_string(r.contact_legs()) +
            " contact matrix, expected " + std::to_string(rows) + "x6";
-  if (r.contacts().size() != PackedBytes(static_cast<std::size_t>(rows) * 6))
+  if (r.contacts().size() != util::PackedBytes(static_cast<std::size_t>(rows) * 6))
     return "result's contact bytes have the wrong length";
   if (!r.dead() && !(std::isfinite(r.x()) && std::isfinite(r.y()) && std::isfinite(r.angle_degrees())))
     return "a living result with a non-finite position";
@@ -38,7 +38,7 @@ Broker::Broker(zmq::context_t& context, BrokerSettings settings)
     : settings_(std::move(settings)), socket_(context, zmq::socket_type::router) {
   socket_.set(zmq::sockopt::linger, 0);
   socket_.set(zmq::sockopt::router_mandatory, 1);
-  socket_.set(zmq::sockopt::maxmsgsize, kMaxMessageBytes);
+  socket_.set(zmq::sockopt::maxmsgsize, transport::kMaxMessageBytes);
   socket_.set(zmq::sockopt::sndhwm, 0);
   socket_.set(zmq::sockopt::rcvhwm, 0);
   // Thousands of workers connect at once when a master starts or comes back; with ZeroMQ's default
@@ -120,14 +120,14 @@ void Broker::Receive(std::vector<CompletedTask>& done) {
 
 void Broker::Handle(const std::string& identity, const zmq::message_t& frame, std::vector<CompletedTask>& done) {
   std::string error;
-  auto envelope = Unpack(frame, error);
+  auto envelope = transport::Unpack(frame, error);
   if (!envelope) {
     ++stats_.malformed;
     spdlog::warn("dropped a malformed message from {}: {}", Printable(identity), error);
     return;
   }
   if (envelope->has_hello()) return OnHello(identity, *envelope);
-  if (const std::string mismatch = VersionMismatch(*envelope); !mismatch.empty()) {
+  if (const std::string mismatch = transport::VersionMismatch(*envelope); !mismatch.empty()) {
     ++stats_.malformed;
     spdlog::warn("dropped a message from {}: {}", Printable(identity), mismatch);
     return;
@@ -148,7 +148,7 @@ void Broker::Handle(const std::string& identity, const zmq::message_t& frame, st
   }
   if (worker == workers_.end()) {
     // A worker we forgot (it was frozen, or we restarted): have it register again.
-    auto reconnect = MakeEnvelope();
+    auto reconnect = transport::MakeEnvelope();
     reconnect.mutable_reconnect();
     SendTo(identity, reconnect);
   }
@@ -162,7 +162,7 @@ std::size_t Broker::worker_slots() const {
 
 void Broker::OnHello(const std::string& identity, const v1::Envelope& envelope) {
   const v1::Hello& hello = envelope.hello();
-  std::string reason = VersionMismatch(envelope);
+  std::string reason = transport::VersionMismatch(envelope);
   if (reason.empty() && !settings_.expected_build_id.empty() && hello.build_id() != settings_.expected_build_id)
     reason = "worker build " + hello.build_id() + " differs from the master's build " + settings_.expected_build_id;
   if (reason.empty() && settings_.expected_settings_hash != 0 && hello.surrogate() != settings_.surrogate)
@@ -175,7 +175,7 @@ void Broker::OnHello(const std::string& identity, const v1::Envelope& envelope) 
   if (!reason.empty()) {
     ++stats_.refused;
     spdlog::warn("refused worker {} (pid {} on {}): {}", Printable(identity), hello.pid(), hello.host(), reason);
-    auto refuse = MakeEnvelope();
+    auto refuse = transport::MakeEnvelope();
     refuse.mutable_refuse()->set_reason(reason);
     SendTo(identity, refuse);
     return;
@@ -187,7 +187,7 @@ void Broker::OnHello(const std::string& identity, const v1::Envelope& envelope) 
   w.description = hello.host() + ":" + std::to_string(hello.pid());
   MarkReady(identity, w);
   spdlog::info("worker {} joined (capacity {}); {} connected", w.description, w.capacity, workers_.size());
-  auto welcome = MakeEnvelope();
+  auto welcome = transport::MakeEnvelope();
   welcome.mutable_welcome()->set_heartbeat_interval_ms(settings_.heartbeat_interval_ms);
   welcome.mutable_welcome()->set_liveness(settings_.liveness);
   SendTo(identity, welcome);
@@ -261,7 +261,7 @@ void Broker::MarkReady(const std::string& identity, Worker& worker) {
 bool Broker::SendTo(const std::string& identity, const v1::Envelope& envelope) {
   try {
     socket_.send(zmq::buffer(identity), zmq::send_flags::sndmore | zmq::send_flags::dontwait);
-    socket_.send(Pack(envelope), zmq::send_flags::dontwait);
+    socket_.send(transport::Pack(envelope), zmq::send_flags::dontwait);
     if (auto w = workers_.find(identity); w != workers_.end()) w->second.last_sent = Clock::now();
     return true;
   } catch (const zmq::error_t& e) {
@@ -289,7 +289,7 @@ void Broker::Dispatch() {
     }
     // The task is lent to the envelope, not copied: a deep copy of every genome was a fifth of the
     // master's time at 2,000 workers (malloc, protobuf merge and destroy).
-    auto envelope = MakeEnvelope();
+    auto envelope = transport::MakeEnvelope();
     envelope.unsafe_arena_set_allocated_task(&t->second.task);
     bool sent = false;
     {
@@ -328,7 +328,7 @@ void Broker::Maintain(std::vector<CompletedTask>& done) {
     }
     // A worker that was sent a task within the interval has heard from us: no heartbeat needed.
     if (now - worker.last_sent >= interval) {
-      auto envelope = MakeEnvelope();
+      auto envelope = transport::MakeEnvelope();
       envelope.mutable_heartbeat();
       SendTo(identity, envelope);
     }
@@ -372,13 +372,13 @@ void Broker::Forget(const std::string& identity, const std::string& why, std::ve
 }
 
 void Broker::ShutdownWorkers(const std::string& reason) {
-  auto shutdown = MakeEnvelope();
+  auto shutdown = transport::MakeEnvelope();
   shutdown.mutable_shutdown()->set_reason(reason);
   SendToEveryWorkerBeforeClosing(shutdown);
 }
 
 void Broker::TellWorkersRestarting(const std::string& reason) {
-  auto restarting = MakeEnvelope();
+  auto restarting = transport::MakeEnvelope();
   restarting.mutable_restarting()->set_reason(reason);
   SendToEveryWorkerBeforeClosing(restarting);
 }
@@ -390,4 +390,4 @@ void Broker::SendToEveryWorkerBeforeClosing(const v1::Envelope& envelope) {
   socket_.set(zmq::sockopt::linger, 2000);
 }
 
-}  // namespace evosig
+}  // namespace evosig::cluster

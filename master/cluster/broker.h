@@ -23,7 +23,7 @@
 #include "proto/evaluation.pb.h"
 #include "proto/wire.pb.h"
 
-namespace evosig {
+namespace evosig::cluster {
 
 // A connected worker as the status file shows it (read-only view).
 struct WorkerView {
@@ -114,4 +114,4 @@ class Broker : public TaskEvaluator {
   BrokerStats stats_;
 };
 
-}  // namespace evosig
+}  // namespace evosig::cluster

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-namespace evosig {
+namespace evosig::cluster {
 
 // A loopback bind on an ephemeral port: the default for a master with local workers only.
 inline constexpr const char* kLoopbackEphemeralBind = "tcp://127.0.0.1:0";
@@ -30,4 +30,4 @@ struct BrokerSettings {
   std::string curve_secret_key;
 };
 
-}  // namespace evosig
+}  // namespace evosig::cluster

@@ -11,7 +11,7 @@
 
 #include "proto/evaluation.pb.h"
 
-namespace evosig {
+namespace evosig::cluster {
 
 struct CompletedTask {
   std::uint64_t task_id = 0;
@@ -33,4 +33,4 @@ class TaskEvaluator {
   virtual std::size_t worker_slots() const = 0;
 };
 
-}  // namespace evosig
+}  // namespace evosig::cluster

@@ -7,7 +7,7 @@
 
 #include "common/transport/curve_keys.h"
 
-namespace evosig {
+namespace evosig::cluster {
 
 ZapAuthenticator::ZapAuthenticator(zmq::context_t& context, std::filesystem::path authorized_dir)
     : socket_(context, zmq::socket_type::rep), dir_(std::move(authorized_dir)) {
@@ -29,8 +29,8 @@ void ZapAuthenticator::Reload() {
   for (const auto& entry : std::filesystem::directory_iterator(dir_)) {
     if (entry.path().extension() != ".pub") continue;
     try {
-      keys_.insert(ReadKeyFile(entry.path()));
-    } catch (const KeyError& e) {
+      keys_.insert(transport::ReadKeyFile(entry.path()));
+    } catch (const transport::KeyError& e) {
       spdlog::warn("ignoring authorized key: {}", e.what());
     }
   }
@@ -83,4 +83,4 @@ void ZapAuthenticator::Serve() {
   }
 }
 
-}  // namespace evosig
+}  // namespace evosig::cluster

@@ -11,7 +11,7 @@
 #include <thread>
 #include <zmq.hpp>
 
-namespace evosig {
+namespace evosig::cluster {
 
 class ZapAuthenticator {
  public:
@@ -33,4 +33,4 @@ class ZapAuthenticator {
   std::thread thread_;
 };
 
-}  // namespace evosig
+}  // namespace evosig::cluster

@@ -14,7 +14,7 @@
 #include "master/jobs/results_merge.h"
 #include "master/report/report_command.h"
 
-namespace evosig {
+namespace evosig::commands {
 namespace {
 
 namespace fs = std::filesystem;
@@ -44,8 +44,9 @@ std::string Differences(const v1::ExperimentConfig& a, const v1::ExperimentConfi
 v1::ExperimentConfig LoadPart(const fs::path& dir) {
   if (!fs::exists(dir / "config.textproto"))
     throw BadParts(dir.string() + " is not a run directory (no config.textproto)");
-  if (!RunFinished(dir)) throw BadParts(dir.string() + " has not finished: finish it (`evosig-master resume`) first");
-  return LoadConfigFile((dir / "config.textproto").string());
+  if (!report::RunFinished(dir))
+    throw BadParts(dir.string() + " has not finished: finish it (`evosig-master resume`) first");
+  return config::LoadConfigFile((dir / "config.textproto").string());
 }
 
 // Copies every file of `from` into `to`; a file already there is a collision (two parts ran one job).
@@ -73,12 +74,12 @@ v1::ExperimentConfig MergedConfig(const MergeOptions& options, const std::vector
     for (int e : parts[i].encodings()) {
       if (!seen.insert(e).second)
         throw BadParts(fmt::format("encoding {} is in two parts (the second: {})",
-                                   EncodingName(static_cast<v1::Encoding>(e)), options.parts[i].string()));
+                                   genome::EncodingName(static_cast<v1::Encoding>(e)), options.parts[i].string()));
       merged.add_encodings(static_cast<v1::Encoding>(e));
     }
   }
   if (options.config_file.empty()) return merged;
-  v1::ExperimentConfig whole = LoadConfigFile(options.config_file);
+  v1::ExperimentConfig whole = config::LoadConfigFile(options.config_file);
   if (const std::string differ = Differences(Shared(whole), Shared(merged)); !differ.empty())
     throw BadParts(fmt::format("the parts are not runs of {}: {}", options.config_file, differ));
   std::set<int> wanted(whole.encodings().begin(), whole.encodings().end());
@@ -105,20 +106,21 @@ int MergeCommand(const MergeOptions& options) {
     for (const auto& dir : options.parts)
       for (const char* folder : {"parts", "champions", "recovery"})
         CopyFiles(dir / "results" / folder, options.out / "results" / folder);
-    if (merged.surrogate()) WriteFileAtomically(options.out / "results" / kSurrogateMarkerFile, kSurrogateMarkerText);
-    WriteFileAtomically(options.out / "config.textproto", ConfigToText(merged));
-    MergeResults(ExperimentContext(merged, options.out));
+    if (merged.surrogate())
+      util::WriteFileAtomically(options.out / "results" / eval::kSurrogateMarkerFile, eval::kSurrogateMarkerText);
+    util::WriteFileAtomically(options.out / "config.textproto", config::ConfigToText(merged));
+    jobs::MergeResults(config::ExperimentContext(merged, options.out));
     spdlog::info("merged {} parts ({} encodings x {} replicates) into {}", options.parts.size(),
                  merged.encodings_size(), merged.replicates(), (options.out / "results").string());
   } catch (const BadParts& e) {
     spdlog::error("merge: {}", e.what());
     return 2;
-  } catch (const InvalidConfig& e) {
+  } catch (const config::InvalidConfig& e) {
     spdlog::error("merge: {}", e.what());
     return 2;
   }
   if (!options.report) return 0;
-  return ReportCommand(options.out, options.python);
+  return report::ReportCommand(options.out, options.python);
 }
 
-}  // namespace evosig
+}  // namespace evosig::commands

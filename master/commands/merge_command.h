@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace evosig {
+namespace evosig::commands {
 
 struct MergeOptions {
   std::filesystem::path out;
@@ -26,4 +26,4 @@ struct MergeOptions {
 // 0 merged (and reported), 1 failure, 2 parts that do not belong together (the error says why).
 int MergeCommand(const MergeOptions& options);
 
-}  // namespace evosig
+}  // namespace evosig::commands

@@ -14,7 +14,7 @@
 #include "common/util/proto_io.h"
 #include "master/run/progress.h"
 
-namespace evosig {
+namespace evosig::commands {
 namespace {
 
 std::string LocalTime(double unix_seconds) {
@@ -41,7 +41,7 @@ const char* StateName(v1::RunState state) {
 
 // Seconds with a tenth under a minute, then as FormatDuration writes them.
 std::string FormatHeardAge(double seconds) {
-  return seconds < 60 ? fmt::format("{:.1f} s", seconds) : FormatDuration(seconds);
+  return seconds < 60 ? fmt::format("{:.1f} s", seconds) : run::FormatDuration(seconds);
 }
 
 }  // namespace
@@ -51,7 +51,7 @@ bool StatusIsStale(const v1::RunStatus& s, double now_unix) {
   const double limit = std::max(kStaleMinimumSeconds, kStaleIntervals * s.update_interval_seconds());
   if (now_unix - s.updated_unix() > limit) return true;
   // On the master's own host a vanished process is known at once.
-  return s.host() == HostName() && s.pid() > 0 && kill(static_cast<pid_t>(s.pid()), 0) != 0 && errno == ESRCH;
+  return s.host() == util::HostName() && s.pid() > 0 && kill(static_cast<pid_t>(s.pid()), 0) != 0 && errno == ESRCH;
 }
 
 std::string FormatStatus(const v1::RunStatus& s, double now) {
@@ -65,10 +65,10 @@ std::string FormatStatus(const v1::RunStatus& s, double now) {
         "state:       NOT RUNNING: the status says running but was last written {} ago ({}) by pid {} on {};\n"
         "             the master was killed or its machine stopped. `evosig-master resume {}` continues from the\n"
         "             last checkpoint.\n",
-        FormatDuration(age), LocalTime(s.updated_unix()), s.pid(), s.host(), s.run_dir());
+        run::FormatDuration(age), LocalTime(s.updated_unix()), s.pid(), s.host(), s.run_dir());
   else
     out += fmt::format("state:       {} (updated {} ago, {}; master pid {} on {})\n", StateName(s.state()),
-                       FormatDuration(age), LocalTime(s.updated_unix()), s.pid(), s.host());
+                       run::FormatDuration(age), LocalTime(s.updated_unix()), s.pid(), s.host());
   if (s.state() == v1::RUN_STATE_STOPPED)
     out += fmt::format("             continue with `evosig-master resume {}`\n", s.run_dir());
   const auto& e = s.evaluations();
@@ -78,13 +78,13 @@ std::string FormatStatus(const v1::RunStatus& s, double now) {
                   100.0 * e.reused() / std::max<std::uint64_t>(e.done(), 1), e.failed(), e.this_session());
   out += fmt::format("rate:        {:.1f} evals/s over the last minute, {:.1f} overall (this session, {})\n",
                      s.evals_per_second_last_minute(), s.evals_per_second_overall(),
-                     FormatDuration(s.updated_unix() - s.started_unix()));
+                     run::FormatDuration(s.updated_unix() - s.started_unix()));
   if (s.state() == v1::RUN_STATE_RUNNING && !stale)
-    out += fmt::format("ETA:         {}\n", s.eta_seconds() < 0 ? "?" : FormatDuration(s.eta_seconds()));
+    out += fmt::format("ETA:         {}\n", s.eta_seconds() < 0 ? "?" : run::FormatDuration(s.eta_seconds()));
   if (s.has_last_checkpoint())
     out += fmt::format("checkpoint:  #{} written {} ({} ago)\n", s.last_checkpoint().sequence(),
                        LocalTime(s.last_checkpoint().written_unix()),
-                       FormatDuration(now - s.last_checkpoint().written_unix()));
+                       run::FormatDuration(now - s.last_checkpoint().written_unix()));
   out += "stages (runs finished/total; generations being made):\n";
   for (const auto& st : s.stages()) {
     out += fmt::format("  {:<10} {:<8} {:>3}/{:<3}", st.stage(), st.encoding(), st.runs_finished(), st.runs_total());
@@ -120,7 +120,7 @@ int StatusCommand(const std::filesystem::path& run_dir) {
   }
   v1::RunStatus status;
   try {
-    status = ReadJsonFile<v1::RunStatus>(path.string());
+    status = util::ReadJsonFile<v1::RunStatus>(path.string());
   } catch (const std::exception& e) {
     spdlog::error("cannot read {}: {}", path.string(), e.what());
     return 2;
@@ -130,4 +130,4 @@ int StatusCommand(const std::filesystem::path& run_dir) {
   return status.state() == v1::RUN_STATE_RUNNING && !StatusIsStale(status, now) ? 0 : 1;
 }
 
-}  // namespace evosig
+}  // namespace evosig::commands

@@ -7,7 +7,7 @@
 
 #include "proto/status.pb.h"
 
-namespace evosig {
+namespace evosig::commands {
 
 // A status still marked running whose last update is older than this many update intervals (or
 // whose master process is gone, when it ran on this host) is stale: the master is not running.
@@ -22,4 +22,4 @@ std::string FormatStatus(const v1::RunStatus& status, double now_unix);
 // readable status.json.
 int StatusCommand(const std::filesystem::path& run_dir);
 
-}  // namespace evosig
+}  // namespace evosig::commands

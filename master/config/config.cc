@@ -10,7 +10,7 @@
 #include "common/util/proto_io.h"
 #include "master/cluster/broker_settings.h"
 
-namespace evosig {
+namespace evosig::config {
 namespace {
 
 v1::ExperimentConfig PaperPreset() {
@@ -18,7 +18,7 @@ v1::ExperimentConfig PaperPreset() {
   c.set_preset("paper");
   c.set_name("paper");
   c.set_seed(1);
-  for (auto e : AllEncodings()) c.add_encodings(e);
+  for (auto e : genome::AllEncodings()) c.add_encodings(e);
   c.set_replicates(20);
   c.mutable_evolution()->set_population_size(100);
   c.mutable_evolution()->set_generations(8000);
@@ -51,7 +51,7 @@ v1::ExperimentConfig PaperPreset() {
   o->set_angle_resolution(0.01);
   o->set_dead_value(-10000);
   o->set_champion_max_angle_degrees(1.0);
-  *c.mutable_simulation() = DefaultSimulationSettings();
+  *c.mutable_simulation() = sim::DefaultSimulationSettings();
   auto* s = c.mutable_signature();
   s->set_enabled(true);
   s->set_mutants(1000);
@@ -67,7 +67,7 @@ v1::ExperimentConfig PaperPreset() {
   r->set_threshold(0.85);
   r->set_intensity(1.0);
   auto* k = c.mutable_cluster();
-  const BrokerSettings broker;
+  const cluster::BrokerSettings broker;
   k->set_heartbeat_interval_ms(broker.heartbeat_interval_ms);
   k->set_liveness(broker.liveness);
   k->set_task_timeout_seconds(broker.task_timeout_seconds);
@@ -132,8 +132,8 @@ v1::ExperimentConfig Preset(const std::string& name) {
 v1::ExperimentConfig ConfigFromText(const std::string& text, const std::string& source_name) {
   v1::ExperimentConfig overrides;
   try {
-    ParseText(text, overrides, source_name);
-  } catch (const ProtoIoError& e) {
+    util::ParseText(text, overrides, source_name);
+  } catch (const util::ProtoIoError& e) {
     throw InvalidConfig(e.what());
   }
   v1::ExperimentConfig config = Preset(overrides.preset().empty() ? "paper" : overrides.preset());
@@ -144,7 +144,7 @@ v1::ExperimentConfig ConfigFromText(const std::string& text, const std::string& 
   const std::string preset = config.preset();
   config.MergeFrom(overrides);
   if (overrides.preset().empty()) config.set_preset(preset);
-  *config.mutable_simulation() = CompleteSimulationSettings(config.simulation());
+  *config.mutable_simulation() = sim::CompleteSimulationSettings(config.simulation());
   ValidateConfig(config);
   return config;
 }
@@ -152,8 +152,8 @@ v1::ExperimentConfig ConfigFromText(const std::string& text, const std::string& 
 v1::ExperimentConfig LoadConfigFile(const std::string& path) {
   std::string text;
   try {
-    text = ReadWholeFile(path);
-  } catch (const ProtoIoError& e) {
+    text = util::ReadWholeFile(path);
+  } catch (const util::ProtoIoError& e) {
     throw InvalidConfig(std::string("cannot read the config: ") + e.what());
   }
   return ConfigFromText(text, path);
@@ -163,10 +163,10 @@ void ValidateConfig(const v1::ExperimentConfig& c) {
   if (c.encodings_size() == 0) Bad("encodings", "is empty");
   std::set<int> seen;
   for (int e : c.encodings()) {
-    if (EncodingName(static_cast<v1::Encoding>(e)) == "unknown")
+    if (genome::EncodingName(static_cast<v1::Encoding>(e)) == "unknown")
       Bad("encodings", "has an unknown encoding " + std::to_string(e));
     if (!seen.insert(e).second)
-      Bad("encodings", "lists " + std::string(EncodingName(static_cast<v1::Encoding>(e))) + " twice");
+      Bad("encodings", "lists " + std::string(genome::EncodingName(static_cast<v1::Encoding>(e))) + " twice");
   }
   if (c.replicates() < 1 || c.replicates() > 10000) Bad("replicates", "must be in [1, 10000]");
   const auto& ev = c.evolution();
@@ -194,10 +194,10 @@ void ValidateConfig(const v1::ExperimentConfig& c) {
   Probability(n.delete_connection_probability(), "cppn_variation.delete_connection_probability");
   Probability(n.add_neuron_probability(), "cppn_variation.add_neuron_probability");
   Probability(n.delete_neuron_probability(), "cppn_variation.delete_neuron_probability");
-  if (n.max_neurons() < 8 || n.max_neurons() > static_cast<std::uint32_t>(kMaxCppnNeurons))
-    Bad("cppn_variation.max_neurons", "must be in [8, " + std::to_string(kMaxCppnNeurons) + "]");
-  if (n.max_connections() < 16 || n.max_connections() > static_cast<std::uint32_t>(kMaxCppnConnections))
-    Bad("cppn_variation.max_connections", "must be in [16, " + std::to_string(kMaxCppnConnections) + "]");
+  if (n.max_neurons() < 8 || n.max_neurons() > static_cast<std::uint32_t>(genome::kMaxCppnNeurons))
+    Bad("cppn_variation.max_neurons", "must be in [8, " + std::to_string(genome::kMaxCppnNeurons) + "]");
+  if (n.max_connections() < 16 || n.max_connections() > static_cast<std::uint32_t>(genome::kMaxCppnConnections))
+    Bad("cppn_variation.max_connections", "must be in [16, " + std::to_string(genome::kMaxCppnConnections) + "]");
   if (!n.has_add_connection_duplicates()) Bad("cppn_variation.add_connection_duplicates", "is missing");
   const auto& o = c.objectives();
   if (!std::isfinite(o.goal_x()) || !std::isfinite(o.goal_y())) Bad("objectives.goal_x/goal_y", "must be finite");
@@ -205,8 +205,8 @@ void ValidateConfig(const v1::ExperimentConfig& c) {
   if (!std::isfinite(o.dead_value())) Bad("objectives.dead_value", "must be finite");
   if (!(o.champion_max_angle_degrees() >= 0)) Bad("objectives.champion_max_angle_degrees", "must be >= 0");
   try {
-    ValidateSimulationSettings(c.simulation());
-  } catch (const InvalidSettings& e) {
+    sim::ValidateSimulationSettings(c.simulation());
+  } catch (const sim::InvalidSettings& e) {
     throw InvalidConfig(std::string("config field 'simulation': ") + e.what());
   }
   const auto& s = c.signature();
@@ -302,8 +302,8 @@ hexapod::ChampionSettings ChampionSettingsOf(const v1::ExperimentConfig& c) {
   return s;
 }
 
-BrokerSettings BrokerSettingsOf(const v1::ExperimentConfig& c) {
-  BrokerSettings b;
+cluster::BrokerSettings BrokerSettingsOf(const v1::ExperimentConfig& c) {
+  cluster::BrokerSettings b;
   b.heartbeat_interval_ms = c.cluster().heartbeat_interval_ms();
   b.liveness = c.cluster().liveness();
   b.task_timeout_seconds = c.cluster().task_timeout_seconds();
@@ -311,4 +311,4 @@ BrokerSettings BrokerSettingsOf(const v1::ExperimentConfig& c) {
   return b;
 }
 
-}  // namespace evosig
+}  // namespace evosig::config

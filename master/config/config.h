@@ -12,7 +12,7 @@
 #include "master/hexapod/hexapod_objectives.h"
 #include "proto/experiment.pb.h"
 
-namespace evosig {
+namespace evosig::config {
 
 class InvalidConfig : public std::runtime_error {
  public:
@@ -36,6 +36,6 @@ std::string ConfigToText(const v1::ExperimentConfig& config);
 hexapod::GenomeVariationSettings VariationSettings(const v1::ExperimentConfig& config);
 hexapod::HexapodObjectiveSettings ObjectiveSettings(const v1::ExperimentConfig& config);
 hexapod::ChampionSettings ChampionSettingsOf(const v1::ExperimentConfig& config);
-BrokerSettings BrokerSettingsOf(const v1::ExperimentConfig& config);
+cluster::BrokerSettings BrokerSettingsOf(const v1::ExperimentConfig& config);
 
-}  // namespace evosig
+}  // namespace evosig::config

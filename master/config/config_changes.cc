@@ -5,7 +5,7 @@
 
 #include "master/config/config.h"
 
-namespace evosig {
+namespace evosig::config {
 namespace {
 
 using google::protobuf::util::MessageDifferencer;
@@ -74,4 +74,4 @@ std::vector<std::string> ResumeConfigChanges(const v1::Checkpoint& checkpoint, c
   return collector.paths;
 }
 
-}  // namespace evosig
+}  // namespace evosig::config

@@ -7,10 +7,10 @@
 
 #include "proto/checkpoint.pb.h"
 
-namespace evosig {
+namespace evosig::config {
 
 // The changed fields of `wanted` against the checkpoint's config, as field paths. Throws
 // InvalidConfig naming the first unsafe one.
 std::vector<std::string> ResumeConfigChanges(const v1::Checkpoint& checkpoint, const v1::ExperimentConfig& wanted);
 
-}  // namespace evosig
+}  // namespace evosig::config

@@ -6,7 +6,7 @@
 #include "common/util/fnv1a.h"
 #include "master/config/config.h"
 
-namespace evosig {
+namespace evosig::config {
 
 ExperimentContext::ExperimentContext(v1::ExperimentConfig c, std::filesystem::path dir)
     : config(std::move(c)),
@@ -19,9 +19,9 @@ ExperimentContext::ExperimentContext(v1::ExperimentConfig c, std::filesystem::pa
 
 std::uint64_t ExperimentContext::SeedFor(const std::string& key) const {
   // FNV-1a of the key, then mixed with the experiment seed: stable across builds and platforms.
-  return DeriveSeed(config.seed(), Fnv1a(key));
+  return random::DeriveSeed(config.seed(), util::Fnv1a(key));
 }
 
 std::string ReplicateLabel(std::uint32_t replicate) { return fmt::format("r{:02d}", replicate); }
 
-}  // namespace evosig
+}  // namespace evosig::config

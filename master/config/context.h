@@ -11,7 +11,7 @@
 #include "master/hexapod/hexapod_objectives.h"
 #include "proto/experiment.pb.h"
 
-namespace evosig {
+namespace evosig::config {
 
 struct ExperimentContext {
   explicit ExperimentContext(v1::ExperimentConfig config, std::filesystem::path run_dir);
@@ -31,4 +31,4 @@ struct ExperimentContext {
 // "r03"-style replicate label used in keys and file names.
 std::string ReplicateLabel(std::uint32_t replicate);
 
-}  // namespace evosig
+}  // namespace evosig::config

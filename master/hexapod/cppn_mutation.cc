@@ -12,24 +12,25 @@
 namespace evosig::hexapod {
 namespace {
 
-constexpr double kWeightRange = kCppnWeightMax - kCppnWeightMin;
+constexpr double kWeightRange = genome::kCppnWeightMax - genome::kCppnWeightMin;
 
-void MutateWeights(v1::Cppn& cppn, const CppnMutationSettings& s, double intensity, Rng& rng) {
+void MutateWeights(v1::Cppn& cppn, const CppnMutationSettings& s, double intensity, random::Rng& rng) {
   const double p = moea::ScaledProbability(s.weight_probability, intensity);
   for (auto& c : *cppn.mutable_connections()) {
     if (!rng.Bernoulli(p)) continue;
-    const double gene = (c.weight() - kCppnWeightMin) / kWeightRange;
+    const double gene = (c.weight() - genome::kCppnWeightMin) / kWeightRange;
     const double mutated = moea::PolynomialMutate(gene, 0.0, 1.0, s.weight_eta, moea::PolynomialForm::kSimple,
                                                   intensity, rng, s.intensity_reading);
-    c.set_weight(std::clamp(mutated * kWeightRange + kCppnWeightMin, kCppnWeightMin, kCppnWeightMax));
+    c.set_weight(
+        std::clamp(mutated * kWeightRange + genome::kCppnWeightMin, genome::kCppnWeightMin, genome::kCppnWeightMax));
   }
 }
 
-void MutateActivations(v1::Genome& genome, const CppnMutationSettings& s, double intensity, Rng& rng) {
+void MutateActivations(v1::Genome& genome, const CppnMutationSettings& s, double intensity, random::Rng& rng) {
   const double p = moea::ScaledProbability(s.activation_probability, intensity);
   for (auto& n : *genome.mutable_cppn()->mutable_neurons()) {
     if (n.role() == v1::NEURON_ROLE_INPUT) continue;
-    if (rng.Bernoulli(p)) n.set_activation(RandomActivation(genome.encoding(), rng));
+    if (rng.Bernoulli(p)) n.set_activation(genome::RandomActivation(genome.encoding(), rng));
   }
 }
 
@@ -55,7 +56,7 @@ Graph BuildGraph(const v1::Cppn& cppn) {
   return g;
 }
 
-void AddConnection(v1::Cppn& cppn, const CppnMutationSettings& s, Rng& rng) {
+void AddConnection(v1::Cppn& cppn, const CppnMutationSettings& s, random::Rng& rng) {
   if (cppn.connections_size() >= s.max_connections) return;
   std::vector<int> sources;
   for (int i = 0; i < cppn.neurons_size(); ++i)
@@ -89,16 +90,16 @@ void AddConnection(v1::Cppn& cppn, const CppnMutationSettings& s, Rng& rng) {
   auto* c = cppn.add_connections();
   c->set_source(cppn.neurons(source).id());
   c->set_target(cppn.neurons(target).id());
-  c->set_weight(rng.Uniform(kCppnWeightMin, kCppnWeightMax));
+  c->set_weight(rng.Uniform(genome::kCppnWeightMin, genome::kCppnWeightMax));
 }
 
-void DeleteConnection(v1::Cppn& cppn, Rng& rng) {
+void DeleteConnection(v1::Cppn& cppn, random::Rng& rng) {
   if (cppn.connections_size() == 0) return;
   const int victim = static_cast<int>(rng.Below(static_cast<std::uint64_t>(cppn.connections_size())));
   cppn.mutable_connections()->erase(cppn.mutable_connections()->begin() + victim);
 }
 
-void AddNeuron(v1::Genome& genome, const CppnMutationSettings& s, Rng& rng) {
+void AddNeuron(v1::Genome& genome, const CppnMutationSettings& s, random::Rng& rng) {
   v1::Cppn& cppn = *genome.mutable_cppn();
   if (cppn.connections_size() == 0 || cppn.neurons_size() >= s.max_neurons ||
       cppn.connections_size() + 1 > s.max_connections)
@@ -112,7 +113,7 @@ void AddNeuron(v1::Genome& genome, const CppnMutationSettings& s, Rng& rng) {
   auto* neuron = cppn.add_neurons();
   neuron->set_id(id);
   neuron->set_role(v1::NEURON_ROLE_HIDDEN);
-  neuron->set_activation(RandomActivation(genome.encoding(), rng));
+  neuron->set_activation(genome::RandomActivation(genome.encoding(), rng));
 
   auto* in = cppn.add_connections();
   in->set_source(old.source());
@@ -124,7 +125,7 @@ void AddNeuron(v1::Genome& genome, const CppnMutationSettings& s, Rng& rng) {
   out->set_weight(old.weight());
 }
 
-void DeleteNeuron(v1::Cppn& cppn, Rng& rng) {
+void DeleteNeuron(v1::Cppn& cppn, random::Rng& rng) {
   std::vector<int> hidden;
   for (int i = 0; i < cppn.neurons_size(); ++i)
     if (cppn.neurons(i).role() == v1::NEURON_ROLE_HIDDEN) hidden.push_back(i);
@@ -140,7 +141,7 @@ void DeleteNeuron(v1::Cppn& cppn, Rng& rng) {
 
 }  // namespace
 
-void MutateCppn(v1::Genome& genome, const CppnMutationSettings& settings, double intensity, Rng& rng) {
+void MutateCppn(v1::Genome& genome, const CppnMutationSettings& settings, double intensity, random::Rng& rng) {
   v1::Cppn& cppn = *genome.mutable_cppn();
   MutateWeights(cppn, settings, intensity, rng);
   MutateActivations(genome, settings, intensity, rng);

@@ -37,13 +37,13 @@ struct CppnMutationSettings {
   double add_neuron_probability = 0.05;
   double delete_neuron_probability = 0.01;
   // Structural additions stop at these sizes, so a genome never exceeds what a worker accepts.
-  int max_neurons = kMaxCppnNeurons;
-  int max_connections = kMaxCppnConnections;
+  int max_neurons = genome::kMaxCppnNeurons;
+  int max_connections = genome::kMaxCppnConnections;
   bool add_connection_duplicates = true;
   moea::IntensityReading intensity_reading = moea::IntensityReading::kScalesStep;
 };
 
 // `genome` must be a valid CPPN genome (its encoding selects the activation functions).
-void MutateCppn(v1::Genome& genome, const CppnMutationSettings& settings, double intensity, Rng& rng);
+void MutateCppn(v1::Genome& genome, const CppnMutationSettings& settings, double intensity, random::Rng& rng);
 
 }  // namespace evosig::hexapod

@@ -16,16 +16,16 @@ std::span<double> Genes(v1::Genome& genome) {
 }  // namespace
 
 std::pair<v1::Genome, v1::Genome> CrossGenomes(const v1::Genome& a, const v1::Genome& b,
-                                               const GenomeVariationSettings& settings, Rng& rng) {
+                                               const GenomeVariationSettings& settings, random::Rng& rng) {
   if (a.encoding() != b.encoding()) throw std::invalid_argument("crossover of two encodings");
   std::pair<v1::Genome, v1::Genome> children{a, b};
-  if (!TraitsOf(a.encoding()).uses_cppn)
+  if (!genome::TraitsOf(a.encoding()).uses_cppn)
     moea::CrossRealGenes(Genes(children.first), Genes(children.second), settings.direct, rng);
   return children;
 }
 
-void MutateGenome(v1::Genome& genome, const GenomeVariationSettings& settings, double intensity, Rng& rng) {
-  if (TraitsOf(genome.encoding()).uses_cppn)
+void MutateGenome(v1::Genome& genome, const GenomeVariationSettings& settings, double intensity, random::Rng& rng) {
+  if (genome::TraitsOf(genome.encoding()).uses_cppn)
     MutateCppn(genome, settings.cppn, intensity, rng);
   else
     moea::MutateRealGenes(Genes(genome), settings.direct, intensity, rng);
@@ -33,15 +33,18 @@ void MutateGenome(v1::Genome& genome, const GenomeVariationSettings& settings, d
 
 GenomeVariation::GenomeVariation(v1::Encoding encoding, GenomeVariationSettings settings, double intensity)
     : encoding_(encoding), settings_(settings), intensity_(intensity) {
-  TraitsOf(encoding);  // throws for an unknown encoding
+  genome::TraitsOf(encoding);  // throws for an unknown encoding
 }
 
-v1::Genome GenomeVariation::Random(Rng& rng) const { return RandomGenome(encoding_, rng); }
+v1::Genome GenomeVariation::Random(random::Rng& rng) const { return genome::RandomGenome(encoding_, rng); }
 
-std::pair<v1::Genome, v1::Genome> GenomeVariation::Cross(const v1::Genome& a, const v1::Genome& b, Rng& rng) const {
+std::pair<v1::Genome, v1::Genome> GenomeVariation::Cross(const v1::Genome& a, const v1::Genome& b,
+                                                         random::Rng& rng) const {
   return CrossGenomes(a, b, settings_, rng);
 }
 
-void GenomeVariation::Mutate(v1::Genome& genome, Rng& rng) const { MutateGenome(genome, settings_, intensity_, rng); }
+void GenomeVariation::Mutate(v1::Genome& genome, random::Rng& rng) const {
+  MutateGenome(genome, settings_, intensity_, rng);
+}
 
 }  // namespace evosig::hexapod

@@ -19,18 +19,18 @@ struct GenomeVariationSettings {
 // The children of a and b (same encoding). Direct: SBX on the genes with the pair probability;
 // CPPN: copies of a and b.
 std::pair<v1::Genome, v1::Genome> CrossGenomes(const v1::Genome& a, const v1::Genome& b,
-                                               const GenomeVariationSettings& settings, Rng& rng);
+                                               const GenomeVariationSettings& settings, random::Rng& rng);
 
 // One application of the mutation operator at intensity k (protocol §4; k = 1 during evolution).
-void MutateGenome(v1::Genome& genome, const GenomeVariationSettings& settings, double intensity, Rng& rng);
+void MutateGenome(v1::Genome& genome, const GenomeVariationSettings& settings, double intensity, random::Rng& rng);
 
 // The Variation NSGA-II uses for one encoding: RandomGenome, CrossGenomes, MutateGenome at k.
 class GenomeVariation final : public moea::Variation<v1::Genome> {
  public:
   GenomeVariation(v1::Encoding encoding, GenomeVariationSettings settings, double intensity = 1.0);
-  v1::Genome Random(Rng& rng) const override;
-  std::pair<v1::Genome, v1::Genome> Cross(const v1::Genome& a, const v1::Genome& b, Rng& rng) const override;
-  void Mutate(v1::Genome& genome, Rng& rng) const override;
+  v1::Genome Random(random::Rng& rng) const override;
+  std::pair<v1::Genome, v1::Genome> Cross(const v1::Genome& a, const v1::Genome& b, random::Rng& rng) const override;
+  void Mutate(v1::Genome& genome, random::Rng& rng) const override;
 
  private:
   v1::Encoding encoding_;

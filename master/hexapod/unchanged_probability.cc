@@ -64,10 +64,11 @@ double CppnUnchanged(const v1::Genome& genome, const CppnMutationSettings& s, do
   const double weight_drawn = moea::ScaledProbability(s.weight_probability, k);
   double p = 1.0;
   for (const auto& c : cppn.connections())
-    p *= 1.0 - GeneChangeProbability((c.weight() - kCppnWeightMin) / (kCppnWeightMax - kCppnWeightMin), 0.0, 1.0,
-                                     weight_drawn);
+    p *= 1.0 - GeneChangeProbability(
+                   (c.weight() - genome::kCppnWeightMin) / (genome::kCppnWeightMax - genome::kCppnWeightMin), 0.0, 1.0,
+                   weight_drawn);
 
-  const auto& functions = TraitsOf(genome.encoding()).activations;
+  const auto& functions = genome::TraitsOf(genome.encoding()).activations;
   const double redraw = moea::ScaledProbability(s.activation_probability, k);
   int hidden = 0;
   for (const auto& neuron : cppn.neurons()) {
@@ -92,8 +93,8 @@ double CppnUnchanged(const v1::Genome& genome, const CppnMutationSettings& s, do
 }  // namespace
 
 double UnchangedProbability(const v1::Genome& genome, const GenomeVariationSettings& settings, double intensity) {
-  return TraitsOf(genome.encoding()).uses_cppn ? CppnUnchanged(genome, settings.cppn, intensity)
-                                               : DirectUnchanged(genome, settings.direct, intensity);
+  return genome::TraitsOf(genome.encoding()).uses_cppn ? CppnUnchanged(genome, settings.cppn, intensity)
+                                                       : DirectUnchanged(genome, settings.direct, intensity);
 }
 
 }  // namespace evosig::hexapod

@@ -3,11 +3,11 @@
 #include "common/random/rng.h"
 #include "common/util/fnv1a.h"
 
-namespace evosig {
+namespace evosig::jobs {
 
 std::uint64_t TaskSeed(std::uint64_t experiment_seed, const std::string& job_key, std::uint64_t batch,
                        std::uint64_t position) {
-  return DeriveSeed(experiment_seed, Fnv1a(job_key), batch, position);
+  return random::DeriveSeed(experiment_seed, util::Fnv1a(job_key), batch, position);
 }
 
 v1::EvaluationTask MakeEvaluationTask(TaskSpec spec, const v1::SimulationSettings& settings, std::uint64_t seed) {
@@ -20,4 +20,4 @@ v1::EvaluationTask MakeEvaluationTask(TaskSpec spec, const v1::SimulationSetting
   return task;
 }
 
-}  // namespace evosig
+}  // namespace evosig::jobs

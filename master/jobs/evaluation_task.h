@@ -9,7 +9,7 @@
 #include "master/jobs/job.h"
 #include "proto/evaluation.pb.h"
 
-namespace evosig {
+namespace evosig::jobs {
 
 std::uint64_t TaskSeed(std::uint64_t experiment_seed, const std::string& job_key, std::uint64_t batch,
                        std::uint64_t position);
@@ -17,4 +17,4 @@ std::uint64_t TaskSeed(std::uint64_t experiment_seed, const std::string& job_key
 // `settings` complete (the experiment's simulation settings); the task id is left 0.
 v1::EvaluationTask MakeEvaluationTask(TaskSpec spec, const v1::SimulationSettings& settings, std::uint64_t seed);
 
-}  // namespace evosig
+}  // namespace evosig::jobs

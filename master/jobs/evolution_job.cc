@@ -12,7 +12,7 @@
 #include "master/jobs/recovery_job.h"
 #include "master/jobs/signature_job.h"
 
-namespace evosig {
+namespace evosig::jobs {
 
 namespace {
 std::vector<const v1::EvaluationResult*> Outcomes(const HexapodNsga2& ea) {
@@ -32,21 +32,23 @@ int MedianOf(std::vector<int> values) {
 
 namespace {
 std::string Key(v1::Encoding encoding, std::uint32_t replicate) {
-  return fmt::format("evolution/{}/{}", EncodingName(encoding), ReplicateLabel(replicate));
+  return fmt::format("evolution/{}/{}", genome::EncodingName(encoding), config::ReplicateLabel(replicate));
 }
-std::filesystem::path RowsPath(const ExperimentContext& context, v1::Encoding encoding, std::uint32_t replicate) {
-  return context.parts_dir / fmt::format("evolution_{}_{}.csv", EncodingName(encoding), ReplicateLabel(replicate));
+std::filesystem::path RowsPath(const config::ExperimentContext& context, v1::Encoding encoding,
+                               std::uint32_t replicate) {
+  return context.parts_dir /
+         fmt::format("evolution_{}_{}.csv", genome::EncodingName(encoding), config::ReplicateLabel(replicate));
 }
 }  // namespace
 
 std::string ChampionRow(v1::Encoding encoding, std::uint32_t replicate, const v1::EvaluationResult& champion,
                         const v1::Genome& genome) {
-  return fmt::format("{},{},{},{},{},{},{}", EncodingName(encoding), replicate, champion.forward_displacement(),
+  return fmt::format("{},{},{},{},{},{},{}", genome::EncodingName(encoding), replicate, champion.forward_displacement(),
                      champion.angle_degrees(), ToHex(champion.contacts()), genome.cppn().neurons_size(),
                      genome.cppn().connections_size());
 }
 
-EvolutionJob::EvolutionJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding,
+EvolutionJob::EvolutionJob(std::shared_ptr<const config::ExperimentContext> context, v1::Encoding encoding,
                            std::uint32_t replicate, const v1::JobState* saved)
     : Nsga2Job(context, encoding, replicate,
                saved ? RestoreAlgorithm(*context, encoding, saved->evolution().algorithm())
@@ -86,7 +88,7 @@ void EvolutionJob::RecordGeneration() {
   }
   const auto& champion_cppn = ea_.population()[champion.index].genome.cppn();
   // mean_obj2 averages the living (the dead carry the dead value, not a diversity).
-  rows_.AppendLine(fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}", EncodingName(encoding_), replicate_,
+  rows_.AppendLine(fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}", genome::EncodingName(encoding_), replicate_,
                                ea_.generation(), best.forward_displacement(), best.angle_degrees(), best_obj0,
                                living ? obj2_sum / living : 0.0, progress_.evaluations, champion_cppn.neurons_size(),
                                champion_cppn.connections_size(), MedianOf(neurons), MedianOf(connections)));
@@ -96,10 +98,10 @@ std::vector<std::unique_ptr<Job>> EvolutionJob::FollowUps() {
   const auto outcomes = Outcomes(ea_);
   const auto champion = hexapod::SelectChampion(outcomes, context_->champion);
   const auto& individual = ea_.population()[champion.index];
-  const std::string label = fmt::format("{}_{}", EncodingName(encoding_), ReplicateLabel(replicate_));
+  const std::string label = fmt::format("{}_{}", genome::EncodingName(encoding_), config::ReplicateLabel(replicate_));
   std::filesystem::create_directories(context_->results_dir / "champions");
-  WriteJsonFile((context_->results_dir / "champions" / (label + ".genome.json")).string(), individual.genome);
-  WriteJsonFile((context_->results_dir / "champions" / (label + ".result.json")).string(), individual.outcome);
+  util::WriteJsonFile((context_->results_dir / "champions" / (label + ".genome.json")).string(), individual.genome);
+  util::WriteJsonFile((context_->results_dir / "champions" / (label + ".result.json")).string(), individual.outcome);
   PartFile row(context_->parts_dir / fmt::format("champion_{}.csv", label));
   row.TruncateTo(0);
   row.AppendLine(ChampionRow(encoding_, replicate_, individual.outcome, individual.genome));
@@ -119,4 +121,4 @@ std::vector<std::unique_ptr<Job>> EvolutionJob::FollowUps() {
   return next;
 }
 
-}  // namespace evosig
+}  // namespace evosig::jobs

@@ -5,7 +5,7 @@
 
 #include "master/jobs/nsga2_job.h"
 
-namespace evosig {
+namespace evosig::jobs {
 
 // The champions.csv row of a champion (its outcome and genome).
 std::string ChampionRow(v1::Encoding encoding, std::uint32_t replicate, const v1::EvaluationResult& champion,
@@ -14,7 +14,7 @@ std::string ChampionRow(v1::Encoding encoding, std::uint32_t replicate, const v1
 class EvolutionJob : public Nsga2Job {
  public:
   // A fresh run, or (saved != nullptr) the run as a checkpoint recorded it.
-  EvolutionJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding, std::uint32_t replicate,
+  EvolutionJob(std::shared_ptr<const config::ExperimentContext> context, v1::Encoding encoding, std::uint32_t replicate,
                const v1::JobState* saved = nullptr);
 
   std::string key() const override;
@@ -26,4 +26,4 @@ class EvolutionJob : public Nsga2Job {
   void RecordGeneration() override;
 };
 
-}  // namespace evosig
+}  // namespace evosig::jobs

@@ -8,7 +8,7 @@
 #include "master/analysis/gait_frequency.h"
 #include "master/jobs/part_file.h"
 
-namespace evosig {
+namespace evosig::jobs {
 
 namespace {
 constexpr int kServos = 18;
@@ -37,8 +37,8 @@ ServoFrequencies ComputeServoFrequencies(const v1::EvaluationResult& result, con
   return f;
 }
 
-GaitJob::GaitJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding, std::uint32_t replicate,
-                 v1::Genome champion, bool done)
+GaitJob::GaitJob(std::shared_ptr<const config::ExperimentContext> context, v1::Encoding encoding,
+                 std::uint32_t replicate, v1::Genome champion, bool done)
     : context_(std::move(context)),
       encoding_(encoding),
       replicate_(replicate),
@@ -46,17 +46,17 @@ GaitJob::GaitJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding 
       done_(done) {}
 
 std::string GaitJob::key() const {
-  return fmt::format("gait/{}/{}", EncodingName(encoding_), ReplicateLabel(replicate_));
+  return fmt::format("gait/{}/{}", genome::EncodingName(encoding_), config::ReplicateLabel(replicate_));
 }
 
 void GaitJob::Complete(std::vector<v1::EvaluationResult> results) {
   PartFile row(context_->parts_dir /
-               fmt::format("gait_{}_{}.csv", EncodingName(encoding_), ReplicateLabel(replicate_)));
+               fmt::format("gait_{}_{}.csv", genome::EncodingName(encoding_), config::ReplicateLabel(replicate_)));
   row.TruncateTo(0);
   // A dead or failed re-evaluation has no signal worth a frequency: 0 (the same champion passed before).
   const ServoFrequencies f = ComputeServoFrequencies(results.at(0), context_->config.simulation());
-  row.AppendLine(
-      fmt::format("{},{},{},{},{}", EncodingName(encoding_), replicate_, f.count_mean, f.count_max, f.dft_mean));
+  row.AppendLine(fmt::format("{},{},{},{},{}", genome::EncodingName(encoding_), replicate_, f.count_mean, f.count_max,
+                             f.dft_mean));
   row.Sync();
   done_ = true;
 }
@@ -68,4 +68,4 @@ void GaitJob::Save(v1::JobState& state) {
   state.mutable_gait()->set_done(done_);
 }
 
-}  // namespace evosig
+}  // namespace evosig::jobs

@@ -10,11 +10,11 @@
 #include "master/config/context.h"
 #include "master/jobs/job.h"
 
-namespace evosig {
+namespace evosig::jobs {
 
 class GaitJob : public Job {
  public:
-  GaitJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding, std::uint32_t replicate,
+  GaitJob(std::shared_ptr<const config::ExperimentContext> context, v1::Encoding encoding, std::uint32_t replicate,
           v1::Genome champion, bool done = false);
 
   std::string key() const override;
@@ -28,7 +28,7 @@ class GaitJob : public Job {
   void Save(v1::JobState& state) override;
 
  private:
-  std::shared_ptr<const ExperimentContext> context_;
+  std::shared_ptr<const config::ExperimentContext> context_;
   v1::Encoding encoding_;
   std::uint32_t replicate_;
   v1::Genome champion_;
@@ -46,4 +46,4 @@ struct ServoFrequencies {
 // targets twice), and divides by min(simulated time, duration).
 ServoFrequencies ComputeServoFrequencies(const v1::EvaluationResult& result, const v1::SimulationSettings& settings);
 
-}  // namespace evosig
+}  // namespace evosig::jobs

@@ -13,7 +13,7 @@
 #include "proto/evaluation.pb.h"
 #include "proto/genome.pb.h"
 
-namespace evosig {
+namespace evosig::jobs {
 
 // The stages of an experiment (protocol §6), in the order the progress line lists them.
 enum class Stage { kEvolution, kGait, kSignature, kRecovery };
@@ -82,4 +82,4 @@ class Job {
   virtual void Save(v1::JobState& state) = 0;
 };
 
-}  // namespace evosig
+}  // namespace evosig::jobs

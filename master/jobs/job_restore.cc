@@ -7,9 +7,9 @@
 #include "master/jobs/recovery_job.h"
 #include "master/jobs/signature_job.h"
 
-namespace evosig {
+namespace evosig::jobs {
 
-std::unique_ptr<Job> RestoreJob(std::shared_ptr<const ExperimentContext> context, const v1::JobState& state) {
+std::unique_ptr<Job> RestoreJob(std::shared_ptr<const config::ExperimentContext> context, const v1::JobState& state) {
   if (state.replicate() >= context->config.replicates())
     throw std::invalid_argument("checkpoint names replicate " + std::to_string(state.replicate()) +
                                 " beyond the config's " + std::to_string(context->config.replicates()));
@@ -32,4 +32,4 @@ std::unique_ptr<Job> RestoreJob(std::shared_ptr<const ExperimentContext> context
   }
 }
 
-}  // namespace evosig
+}  // namespace evosig::jobs

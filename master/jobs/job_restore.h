@@ -6,9 +6,9 @@
 #include "master/config/context.h"
 #include "master/jobs/job.h"
 
-namespace evosig {
+namespace evosig::jobs {
 
 // Throws std::invalid_argument for a state that does not fit the experiment.
-std::unique_ptr<Job> RestoreJob(std::shared_ptr<const ExperimentContext> context, const v1::JobState& state);
+std::unique_ptr<Job> RestoreJob(std::shared_ptr<const config::ExperimentContext> context, const v1::JobState& state);
 
-}  // namespace evosig
+}  // namespace evosig::jobs

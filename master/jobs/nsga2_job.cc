@@ -2,11 +2,12 @@
 
 #include "master/jobs/nsga2_state_message.h"
 
-namespace evosig {
+namespace evosig::jobs {
 
-Nsga2Job::Nsga2Job(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding, std::uint32_t replicate,
-                   HexapodNsga2 algorithm, std::vector<std::uint32_t> removed_legs, std::uint64_t generations,
-                   std::filesystem::path rows, Nsga2JobProgress progress, std::uint64_t saved_rows_bytes)
+Nsga2Job::Nsga2Job(std::shared_ptr<const config::ExperimentContext> context, v1::Encoding encoding,
+                   std::uint32_t replicate, HexapodNsga2 algorithm, std::vector<std::uint32_t> removed_legs,
+                   std::uint64_t generations, std::filesystem::path rows, Nsga2JobProgress progress,
+                   std::uint64_t saved_rows_bytes)
     : context_(std::move(context)),
       encoding_(encoding),
       replicate_(replicate),
@@ -37,14 +38,14 @@ std::vector<KnownResult> Nsga2Job::KnownResults() const {
   return known;
 }
 
-HexapodNsga2 Nsga2Job::MakeAlgorithm(const ExperimentContext& context, v1::Encoding encoding, std::uint64_t seed,
-                                     std::vector<v1::Genome> initial) {
+HexapodNsga2 Nsga2Job::MakeAlgorithm(const config::ExperimentContext& context, v1::Encoding encoding,
+                                     std::uint64_t seed, std::vector<v1::Genome> initial) {
   return HexapodNsga2(moea::Nsga2Settings{context.config.evolution().population_size()},
                       std::make_shared<hexapod::GenomeVariation>(encoding, context.variation, 1.0), context.objectives,
-                      Rng(seed), std::move(initial));
+                      random::Rng(seed), std::move(initial));
 }
 
-HexapodNsga2 Nsga2Job::RestoreAlgorithm(const ExperimentContext& context, v1::Encoding encoding,
+HexapodNsga2 Nsga2Job::RestoreAlgorithm(const config::ExperimentContext& context, v1::Encoding encoding,
                                         const v1::Nsga2StateMessage& saved) {
   return HexapodNsga2::Restore(moea::Nsga2Settings{context.config.evolution().population_size()},
                                std::make_shared<hexapod::GenomeVariation>(encoding, context.variation, 1.0),
@@ -61,4 +62,4 @@ void Nsga2Job::SaveAlgorithm(M& message) const {
 template void Nsga2Job::SaveAlgorithm(v1::EvolutionJobState&) const;
 template void Nsga2Job::SaveAlgorithm(v1::RecoveryJobState&) const;
 
-}  // namespace evosig
+}  // namespace evosig::jobs

@@ -10,7 +10,7 @@
 #include "master/moea/nsga2.h"
 #include "proto/checkpoint.pb.h"
 
-namespace evosig {
+namespace evosig::jobs {
 
 using HexapodNsga2 = moea::Nsga2<v1::Genome, v1::EvaluationResult>;
 
@@ -36,7 +36,7 @@ class Nsga2Job : public Job {
  protected:
   // `saved_rows_bytes`: the part file is cut back to it (rows after the checkpoint are redone);
   // a fresh job starts from an empty file.
-  Nsga2Job(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding, std::uint32_t replicate,
+  Nsga2Job(std::shared_ptr<const config::ExperimentContext> context, v1::Encoding encoding, std::uint32_t replicate,
            HexapodNsga2 algorithm, std::vector<std::uint32_t> removed_legs, std::uint64_t generations,
            std::filesystem::path rows, Nsga2JobProgress progress, std::uint64_t saved_rows_bytes);
 
@@ -46,12 +46,12 @@ class Nsga2Job : public Job {
   template <typename M>
   void SaveAlgorithm(M& message) const;
 
-  static HexapodNsga2 MakeAlgorithm(const ExperimentContext& context, v1::Encoding encoding, std::uint64_t seed,
+  static HexapodNsga2 MakeAlgorithm(const config::ExperimentContext& context, v1::Encoding encoding, std::uint64_t seed,
                                     std::vector<v1::Genome> initial = {});
-  static HexapodNsga2 RestoreAlgorithm(const ExperimentContext& context, v1::Encoding encoding,
+  static HexapodNsga2 RestoreAlgorithm(const config::ExperimentContext& context, v1::Encoding encoding,
                                        const v1::Nsga2StateMessage& saved);
 
-  std::shared_ptr<const ExperimentContext> context_;
+  std::shared_ptr<const config::ExperimentContext> context_;
   v1::Encoding encoding_;
   std::uint32_t replicate_;
   HexapodNsga2 ea_;
@@ -61,4 +61,4 @@ class Nsga2Job : public Job {
   PartFile rows_;
 };
 
-}  // namespace evosig
+}  // namespace evosig::jobs

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-namespace evosig {
+namespace evosig::jobs {
 
 v1::Nsga2StateMessage Nsga2StateToMessage(const HexapodNsga2::StateT& state) {
   v1::Nsga2StateMessage m;
@@ -39,4 +39,4 @@ HexapodNsga2::StateT Nsga2StateFromMessage(const v1::Nsga2StateMessage& m) {
   return state;
 }
 
-}  // namespace evosig
+}  // namespace evosig::jobs

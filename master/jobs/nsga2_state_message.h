@@ -4,9 +4,9 @@
 #include "master/jobs/nsga2_job.h"
 #include "proto/checkpoint.pb.h"
 
-namespace evosig {
+namespace evosig::jobs {
 
 v1::Nsga2StateMessage Nsga2StateToMessage(const HexapodNsga2::StateT& state);
 HexapodNsga2::StateT Nsga2StateFromMessage(const v1::Nsga2StateMessage& message);  // throws std::invalid_argument
 
-}  // namespace evosig
+}  // namespace evosig::jobs

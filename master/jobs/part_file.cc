@@ -8,7 +8,7 @@
 
 #include "common/util/disk_full.h"
 
-namespace evosig {
+namespace evosig::jobs {
 
 PartFile::PartFile(std::filesystem::path path) : path_(std::move(path)) {
   std::filesystem::create_directories(path_.parent_path());
@@ -58,7 +58,7 @@ void PartFile::Sync() {
 // size its checkpoint recorded, so nothing here needs undoing.
 void PartFile::Failed(const char* what) {
   const int error = errno;
-  if (IsNoSpace(error)) throw DiskFull(path_, unsynced_);
+  if (util::IsNoSpace(error)) throw util::DiskFull(path_, unsynced_);
   throw std::runtime_error(std::string("cannot ") + what + " " + path_.string() + ": " + std::strerror(error));
 }
 
@@ -86,4 +86,4 @@ std::string ToHex(const std::string& bytes) {
   return out;
 }
 
-}  // namespace evosig
+}  // namespace evosig::jobs

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-namespace evosig {
+namespace evosig::jobs {
 
 class PartFile {
  public:
@@ -40,4 +40,4 @@ class PartFile {
 // Lowercase hex of raw bytes (the gait columns).
 std::string ToHex(const std::string& bytes);
 
-}  // namespace evosig
+}  // namespace evosig::jobs

@@ -4,7 +4,7 @@
 #include "master/jobs/part_file.h"
 #include "proto/checkpoint.pb.h"
 
-namespace evosig {
+namespace evosig::jobs {
 
 // Syncs the file and records its size in the job's state.
 inline void RecordPartFileSize(v1::JobState& state, PartFile& file) {
@@ -22,4 +22,4 @@ inline std::uint64_t RecordedPartFileSize(const v1::JobState& state, const std::
   return 0;
 }
 
-}  // namespace evosig
+}  // namespace evosig::jobs

@@ -8,28 +8,29 @@
 #include "common/util/proto_io.h"
 #include "master/jobs/part_file_sizes.h"
 
-namespace evosig {
+namespace evosig::jobs {
 
 namespace {
 
 std::string Label(v1::Encoding encoding, std::uint32_t replicate, int scenario) {
-  return fmt::format("{}_{}_s{}", EncodingName(encoding), ReplicateLabel(replicate), scenario + 1);
+  return fmt::format("{}_{}_s{}", genome::EncodingName(encoding), config::ReplicateLabel(replicate), scenario + 1);
 }
 std::string Key(v1::Encoding encoding, std::uint32_t replicate, int scenario) {
-  return fmt::format("recovery/{}/{}/s{}", EncodingName(encoding), ReplicateLabel(replicate), scenario + 1);
+  return fmt::format("recovery/{}/{}/s{}", genome::EncodingName(encoding), config::ReplicateLabel(replicate),
+                     scenario + 1);
 }
-std::filesystem::path RowsPath(const ExperimentContext& c, v1::Encoding encoding, std::uint32_t replicate,
+std::filesystem::path RowsPath(const config::ExperimentContext& c, v1::Encoding encoding, std::uint32_t replicate,
                                int scenario) {
   return c.parts_dir / fmt::format("recovery_{}.csv", Label(encoding, replicate, scenario));
 }
-std::vector<std::uint32_t> ScenarioLegs(const ExperimentContext& context, int scenario) {
+std::vector<std::uint32_t> ScenarioLegs(const config::ExperimentContext& context, int scenario) {
   const auto& legs = context.config.recovery().scenarios(scenario).removed_legs();
   return {legs.begin(), legs.end()};
 }
 // The initial population: mutants of the champion at the recovery intensity, from their own stream.
-std::vector<v1::Genome> InitialMutants(const ExperimentContext& context, const std::string& key,
+std::vector<v1::Genome> InitialMutants(const config::ExperimentContext& context, const std::string& key,
                                        const v1::Genome& champion) {
-  Rng rng(context.SeedFor(key + "/initial"));
+  random::Rng rng(context.SeedFor(key + "/initial"));
   std::vector<v1::Genome> mutants;
   for (std::uint32_t i = 0; i < context.config.evolution().population_size(); ++i) {
     v1::Genome m = champion;
@@ -48,11 +49,11 @@ double Proportion(double best, double intact_displacement) {
 
 std::string RecoveryRow(v1::Encoding encoding, std::uint32_t replicate, int scenario, std::uint64_t generation,
                         double best, double intact_displacement) {
-  return fmt::format("{},{},{},{},{},{}", EncodingName(encoding), replicate, scenario + 1, generation, best,
+  return fmt::format("{},{},{},{},{},{}", genome::EncodingName(encoding), replicate, scenario + 1, generation, best,
                      Proportion(best, intact_displacement));
 }
 
-RecoveryJob::RecoveryJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding,
+RecoveryJob::RecoveryJob(std::shared_ptr<const config::ExperimentContext> context, v1::Encoding encoding,
                          std::uint32_t replicate, int scenario, const v1::Genome& champion, double intact_displacement)
     : Nsga2Job(context, encoding, replicate,
                MakeAlgorithm(*context, encoding, context->SeedFor(Key(encoding, replicate, scenario)),
@@ -62,7 +63,7 @@ RecoveryJob::RecoveryJob(std::shared_ptr<const ExperimentContext> context, v1::E
       scenario_(scenario),
       intact_displacement_(intact_displacement) {}
 
-RecoveryJob::RecoveryJob(std::shared_ptr<const ExperimentContext> context, const v1::JobState& saved)
+RecoveryJob::RecoveryJob(std::shared_ptr<const config::ExperimentContext> context, const v1::JobState& saved)
     : Nsga2Job(context, saved.encoding(), saved.replicate(),
                RestoreAlgorithm(*context, saved.encoding(), saved.recovery().algorithm()),
                ScenarioLegs(*context, static_cast<int>(saved.recovery().scenario())),
@@ -112,7 +113,7 @@ void RecoveryJob::RecordGeneration() {
   summary.TruncateTo(0);
   const auto& recovery = context_->config.recovery();
   summary.AppendLine(fmt::format(
-      "{},{},{},{},{}", EncodingName(encoding_), replicate_, scenario_ + 1,
+      "{},{},{},{},{}", genome::EncodingName(encoding_), replicate_, scenario_ + 1,
       analysis::GenerationsToThreshold(proportions_, recovery.threshold(), static_cast<int>(recovery.generations())),
       analysis::FinalProportion(proportions_)));
   summary.Sync();
@@ -120,9 +121,9 @@ void RecoveryJob::RecordGeneration() {
   if (best_individual) {
     const auto stem = context_->results_dir / "recovery" / (Label(encoding_, replicate_, scenario_) + ".best");
     std::filesystem::create_directories(stem.parent_path());
-    WriteJsonFile(stem.string() + ".genome.json", best_individual->genome);
-    WriteJsonFile(stem.string() + ".result.json", best_individual->outcome);
+    util::WriteJsonFile(stem.string() + ".genome.json", best_individual->genome);
+    util::WriteJsonFile(stem.string() + ".result.json", best_individual->outcome);
   }
 }
 
-}  // namespace evosig
+}  // namespace evosig::jobs

@@ -7,7 +7,7 @@
 #include "master/analysis/recovery_metrics.h"
 #include "master/jobs/nsga2_job.h"
 
-namespace evosig {
+namespace evosig::jobs {
 
 // The recovery.csv row of a generation (scenario 0-based) whose best displacement is `best`.
 std::string RecoveryRow(v1::Encoding encoding, std::uint32_t replicate, int scenario, std::uint64_t generation,
@@ -16,10 +16,10 @@ std::string RecoveryRow(v1::Encoding encoding, std::uint32_t replicate, int scen
 class RecoveryJob : public Nsga2Job {
  public:
   // `scenario` indexes config.recovery.scenarios; it is written 1-based as in the paper.
-  RecoveryJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding, std::uint32_t replicate,
+  RecoveryJob(std::shared_ptr<const config::ExperimentContext> context, v1::Encoding encoding, std::uint32_t replicate,
               int scenario, const v1::Genome& champion, double intact_displacement);
   // The job as a checkpoint recorded it.
-  RecoveryJob(std::shared_ptr<const ExperimentContext> context, const v1::JobState& saved);
+  RecoveryJob(std::shared_ptr<const config::ExperimentContext> context, const v1::JobState& saved);
 
   std::string key() const override;
   Stage stage() const override { return Stage::kRecovery; }
@@ -33,4 +33,4 @@ class RecoveryJob : public Nsga2Job {
   std::vector<analysis::RecoveryPoint> proportions_;  // per generation, for the summary
 };
 
-}  // namespace evosig
+}  // namespace evosig::jobs

@@ -16,14 +16,14 @@
 #include "master/jobs/recovery_job.h"
 #include "master/jobs/signature_job.h"
 
-namespace evosig {
+namespace evosig::jobs {
 
 namespace {
 
 // Copies the complete lines of `path` (a running job may be in the middle of appending one, for a
 // partial report) into `out` in pieces: at paper scale a table is hundreds of megabytes, and
 // holding it (and its parts) in memory was the master's peak at the end of the rehearsal.
-void AppendCompleteLines(const std::filesystem::path& path, AtomicFileWriter& out) {
+void AppendCompleteLines(const std::filesystem::path& path, util::AtomicFileWriter& out) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + path.string());
   std::vector<char> buffer(1 << 20);
@@ -42,14 +42,15 @@ void AppendCompleteLines(const std::filesystem::path& path, AtomicFileWriter& ou
   }
 }
 
-void Merge(const ExperimentContext& c, const schema::Table& table, const std::vector<std::string>& part_names) {
-  std::optional<AtomicFileWriter> out;
+void Merge(const config::ExperimentContext& c, const analysis::schema::Table& table,
+           const std::vector<std::string>& part_names) {
+  std::optional<util::AtomicFileWriter> out;
   for (const auto& name : part_names) {
     const auto path = c.parts_dir / name;
     if (!std::filesystem::exists(path)) continue;
     if (!out) {
       out.emplace(c.results_dir / table.file);
-      out->Append(schema::HeaderLine(table) + "\n");
+      out->Append(analysis::schema::HeaderLine(table) + "\n");
     }
     AppendCompleteLines(path, *out);
   }
@@ -58,12 +59,12 @@ void Merge(const ExperimentContext& c, const schema::Table& table, const std::ve
 
 }  // namespace
 
-void MergeResults(const ExperimentContext& c) {
+void MergeResults(const config::ExperimentContext& c) {
   std::vector<std::string> evolution, champions, gait, signature, recovery, summary;
   for (int e : c.config.encodings()) {
-    const auto name = EncodingName(static_cast<v1::Encoding>(e));
+    const auto name = genome::EncodingName(static_cast<v1::Encoding>(e));
     for (std::uint32_t r = 0; r < c.config.replicates(); ++r) {
-      const std::string label = fmt::format("{}_{}", name, ReplicateLabel(r));
+      const std::string label = fmt::format("{}_{}", name, config::ReplicateLabel(r));
       evolution.push_back(fmt::format("evolution_{}.csv", label));
       champions.push_back(fmt::format("champion_{}.csv", label));
       gait.push_back(fmt::format("gait_{}.csv", label));
@@ -74,12 +75,12 @@ void MergeResults(const ExperimentContext& c) {
       }
     }
   }
-  Merge(c, schema::kEvolution, evolution);
-  Merge(c, schema::kChampions, champions);
-  Merge(c, schema::kGaitFrequencies, gait);
-  Merge(c, schema::kSignature, signature);
-  Merge(c, schema::kRecovery, recovery);
-  Merge(c, schema::kRecoverySummary, summary);
+  Merge(c, analysis::schema::kEvolution, evolution);
+  Merge(c, analysis::schema::kChampions, champions);
+  Merge(c, analysis::schema::kGaitFrequencies, gait);
+  Merge(c, analysis::schema::kSignature, signature);
+  Merge(c, analysis::schema::kRecovery, recovery);
+  Merge(c, analysis::schema::kRecoverySummary, summary);
 }
 
-}  // namespace evosig
+}  // namespace evosig::jobs

@@ -12,14 +12,14 @@
 #include "master/hexapod/unchanged_probability.h"
 #include "master/jobs/part_file.h"
 
-namespace evosig {
+namespace evosig::jobs {
 
 namespace {
 // REDRAW gives up after this many calls: the operator's probabilities are then (near) zero.
 constexpr std::uint32_t kMaxRedraws = 1000000;
 }  // namespace
 
-SignatureJob::SignatureJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding,
+SignatureJob::SignatureJob(std::shared_ptr<const config::ExperimentContext> context, v1::Encoding encoding,
                            std::uint32_t replicate, v1::Genome champion, v1::EvaluationResult champion_result,
                            bool done)
     : context_(std::move(context)),
@@ -43,20 +43,20 @@ SignatureJob::SignatureJob(std::shared_ptr<const ExperimentContext> context, v1:
 
 void SignatureJob::Generate(const std::function<void(v1::Genome&&, double, std::uint32_t, bool)>& each) const {
   // One application of the mutation operator per mutant (protocol §6.3), from the job's own stream.
-  Rng rng(context_->SeedFor(key()));
+  random::Rng rng(context_->SeedFor(key()));
   const auto& signature = context_->config.signature();
   const bool redraw = signature.unchanged_mutants() == v1::UNCHANGED_MUTANTS_REDRAW;
-  const std::string champion_identity = GenomeIdentity(champion_);
+  const std::string champion_identity = genome::GenomeIdentity(champion_);
   std::size_t made = 0;
   for (double k : signature.intensities()) {
     for (std::uint32_t m = 0; m < signature.mutants(); ++m, ++made) {
       v1::Genome mutant = champion_;
       hexapod::MutateGenome(mutant, context_->variation, k, rng);
       std::uint32_t draws = 1;
-      bool unchanged = GenomeIdentity(mutant) == champion_identity;
+      bool unchanged = genome::GenomeIdentity(mutant) == champion_identity;
       if (redraw && unchanged) {
         // The mutant's own stream: the other mutants, and the job stream, stay as KEEP makes them.
-        Rng own(context_->SeedFor(fmt::format("{}/redraw/{}", key(), made)));
+        random::Rng own(context_->SeedFor(fmt::format("{}/redraw/{}", key(), made)));
         while (unchanged) {
           if (draws == kMaxRedraws)
             throw std::runtime_error(fmt::format(
@@ -66,7 +66,7 @@ void SignatureJob::Generate(const std::function<void(v1::Genome&&, double, std::
           mutant = champion_;
           hexapod::MutateGenome(mutant, context_->variation, k, own);
           ++draws;
-          unchanged = GenomeIdentity(mutant) == champion_identity;
+          unchanged = genome::GenomeIdentity(mutant) == champion_identity;
         }
       }
       each(std::move(mutant), k, draws, unchanged);
@@ -91,7 +91,7 @@ void SignatureJob::Save(v1::JobState& state) {
 }
 
 std::string SignatureJob::key() const {
-  return fmt::format("signature/{}/{}", EncodingName(encoding_), ReplicateLabel(replicate_));
+  return fmt::format("signature/{}/{}", genome::EncodingName(encoding_), config::ReplicateLabel(replicate_));
 }
 
 std::vector<TaskSpec> SignatureJob::Batch() {
@@ -102,8 +102,8 @@ std::vector<TaskSpec> SignatureJob::Batch() {
 }
 
 void SignatureJob::Complete(std::vector<v1::EvaluationResult> results) {
-  PartFile rows(context_->parts_dir /
-                fmt::format("signature_{}_{}.csv", EncodingName(encoding_), ReplicateLabel(replicate_)));
+  PartFile rows(context_->parts_dir / fmt::format("signature_{}_{}.csv", genome::EncodingName(encoding_),
+                                                  config::ReplicateLabel(replicate_)));
   rows.TruncateTo(0);
   std::uint32_t index = 0;
   double previous_k = intensities_.empty() ? 0 : intensities_[0];
@@ -127,11 +127,11 @@ std::string SignatureJob::Row(std::size_t i, std::uint32_t index, const v1::Eval
   // A dead mutant performs like the original code's dead individuals: lethal (f1 far below -1).
   const double performance = dead ? context_->config.objectives().dead_value() : r.forward_displacement();
   const std::size_t intensity = i / context_->config.signature().mutants();
-  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}", EncodingName(encoding_), replicate_, intensities_[i],
-                     index, parent, r.forward_displacement(), analysis::PerformanceChange(parent, performance),
-                     analysis::GaitDiversity(parent_.contacts(), r.contacts(), entries), dead ? 1 : 0,
-                     ToHex(parent_.contacts()), ToHex(r.contacts()), unchanged_[i] ? 1 : 0, draws_[i],
-                     predicted_unchanged_[intensity]);
+  return fmt::format(
+      "{},{},{},{},{},{},{},{},{},{},{},{},{},{}", genome::EncodingName(encoding_), replicate_, intensities_[i], index,
+      parent, r.forward_displacement(), analysis::PerformanceChange(parent, performance),
+      analysis::GaitDiversity(parent_.contacts(), r.contacts(), entries), dead ? 1 : 0, ToHex(parent_.contacts()),
+      ToHex(r.contacts()), unchanged_[i] ? 1 : 0, draws_[i], predicted_unchanged_[intensity]);
 }
 
-}  // namespace evosig
+}  // namespace evosig::jobs

@@ -13,11 +13,11 @@
 #include "master/config/context.h"
 #include "master/jobs/job.h"
 
-namespace evosig {
+namespace evosig::jobs {
 
 class SignatureJob : public Job {
  public:
-  SignatureJob(std::shared_ptr<const ExperimentContext> context, v1::Encoding encoding, std::uint32_t replicate,
+  SignatureJob(std::shared_ptr<const config::ExperimentContext> context, v1::Encoding encoding, std::uint32_t replicate,
                v1::Genome champion, v1::EvaluationResult champion_result, bool done = false);
 
   std::string key() const override;
@@ -45,7 +45,7 @@ class SignatureJob : public Job {
   std::string Row(std::size_t i, std::uint32_t index, const v1::EvaluationResult& r) const;
 
  private:
-  std::shared_ptr<const ExperimentContext> context_;
+  std::shared_ptr<const config::ExperimentContext> context_;
   v1::Encoding encoding_;
   std::uint32_t replicate_;
   v1::Genome champion_;
@@ -61,4 +61,4 @@ class SignatureJob : public Job {
   bool done_ = false;
 };
 
-}  // namespace evosig
+}  // namespace evosig::jobs

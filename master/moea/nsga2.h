@@ -59,7 +59,7 @@ struct Nsga2State {
   std::vector<Individual<Genome, Outcome>> parents;
   // The batch handed out by Ask and not yet told (empty between generations).
   std::vector<Genome> pending;
-  Rng::State rng{};
+  random::Rng::State rng{};
 };
 
 template <typename Genome, typename Outcome>
@@ -72,7 +72,7 @@ class Nsga2 {
   // least population_size of them, the best population_size survive), else population_size
   // genomes from variation->Random.
   Nsga2(Nsga2Settings settings, std::shared_ptr<const Variation<Genome>> variation,
-        std::shared_ptr<const ObjectiveFunction<Outcome>> objectives, Rng rng, std::vector<Genome> initial = {})
+        std::shared_ptr<const ObjectiveFunction<Outcome>> objectives, random::Rng rng, std::vector<Genome> initial = {})
       : settings_(settings),
         variation_(std::move(variation)),
         objectives_(std::move(objectives)),
@@ -89,7 +89,7 @@ class Nsga2 {
   // Continues a run from its saved state (same settings, variation and objective function).
   static Nsga2 Restore(Nsga2Settings settings, std::shared_ptr<const Variation<Genome>> variation,
                        std::shared_ptr<const ObjectiveFunction<Outcome>> objectives, StateT state) {
-    Nsga2 ea(settings, std::move(variation), std::move(objectives), Rng::FromState(state.rng));
+    Nsga2 ea(settings, std::move(variation), std::move(objectives), random::Rng::FromState(state.rng));
     if (!state.parents.empty() && state.parents.size() != settings.population_size)
       throw std::invalid_argument("saved NSGA-II state has " + std::to_string(state.parents.size()) +
                                   " parents, expected " + std::to_string(settings.population_size));
@@ -176,7 +176,7 @@ class Nsga2 {
   const std::vector<IndividualT>& population() const { return parents_; }
   const std::vector<Genome>& pending() const { return pending_; }
   std::uint64_t generation() const { return generation_; }
-  const Rng& rng() const { return rng_; }
+  const random::Rng& rng() const { return rng_; }
 
   StateT State() const { return StateT{generation_, parents_, pending_, rng_.state()}; }
 
@@ -195,7 +195,7 @@ class Nsga2 {
   Nsga2Settings settings_;
   std::shared_ptr<const Variation<Genome>> variation_;
   std::shared_ptr<const ObjectiveFunction<Outcome>> objectives_;
-  Rng rng_;
+  random::Rng rng_;
   std::vector<Genome> initial_;
   std::uint64_t generation_ = 0;
   std::vector<IndividualT> parents_;

@@ -23,8 +23,8 @@ double BoundaryAwarePolynomialDelta(double x, double lo, double hi, double u, do
   return 1.0 - std::pow(value, power);
 }
 
-double PolynomialMutate(double x, double lo, double hi, double eta, PolynomialForm form, double intensity, Rng& rng,
-                        IntensityReading reading) {
+double PolynomialMutate(double x, double lo, double hi, double eta, PolynomialForm form, double intensity,
+                        random::Rng& rng, IntensityReading reading) {
   const bool divides_eta = reading == IntensityReading::kDividesEta;
   const double effective_eta = divides_eta ? eta / intensity : eta;
   const double step_scale = divides_eta ? 1.0 : intensity;

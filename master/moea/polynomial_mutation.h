@@ -25,7 +25,7 @@ double PolynomialDelta(double u, double eta);
 double BoundaryAwarePolynomialDelta(double x, double lo, double hi, double u, double eta);
 
 // Draws u from rng and returns the mutated x (one draw, whichever the form).
-double PolynomialMutate(double x, double lo, double hi, double eta, PolynomialForm form, double intensity, Rng& rng,
-                        IntensityReading reading = IntensityReading::kScalesStep);
+double PolynomialMutate(double x, double lo, double hi, double eta, PolynomialForm form, double intensity,
+                        random::Rng& rng, IntensityReading reading = IntensityReading::kScalesStep);
 
 }  // namespace evosig::moea

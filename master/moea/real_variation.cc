@@ -9,7 +9,7 @@ namespace evosig::moea {
 
 double ScaledProbability(double p, double intensity) { return std::min(1.0, p * intensity); }
 
-void CrossRealGenes(std::span<double> a, std::span<double> b, const RealVariationSettings& settings, Rng& rng) {
+void CrossRealGenes(std::span<double> a, std::span<double> b, const RealVariationSettings& settings, random::Rng& rng) {
   if (a.size() != b.size()) throw std::invalid_argument("crossover of genomes of different lengths");
   if (!rng.Bernoulli(settings.crossover_probability)) return;
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -19,7 +19,8 @@ void CrossRealGenes(std::span<double> a, std::span<double> b, const RealVariatio
   }
 }
 
-void MutateRealGenes(std::span<double> genes, const RealVariationSettings& settings, double intensity, Rng& rng) {
+void MutateRealGenes(std::span<double> genes, const RealVariationSettings& settings, double intensity,
+                     random::Rng& rng) {
   const double p = ScaledProbability(settings.mutation_probability, intensity);
   for (double& gene : genes)
     if (rng.Bernoulli(p))

@@ -32,8 +32,9 @@ struct RealVariationSettings {
 double ScaledProbability(double p, double intensity);
 
 // Turns a and b (copies of the parents, equal lengths) into the two children.
-void CrossRealGenes(std::span<double> a, std::span<double> b, const RealVariationSettings& settings, Rng& rng);
+void CrossRealGenes(std::span<double> a, std::span<double> b, const RealVariationSettings& settings, random::Rng& rng);
 
-void MutateRealGenes(std::span<double> genes, const RealVariationSettings& settings, double intensity, Rng& rng);
+void MutateRealGenes(std::span<double> genes, const RealVariationSettings& settings, double intensity,
+                     random::Rng& rng);
 
 }  // namespace evosig::moea

@@ -13,10 +13,10 @@ class RealVectorVariation final : public Variation<std::vector<double>> {
  public:
   RealVectorVariation(std::size_t genes, RealVariationSettings settings) : genes_(genes), settings_(settings) {}
   // Genes uniform in [lower, upper).
-  std::vector<double> Random(Rng& rng) const override;
+  std::vector<double> Random(random::Rng& rng) const override;
   std::pair<std::vector<double>, std::vector<double>> Cross(const std::vector<double>& a, const std::vector<double>& b,
-                                                            Rng& rng) const override;
-  void Mutate(std::vector<double>& genome, Rng& rng) const override;
+                                                            random::Rng& rng) const override;
+  void Mutate(std::vector<double>& genome, random::Rng& rng) const override;
 
  private:
   std::size_t genes_;

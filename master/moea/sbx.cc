@@ -24,7 +24,7 @@ std::pair<double, double> SbxChildren(double y1, double y2, double lo, double hi
   return {c1, c2};
 }
 
-void SbxCrossGene(double& a, double& b, double lo, double hi, double eta, SbxEqualGenes equal_genes, Rng& rng) {
+void SbxCrossGene(double& a, double& b, double lo, double hi, double eta, SbxEqualGenes equal_genes, random::Rng& rng) {
   const double y1 = std::min(a, b);
   const double y2 = std::max(a, b);
   if (equal_genes == SbxEqualGenes::kZero || equal_genes == SbxEqualGenes::kHalf) {

@@ -28,6 +28,6 @@ enum class SbxEqualGenes { kInherit, kZero, kHalf };
 std::pair<double, double> SbxChildren(double y1, double y2, double lo, double hi, double eta, double u);
 
 // Crosses gene a of one parent with gene b of the other, in place (a, b become the children).
-void SbxCrossGene(double& a, double& b, double lo, double hi, double eta, SbxEqualGenes equal_genes, Rng& rng);
+void SbxCrossGene(double& a, double& b, double lo, double hi, double eta, SbxEqualGenes equal_genes, random::Rng& rng);
 
 }  // namespace evosig::moea

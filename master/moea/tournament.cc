@@ -7,7 +7,7 @@
 namespace evosig::moea {
 
 std::size_t TournamentWinner(std::size_t a, std::size_t b, std::span<const Objectives> objectives,
-                             std::span<const double> crowding, Rng& rng) {
+                             std::span<const double> crowding, random::Rng& rng) {
   const int flag = DominanceFlag(objectives[a], objectives[b]);
   if (flag == 1) return a;
   if (flag == -1) return b;
@@ -17,7 +17,7 @@ std::size_t TournamentWinner(std::size_t a, std::size_t b, std::span<const Objec
 }
 
 std::vector<std::pair<std::size_t, std::size_t>> SelectMatingPairs(std::span<const Objectives> objectives,
-                                                                   std::span<const double> crowding, Rng& rng) {
+                                                                   std::span<const double> crowding, random::Rng& rng) {
   const std::size_t n = objectives.size();
   if (n == 0 || n % 4 != 0 || crowding.size() != n)
     throw std::invalid_argument(

@@ -14,7 +14,7 @@ namespace evosig::moea {
 // Binary tournament between parents a and b: the one that dominates wins; otherwise the larger
 // crowding distance; otherwise a fair coin (drawn only in that case).
 std::size_t TournamentWinner(std::size_t a, std::size_t b, std::span<const Objectives> objectives,
-                             std::span<const double> crowding, Rng& rng);
+                             std::span<const double> crowding, random::Rng& rng);
 
 // The mating pairs of one generation: population size / 2 pairs, each crossed into two children.
 // Two permutations a1 and a2 of the parents are drawn (a1 first), then for i = 0, 4, 8, ...:
@@ -23,6 +23,6 @@ std::size_t TournamentWinner(std::size_t a, std::size_t b, std::span<const Objec
 // with T = TournamentWinner, evaluated in that order. Every parent thus enters exactly two
 // tournaments. The population size must be a positive multiple of 4.
 std::vector<std::pair<std::size_t, std::size_t>> SelectMatingPairs(std::span<const Objectives> objectives,
-                                                                   std::span<const double> crowding, Rng& rng);
+                                                                   std::span<const double> crowding, random::Rng& rng);
 
 }  // namespace evosig::moea

@@ -12,10 +12,10 @@ template <typename Genome>
 class Variation {
  public:
   virtual ~Variation() = default;
-  virtual Genome Random(Rng& rng) const = 0;
+  virtual Genome Random(random::Rng& rng) const = 0;
   // The two children of parents a and b, before mutation.
-  virtual std::pair<Genome, Genome> Cross(const Genome& a, const Genome& b, Rng& rng) const = 0;
-  virtual void Mutate(Genome& genome, Rng& rng) const = 0;
+  virtual std::pair<Genome, Genome> Cross(const Genome& a, const Genome& b, random::Rng& rng) const = 0;
+  virtual void Mutate(Genome& genome, random::Rng& rng) const = 0;
 };
 
 }  // namespace evosig::moea

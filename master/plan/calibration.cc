@@ -7,7 +7,7 @@
 #include "common/genome/random_genome.h"
 #include "common/random/rng.h"
 
-namespace evosig {
+namespace evosig::plan {
 
 namespace {
 
@@ -24,7 +24,7 @@ struct Sample {
 
 // Evaluates genomes from `next` until `budget` CPU seconds are spent (at least twice).
 template <typename Next>
-Sample Measure(const v1::SimulationSettings& settings, StartStateCache& cache, double budget, Next next) {
+Sample Measure(const v1::SimulationSettings& settings, sim::StartStateCache& cache, double budget, Next next) {
   v1::EvaluationTask task;
   *task.mutable_settings() = settings;
   task.set_seed(1);
@@ -32,11 +32,11 @@ Sample Measure(const v1::SimulationSettings& settings, StartStateCache& cache, d
   std::uint64_t n = 0;
   // One evaluation first, not counted: the first of a kind pays for cold caches and allocations.
   *task.mutable_genome() = next(0);
-  Evaluate(task, cache);
+  eval::Evaluate(task, cache);
   while (n < 2 || cpu < budget) {
     *task.mutable_genome() = next(n);
     const double t0 = ThreadCpuSeconds();
-    const auto result = Evaluate(task, cache);
+    const auto result = eval::Evaluate(task, cache);
     cpu += ThreadCpuSeconds() - t0;
     steps += result.physics_steps();
     ++n;
@@ -49,7 +49,7 @@ Sample Measure(const v1::SimulationSettings& settings, StartStateCache& cache, d
 std::vector<v1::EncodingCalibration> Calibrate(const v1::SimulationSettings& settings,
                                                const std::vector<v1::Encoding>& encodings, double seconds,
                                                const std::map<v1::Encoding, std::vector<v1::Genome>>& champions) {
-  StartStateCache cache;
+  sim::StartStateCache cache;
   cache.Get(settings, {});  // the settled start pose is computed once per run, not per evaluation
   std::vector<v1::EncodingCalibration> out;
   const double per_encoding = seconds / static_cast<double>(std::max<std::size_t>(encodings.size(), 1));
@@ -59,8 +59,9 @@ std::vector<v1::EncodingCalibration> Calibrate(const v1::SimulationSettings& set
     const auto found = champions.find(encoding);
     const bool with_champions = found != champions.end() && !found->second.empty();
     const double budget = with_champions ? per_encoding / 2 : per_encoding;
-    Rng rng(0xca11b4a7e + static_cast<std::uint64_t>(encoding));
-    const Sample random = Measure(settings, cache, budget, [&](std::uint64_t) { return RandomGenome(encoding, rng); });
+    random::Rng rng(0xca11b4a7e + static_cast<std::uint64_t>(encoding));
+    const Sample random =
+        Measure(settings, cache, budget, [&](std::uint64_t) { return genome::RandomGenome(encoding, rng); });
     c.set_random_evaluations(random.evaluations);
     c.set_random_ms(random.ms);
     c.set_random_steps(random.steps);
@@ -83,7 +84,7 @@ std::vector<v1::ScenarioCalibration> CalibrateScenarios(const v1::SimulationSett
                                                         double seconds) {
   std::vector<v1::ScenarioCalibration> out;
   if (encodings.empty()) return out;
-  StartStateCache cache;
+  sim::StartStateCache cache;
   const double per_scenario = seconds / static_cast<double>(std::max<std::size_t>(scenarios.size(), 1));
   for (const auto& legs : scenarios) {
     v1::ScenarioCalibration c;
@@ -93,20 +94,20 @@ std::vector<v1::ScenarioCalibration> CalibrateScenarios(const v1::SimulationSett
     intact.set_seed(1);
     damaged = intact;
     for (auto leg : legs) damaged.add_removed_legs(leg);
-    Rng rng(0x5ce7a210 + legs.size());
+    random::Rng rng(0x5ce7a210 + legs.size());
     // Settles both start poses and warms the caches, not counted.
-    *intact.mutable_genome() = *damaged.mutable_genome() = RandomGenome(encodings[0], rng);
-    Evaluate(intact, cache);
-    Evaluate(damaged, cache);
+    *intact.mutable_genome() = *damaged.mutable_genome() = genome::RandomGenome(encodings[0], rng);
+    eval::Evaluate(intact, cache);
+    eval::Evaluate(damaged, cache);
     double cpu[2] = {0, 0}, steps[2] = {0, 0};
     std::uint64_t n = 0;
     while (n < 4 || cpu[0] + cpu[1] < per_scenario) {
-      const v1::Genome genome = RandomGenome(encodings[n % encodings.size()], rng);
+      const v1::Genome genome = genome::RandomGenome(encodings[n % encodings.size()], rng);
       v1::EvaluationTask* robots[2] = {&intact, &damaged};
       for (int r = 0; r < 2; ++r) {  // in turn, so a change of the machine's speed hits both alike
         *robots[r]->mutable_genome() = genome;
         const double t0 = ThreadCpuSeconds();
-        const auto result = Evaluate(*robots[r], cache);
+        const auto result = eval::Evaluate(*robots[r], cache);
         cpu[r] += ThreadCpuSeconds() - t0;
         steps[r] += result.physics_steps();
       }
@@ -124,4 +125,4 @@ double MillisecondsPerStep(const v1::EncodingCalibration& c) {
   return c.random_steps() > 0 ? c.random_ms() / c.random_steps() : 0.0;
 }
 
-}  // namespace evosig
+}  // namespace evosig::plan

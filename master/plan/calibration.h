@@ -10,7 +10,7 @@
 #include "proto/genome.pb.h"
 #include "proto/usage.pb.h"
 
-namespace evosig {
+namespace evosig::plan {
 
 // Spends about `seconds` in all, shared equally among the encodings (and, within one, between
 // random genomes and its champions); at least 2 evaluations of each kind.
@@ -28,4 +28,4 @@ std::vector<v1::ScenarioCalibration> CalibrateScenarios(const v1::SimulationSett
 // CPU milliseconds per physics step: on champions when there are, else on random genomes.
 double MillisecondsPerStep(const v1::EncodingCalibration& calibration);
 
-}  // namespace evosig
+}  // namespace evosig::plan

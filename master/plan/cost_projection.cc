@@ -9,7 +9,7 @@
 #include "master/accounting/planned_tasks.h"
 #include "master/plan/calibration.h"
 
-namespace evosig {
+namespace evosig::plan {
 
 namespace {
 
@@ -70,12 +70,12 @@ v1::CostPlan ProjectCost(const v1::ExperimentConfig& config, const std::vector<v
   for (const auto& c : calibration) *plan.add_calibration() = c;
   double core_hours = 0, core_hours_without_reuse = 0, evaluated = 0, slowest_ms = 0;
   std::uint64_t tasks = 0;
-  for (const auto& [key, planned] : PlannedTasks(config)) {
+  for (const auto& [key, planned] : accounting::PlannedTasks(config)) {
     const auto [stage, encoding] = key;
     const v1::EncodingCalibration* cal = CalibrationOf(calibration, encoding);
-    if (!cal) throw std::invalid_argument(fmt::format("no calibration of encoding {}", EncodingName(encoding)));
+    if (!cal) throw std::invalid_argument(fmt::format("no calibration of encoding {}", genome::EncodingName(encoding)));
     v1::StageCost* s = plan.add_stages();
-    s->set_stage(StageName(stage));
+    s->set_stage(jobs::StageName(stage));
     s->set_encoding(encoding);
     s->set_tasks(planned.tasks);
     double steps = cal->random_steps(), reuse = 0;
@@ -83,7 +83,7 @@ v1::CostPlan ProjectCost(const v1::ExperimentConfig& config, const std::vector<v
     if (run) {
       const auto measured = run->tallies.find(key);
       if (measured != run->tallies.end() && measured->second.tasks > 0) {
-        const EvaluationTally& t = measured->second;
+        const accounting::EvaluationTally& t = measured->second;
         reuse = static_cast<double>(t.reused) / static_cast<double>(t.tasks);
         if (t.evaluated() > 0) steps = static_cast<double>(t.physics_steps) / static_cast<double>(t.evaluated());
         if (t.rows_planned > 0)
@@ -91,7 +91,7 @@ v1::CostPlan ProjectCost(const v1::ExperimentConfig& config, const std::vector<v
         s->set_source(fmt::format("measured in the run ({} tasks)", t.tasks));
       }
     }
-    const double ms = MillisecondsPerStep(*cal) * steps * (stage == Stage::kRecovery ? recovery_step_ratio : 1.0);
+    const double ms = MillisecondsPerStep(*cal) * steps * (stage == jobs::Stage::kRecovery ? recovery_step_ratio : 1.0);
     s->set_reuse_share(reuse);
     s->set_steps_per_evaluation(steps);
     s->set_ms_per_evaluation(ms);
@@ -156,7 +156,7 @@ std::string FormatCostPlan(const v1::CostPlan& p) {
   out += fmt::format("  {:<8} {:>10} {:>10} {:>8} {:>12} {:>10} {:>8}\n", "encoding", "random ms", "steps", "n",
                      "champion ms", "steps", "n");
   for (const auto& c : p.calibration())
-    out += fmt::format("  {:<8} {:>10.1f} {:>10.0f} {:>8} {:>12} {:>10} {:>8}\n", EncodingName(c.encoding()),
+    out += fmt::format("  {:<8} {:>10.1f} {:>10.0f} {:>8} {:>12} {:>10} {:>8}\n", genome::EncodingName(c.encoding()),
                        c.random_ms(), c.random_steps(), c.random_evaluations(),
                        c.champion_evaluations() ? fmt::format("{:.1f}", c.champion_ms()) : "-",
                        c.champion_evaluations() ? fmt::format("{:.0f}", c.champion_steps()) : "-",
@@ -172,7 +172,7 @@ std::string FormatCostPlan(const v1::CostPlan& p) {
                      "steps", "ms/eval", "death cut", "core-hours");
   for (const auto& s : p.stages())
     out += fmt::format("  {:<10} {:<8} {:>14} {:>7.1f}% {:>8.0f} {:>8.1f} {:>8.1f}% {:>12.4g}\n", s.stage(),
-                       EncodingName(s.encoding()), s.tasks(), 100 * s.reuse_share(), s.steps_per_evaluation(),
+                       genome::EncodingName(s.encoding()), s.tasks(), 100 * s.reuse_share(), s.steps_per_evaluation(),
                        s.ms_per_evaluation(), 100 * s.death_saving(), s.core_hours());
   out += fmt::format("  {:<19} {:>14} {:>7.1f}% {:>40.4g}\n\n", "total", p.tasks(),
                      p.tasks() ? 100 * (1 - p.evaluated() / static_cast<double>(p.tasks())) : 0.0, p.core_hours());
@@ -196,4 +196,4 @@ std::string FormatCostPlan(const v1::CostPlan& p) {
   return out;
 }
 
-}  // namespace evosig
+}  // namespace evosig::plan

@@ -15,7 +15,7 @@
 #include "proto/experiment.pb.h"
 #include "proto/usage.pb.h"
 
-namespace evosig {
+namespace evosig::plan {
 
 struct PlanRequest {
   std::uint32_t cores = 0;  // wall time on this many cores...
@@ -30,4 +30,4 @@ v1::CostPlan ProjectCost(const v1::ExperimentConfig& config, const std::vector<v
 // The plan as a reader wants it: tables and a few lines, numbers with units.
 std::string FormatCostPlan(const v1::CostPlan& plan);
 
-}  // namespace evosig
+}  // namespace evosig::plan

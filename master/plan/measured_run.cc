@@ -8,7 +8,7 @@
 #include "master/accounting/usage_file.h"
 #include "master/checkpoint/checkpoint_file.h"
 
-namespace evosig {
+namespace evosig::plan {
 
 namespace {
 
@@ -39,20 +39,21 @@ double PlannedCheckpointIndividuals(const v1::ExperimentConfig& config) {
 MeasuredRun MeasureRun(const std::filesystem::path& dir) {
   MeasuredRun run;
   run.dir = dir;
-  const v1::Checkpoint checkpoint = LoadNewestCheckpoint(dir / "checkpoint");
-  if (std::filesystem::exists(dir / kUsageFileName)) {
-    run.usage = ReadUsage(dir);
+  const v1::Checkpoint checkpoint = checkpoint::LoadNewestCheckpoint(dir / "checkpoint");
+  if (std::filesystem::exists(dir / accounting::kUsageFileName)) {
+    run.usage = accounting::ReadUsage(dir);
   } else {
     // A run whose master is still running (or was killed): its newest checkpoint's counts.
     run.usage.set_evaluations_done(checkpoint.evaluations_done());
     run.usage.set_evaluations_reused(checkpoint.evaluations_reused());
     *run.usage.mutable_tallies() = checkpoint.tallies();
-    run.usage.set_checkpoint_bytes(CheckpointFiles(dir / "checkpoint").empty()
-                                       ? 0
-                                       : std::filesystem::file_size(CheckpointFiles(dir / "checkpoint").back().second));
+    run.usage.set_checkpoint_bytes(
+        checkpoint::CheckpointFiles(dir / "checkpoint").empty()
+            ? 0
+            : std::filesystem::file_size(checkpoint::CheckpointFiles(dir / "checkpoint").back().second));
   }
   if (checkpoint.config().surrogate()) run.usage.set_surrogate(true);  // also a run still going
-  run.tallies = LoadTallies(run.usage.tallies());
+  run.tallies = accounting::LoadTallies(run.usage.tallies());
   const auto results = dir / "results";
   if (!std::filesystem::is_directory(results)) throw std::runtime_error("no " + results.string());
   // Tables are merged when the run finishes; before, its rows are in the part files.
@@ -84,7 +85,7 @@ MeasuredRun MeasureRun(const std::filesystem::path& dir) {
       const std::string name = entry.path().filename().string();
       if (name.size() <= 12 || name.substr(name.size() - 12) != ".genome.json") continue;
       ++champion_count;
-      auto genome = ReadJsonFile<v1::Genome>(entry.path().string());
+      auto genome = util::ReadJsonFile<v1::Genome>(entry.path().string());
       run.champions[genome.encoding()].push_back(std::move(genome));
     }
   if (champion_count > 0) run.bytes_per_champion = champion_bytes / champion_count;
@@ -96,4 +97,4 @@ MeasuredRun MeasureRun(const std::filesystem::path& dir) {
   return run;
 }
 
-}  // namespace evosig
+}  // namespace evosig::plan

@@ -14,12 +14,12 @@
 #include "proto/genome.pb.h"
 #include "proto/usage.pb.h"
 
-namespace evosig {
+namespace evosig::plan {
 
 struct MeasuredRun {
   std::filesystem::path dir;
   v1::RunUsage usage;
-  EvaluationTallies tallies;
+  accounting::EvaluationTallies tallies;
   std::map<std::string, double> bytes_per_row;  // by results/ table file, header excluded
   std::uint64_t other_results_bytes = 0;        // statistics, densities, schema: not one per row
   std::uint64_t bytes_per_champion = 0;         // results/champions/*.json of one champion
@@ -36,4 +36,4 @@ double PlannedCheckpointIndividuals(const v1::ExperimentConfig& config);
 // Throws std::runtime_error naming what is missing (results, checkpoint).
 MeasuredRun MeasureRun(const std::filesystem::path& dir);
 
-}  // namespace evosig
+}  // namespace evosig::plan

@@ -9,7 +9,7 @@
 
 #include "master/plan/calibration.h"
 
-namespace evosig {
+namespace evosig::plan {
 
 int RunPlan(const v1::ExperimentConfig& config, const PlanOptions& options) {
   spdlog::set_default_logger(spdlog::stderr_color_mt("plan"));  // stdout carries the plan alone
@@ -63,4 +63,4 @@ int RunPlan(const v1::ExperimentConfig& config, const PlanOptions& options) {
   return 0;
 }
 
-}  // namespace evosig
+}  // namespace evosig::plan

@@ -8,7 +8,7 @@
 #include "master/plan/cost_projection.h"
 #include "proto/experiment.pb.h"
 
-namespace evosig {
+namespace evosig::plan {
 
 struct PlanOptions {
   PlanRequest request;
@@ -19,4 +19,4 @@ struct PlanOptions {
 
 int RunPlan(const v1::ExperimentConfig& config, const PlanOptions& options);
 
-}  // namespace evosig
+}  // namespace evosig::plan

@@ -18,7 +18,7 @@
 #include "master/jobs/recovery_job.h"
 #include "master/jobs/signature_job.h"
 
-namespace evosig {
+namespace evosig::replay {
 namespace {
 
 namespace fs = std::filesystem;
@@ -50,40 +50,45 @@ fs::path Required(const fs::path& path, const std::string& what) {
 }
 
 std::string RunLabel(const ReplayTarget& t) {
-  return fmt::format("{}_{}", EncodingName(t.encoding), ReplicateLabel(t.replicate));
+  return fmt::format("{}_{}", genome::EncodingName(t.encoding), config::ReplicateLabel(t.replicate));
 }
 
-void CheckRun(const ExperimentContext& c, const ReplayTarget& t) {
+void CheckRun(const config::ExperimentContext& c, const ReplayTarget& t) {
   bool encoding_in_run = false;
   for (int e : c.config.encodings()) encoding_in_run |= e == t.encoding;
-  if (!encoding_in_run) throw InvalidReplayTarget(fmt::format("the run has no encoding {}", EncodingName(t.encoding)));
+  if (!encoding_in_run)
+    throw InvalidReplayTarget(fmt::format("the run has no encoding {}", genome::EncodingName(t.encoding)));
   if (t.replicate >= c.config.replicates())
     throw InvalidReplayTarget(
         fmt::format("the run has replicates 0..{}, not {}", c.config.replicates() - 1, t.replicate));
 }
 
 // The champion's genome and stored result (written when its evolution finished).
-std::pair<v1::Genome, v1::EvaluationResult> Champion(const ExperimentContext& c, const ReplayTarget& t) {
+std::pair<v1::Genome, v1::EvaluationResult> Champion(const config::ExperimentContext& c, const ReplayTarget& t) {
   const fs::path stem = c.results_dir / "champions" / RunLabel(t);
-  const std::string what = fmt::format("the champion of {} {}", EncodingName(t.encoding), ReplicateLabel(t.replicate));
-  return {ReadJsonFile<v1::Genome>(Required(stem.string() + ".genome.json", what + " (evolution not finished?)")),
-          ReadJsonFile<v1::EvaluationResult>(Required(stem.string() + ".result.json", what))};
+  const std::string what =
+      fmt::format("the champion of {} {}", genome::EncodingName(t.encoding), config::ReplicateLabel(t.replicate));
+  return {util::ReadJsonFile<v1::Genome>(Required(stem.string() + ".genome.json", what + " (evolution not finished?)")),
+          util::ReadJsonFile<v1::EvaluationResult>(Required(stem.string() + ".result.json", what))};
 }
 
-void PlanChampion(const ExperimentContext& c, const ReplayTarget& t, ReplayPlan& plan) {
+void PlanChampion(const config::ExperimentContext& c, const ReplayTarget& t, ReplayPlan& plan) {
   auto [genome, result] = Champion(c, t);
-  plan.description = fmt::format("the champion of {} {}", EncodingName(t.encoding), ReplicateLabel(t.replicate));
-  plan.task = MakeEvaluationTask({genome, {}}, c.config.simulation(), result.seed());
+  plan.description =
+      fmt::format("the champion of {} {}", genome::EncodingName(t.encoding), config::ReplicateLabel(t.replicate));
+  plan.task = jobs::MakeEvaluationTask({genome, {}}, c.config.simulation(), result.seed());
   plan.row_file = c.parts_dir / fmt::format("champion_{}.csv", RunLabel(t));
   const auto lines = CompleteLines(Required(plan.row_file, plan.description));
   if (lines.size() != 1) throw InvalidReplayTarget(plan.row_file.string() + " does not hold exactly one row");
   plan.stored_row = lines[0];
-  plan.row_of = [t, g = genome](const v1::EvaluationResult& r) { return ChampionRow(t.encoding, t.replicate, r, g); };
+  plan.row_of = [t, g = genome](const v1::EvaluationResult& r) {
+    return jobs::ChampionRow(t.encoding, t.replicate, r, g);
+  };
   plan.result_file = c.results_dir / "champions" / (RunLabel(t) + ".result.json");
   plan.stored_result = std::move(result);
 }
 
-void PlanMutant(std::shared_ptr<const ExperimentContext> c, const ReplayTarget& t, ReplayPlan& plan) {
+void PlanMutant(std::shared_ptr<const config::ExperimentContext> c, const ReplayTarget& t, ReplayPlan& plan) {
   char* end = nullptr;
   const double k = std::strtod(t.intensity.c_str(), &end);
   if (t.intensity.empty() || *end != '\0')
@@ -98,13 +103,13 @@ void PlanMutant(std::shared_ptr<const ExperimentContext> c, const ReplayTarget& 
                                           c->config.signature().mutants() - 1, t.mutant));
   auto [champion, champion_result] = Champion(*c, t);
   // The job regenerates its mutants from its own seed, exactly as the run did.
-  const auto job = std::make_shared<const SignatureJob>(c, t.encoding, t.replicate, champion, champion_result);
+  const auto job = std::make_shared<const jobs::SignatureJob>(c, t.encoding, t.replicate, champion, champion_result);
   const std::size_t position = static_cast<std::size_t>(k_index) * c->config.signature().mutants() + t.mutant;
   plan.description = fmt::format("mutant {} at k = {} of the champion of {} {}", t.mutant, t.intensity,
-                                 EncodingName(t.encoding), ReplicateLabel(t.replicate));
+                                 genome::EncodingName(t.encoding), config::ReplicateLabel(t.replicate));
   // batch_number() is not const; a signature job has one batch, number 0.
-  plan.task = MakeEvaluationTask({job->Mutants()[position], {}}, c->config.simulation(),
-                                 TaskSeed(c->config.seed(), job->key(), 0, position));
+  plan.task = jobs::MakeEvaluationTask({job->Mutants()[position], {}}, c->config.simulation(),
+                                       jobs::TaskSeed(c->config.seed(), job->key(), 0, position));
   plan.row_file = c->parts_dir / fmt::format("signature_{}.csv", RunLabel(t));
   for (const auto& line : CompleteLines(Required(plan.row_file, plan.description + " (signature not finished?)"))) {
     const auto f = Fields(line);
@@ -115,14 +120,14 @@ void PlanMutant(std::shared_ptr<const ExperimentContext> c, const ReplayTarget& 
   plan.row_of = [job, position, t](const v1::EvaluationResult& r) { return job->Row(position, t.mutant, r); };
 }
 
-void PlanRecoveryBest(const ExperimentContext& c, const ReplayTarget& t, ReplayPlan& plan) {
+void PlanRecoveryBest(const config::ExperimentContext& c, const ReplayTarget& t, ReplayPlan& plan) {
   const auto& recovery = c.config.recovery();
   if (t.scenario > static_cast<std::uint32_t>(recovery.scenarios_size()))
     throw InvalidReplayTarget(
         fmt::format("the run has recovery scenarios 1..{}, not {}", recovery.scenarios_size(), t.scenario));
   const std::string label = fmt::format("{}_s{}", RunLabel(t), t.scenario);
   plan.description = fmt::format("the best individual of recovery scenario {} of {} {}", t.scenario,
-                                 EncodingName(t.encoding), ReplicateLabel(t.replicate));
+                                 genome::EncodingName(t.encoding), config::ReplicateLabel(t.replicate));
   plan.row_file = c.parts_dir / fmt::format("recovery_{}.csv", label);
   const auto lines = CompleteLines(Required(plan.row_file, plan.description));
   const std::string last_generation = std::to_string(recovery.generations());
@@ -137,16 +142,16 @@ void PlanRecoveryBest(const ExperimentContext& c, const ReplayTarget& t, ReplayP
   if (!fs::exists(stem.string() + ".genome.json"))
     throw InvalidReplayTarget(
         fmt::format("{}: no individual recovered (best displacement 0), so none is stored", plan.description));
-  const auto genome = ReadJsonFile<v1::Genome>(stem.string() + ".genome.json");
+  const auto genome = util::ReadJsonFile<v1::Genome>(stem.string() + ".genome.json");
   plan.result_file = stem.string() + ".result.json";
-  plan.stored_result = ReadJsonFile<v1::EvaluationResult>(Required(plan.result_file, plan.description).string());
+  plan.stored_result = util::ReadJsonFile<v1::EvaluationResult>(Required(plan.result_file, plan.description).string());
   const auto& legs = recovery.scenarios(static_cast<int>(t.scenario) - 1).removed_legs();
   plan.task =
-      MakeEvaluationTask({genome, {legs.begin(), legs.end()}}, c.config.simulation(), plan.stored_result->seed());
+      jobs::MakeEvaluationTask({genome, {legs.begin(), legs.end()}}, c.config.simulation(), plan.stored_result->seed());
   const double intact = Champion(c, t).second.forward_displacement();
   plan.row_of = [t, intact, generations = recovery.generations()](const v1::EvaluationResult& r) {
-    return RecoveryRow(t.encoding, t.replicate, static_cast<int>(t.scenario) - 1, generations, r.forward_displacement(),
-                       intact);
+    return jobs::RecoveryRow(t.encoding, t.replicate, static_cast<int>(t.scenario) - 1, generations,
+                             r.forward_displacement(), intact);
   };
 }
 
@@ -163,13 +168,15 @@ ReplayPlan PlanReplay(const fs::path& run_dir, const ReplayTarget& target, const
   const fs::path config_file = run_dir / "config.textproto";
   if (!fs::exists(config_file))
     throw InvalidReplayTarget(fmt::format("{} is not a run directory: it has no config.textproto", run_dir.string()));
-  auto context = std::make_shared<const ExperimentContext>(LoadConfigFile(config_file.string()), run_dir);
+  auto context =
+      std::make_shared<const config::ExperimentContext>(config::LoadConfigFile(config_file.string()), run_dir);
   ReplayPlan plan;
   plan.surrogate = context->config.surrogate();
   if (target.kind == ReplayTarget::Kind::kGenomeFile) {
     plan.description = "the genome " + target.genome_file;
-    plan.task = MakeEvaluationTask({ReadJsonFile<v1::Genome>(target.genome_file), genome_file_task.removed_legs},
-                                   context->config.simulation(), genome_file_task.seed);
+    plan.task =
+        jobs::MakeEvaluationTask({util::ReadJsonFile<v1::Genome>(target.genome_file), genome_file_task.removed_legs},
+                                 context->config.simulation(), genome_file_task.seed);
     return plan;
   }
   CheckRun(*context, target);
@@ -189,10 +196,10 @@ ReplayPlan PlanReplay(const fs::path& run_dir, const ReplayTarget& target, const
   return plan;
 }
 
-ReplayOutcome RunReplay(const ReplayPlan& plan, TraceSink* trace) {
-  StartStateCache cache;
+ReplayOutcome RunReplay(const ReplayPlan& plan, eval::TraceSink* trace) {
+  sim::StartStateCache cache;
   ReplayOutcome outcome;
-  outcome.result = plan.surrogate ? SurrogateEvaluate(plan.task, trace) : Evaluate(plan.task, cache, trace);
+  outcome.result = plan.surrogate ? eval::SurrogateEvaluate(plan.task, trace) : eval::Evaluate(plan.task, cache, trace);
   if (plan.row_of) {
     outcome.replayed_row = plan.row_of(outcome.result);
     outcome.row_matches = outcome.replayed_row == plan.stored_row;
@@ -223,10 +230,10 @@ int ReplayCommand(const fs::path& run_dir, const std::string& what, const Replay
       options.result_file.empty() ? run_dir / "replays" / (name + ".result.json") : fs::path(options.result_file);
   for (const auto& file : {trace_file, result_file})
     if (file.has_parent_path()) fs::create_directories(file.parent_path());
-  CsvTraceWriter trace(trace_file.string());
+  eval::CsvTraceWriter trace(trace_file.string());
   const ReplayOutcome outcome = RunReplay(plan, &trace);
   trace.Close();
-  WriteJsonFile(result_file.string(), outcome.result);
+  util::WriteJsonFile(result_file.string(), outcome.result);
 
   std::printf("replayed %s (seed %llu, %s)%s\n", plan.description.c_str(),
               static_cast<unsigned long long>(plan.task.seed()), Legs(plan.task).c_str(),
@@ -250,4 +257,4 @@ int ReplayCommand(const fs::path& run_dir, const std::string& what, const Replay
   return 0;
 }
 
-}  // namespace evosig
+}  // namespace evosig::replay

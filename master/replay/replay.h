@@ -14,7 +14,7 @@
 #include "master/replay/replay_target.h"
 #include "proto/evaluation.pb.h"
 
-namespace evosig {
+namespace evosig::replay {
 
 struct ReplayPlan {
   std::string description;  // e.g. "the champion of supg r03"
@@ -46,7 +46,7 @@ struct ReplayOutcome {
   bool result_matches = true;  // also when there is no stored result
 };
 
-ReplayOutcome RunReplay(const ReplayPlan& plan, TraceSink* trace);
+ReplayOutcome RunReplay(const ReplayPlan& plan, eval::TraceSink* trace);
 
 struct ReplayOptions {
   std::string trace_file;   // default DIR/replays/NAME.trace.csv
@@ -57,4 +57,4 @@ struct ReplayOptions {
 // The command: 0 when the replay reproduces the stored row (and result), 1 when it differs, 2 for bad input.
 int ReplayCommand(const std::filesystem::path& run_dir, const std::string& what, const ReplayOptions& options);
 
-}  // namespace evosig
+}  // namespace evosig::replay

@@ -9,7 +9,7 @@
 #include "common/genome/encoding.h"
 #include "master/config/context.h"
 
-namespace evosig {
+namespace evosig::replay {
 namespace {
 
 std::vector<std::string> Split(const std::string& text, char separator) {
@@ -47,10 +47,10 @@ ReplayTarget ParseReplayTarget(const std::string& what) {
   const auto parts = Split(what, '/');
   if (parts.size() != 2 && parts.size() != 4)
     throw InvalidReplayTarget(fmt::format("replay '{}': not a file, and not a run's individual: {}", what, kUsage));
-  const auto encoding = EncodingFromName(parts[0]);
+  const auto encoding = genome::EncodingFromName(parts[0]);
   if (!encoding)
     throw InvalidReplayTarget(
-        fmt::format("replay '{}': unknown encoding '{}' ({})", what, parts[0], EncodingChoices()));
+        fmt::format("replay '{}': unknown encoding '{}' ({})", what, parts[0], genome::EncodingChoices()));
   target.encoding = *encoding;
   const std::string replicate = !parts[1].empty() && parts[1][0] == 'r' ? parts[1].substr(1) : parts[1];
   target.replicate = Number(replicate, "replicate", what);
@@ -74,7 +74,7 @@ ReplayTarget ParseReplayTarget(const std::string& what) {
 }
 
 std::string ReplayName(const ReplayTarget& t) {
-  const std::string run = fmt::format("{}_{}", EncodingName(t.encoding), ReplicateLabel(t.replicate));
+  const std::string run = fmt::format("{}_{}", genome::EncodingName(t.encoding), config::ReplicateLabel(t.replicate));
   switch (t.kind) {
     case ReplayTarget::Kind::kChampion:
       return run;
@@ -91,4 +91,4 @@ std::string ReplayName(const ReplayTarget& t) {
   return stem;
 }
 
-}  // namespace evosig
+}  // namespace evosig::replay

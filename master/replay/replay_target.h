@@ -11,7 +11,7 @@
 
 #include "proto/genome.pb.h"
 
-namespace evosig {
+namespace evosig::replay {
 
 class InvalidReplayTarget : public std::runtime_error {
  public:
@@ -35,4 +35,4 @@ ReplayTarget ParseReplayTarget(const std::string& what);
 // "supg_r03", "supg_r03_k1_m17", "supg_r03_s2_best", or the genome file's stem: for output file names.
 std::string ReplayName(const ReplayTarget& target);
 
-}  // namespace evosig
+}  // namespace evosig::replay

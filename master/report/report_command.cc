@@ -16,7 +16,7 @@
 #include "master/report/report_script.h"
 #include "proto/status.pb.h"
 
-namespace evosig {
+namespace evosig::report {
 namespace {
 
 namespace fs = std::filesystem;
@@ -31,9 +31,9 @@ fs::path PartialSnapshot(const fs::path& run_dir) {
   for (const char* folder : {"champions", "recovery"})
     if (fs::exists(run_dir / "results" / folder))
       fs::copy(run_dir / "results" / folder, snapshot / "results" / folder, fs::copy_options::recursive);
-  ExperimentContext context(LoadConfigFile((run_dir / "config.textproto").string()), snapshot);
+  config::ExperimentContext context(config::LoadConfigFile((run_dir / "config.textproto").string()), snapshot);
   context.parts_dir = run_dir / "results" / "parts";
-  MergeResults(context);
+  jobs::MergeResults(context);
   return snapshot;
 }
 
@@ -41,7 +41,7 @@ std::string PartialLabel(const fs::path& run_dir) {
   const fs::path status_file = run_dir / "status.json";
   if (!fs::exists(status_file)) return "the run has not finished";
   try {
-    const auto status = ReadJsonFile<v1::RunStatus>(status_file.string());
+    const auto status = util::ReadJsonFile<v1::RunStatus>(status_file.string());
     const auto& e = status.evaluations();
     return fmt::format("{} of {} evaluations ({:.0f}%) when the status was last written", e.done(), e.planned(),
                        100.0 * e.done() / std::max<std::uint64_t>(e.planned(), 1));
@@ -56,7 +56,7 @@ bool RunFinished(const fs::path& run_dir) {
   const fs::path status_file = run_dir / "status.json";
   if (fs::exists(status_file)) {
     try {
-      return ReadJsonFile<v1::RunStatus>(status_file.string()).state() == v1::RUN_STATE_FINISHED;
+      return util::ReadJsonFile<v1::RunStatus>(status_file.string()).state() == v1::RUN_STATE_FINISHED;
     } catch (const std::exception&) {
       return false;
     }
@@ -67,12 +67,13 @@ bool RunFinished(const fs::path& run_dir) {
 int WriteReportTraces(const fs::path& run_dir, const fs::path& traces_dir) {
   fs::remove_all(traces_dir);
   fs::create_directories(traces_dir);
-  const v1::ExperimentConfig config = LoadConfigFile((run_dir / "config.textproto").string());
+  const v1::ExperimentConfig config = config::LoadConfigFile((run_dir / "config.textproto").string());
   std::vector<std::string> targets;
   for (int e : config.encodings())
     for (std::uint32_t r = 0; r < config.replicates(); ++r) {
-      const std::string run = fmt::format("{}/{}", EncodingName(static_cast<v1::Encoding>(e)), r);
-      const std::string label = fmt::format("{}_{}", EncodingName(static_cast<v1::Encoding>(e)), ReplicateLabel(r));
+      const std::string run = fmt::format("{}/{}", genome::EncodingName(static_cast<v1::Encoding>(e)), r);
+      const std::string label =
+          fmt::format("{}_{}", genome::EncodingName(static_cast<v1::Encoding>(e)), config::ReplicateLabel(r));
       if (!fs::exists(run_dir / "results" / "champions" / (label + ".genome.json"))) continue;
       targets.push_back(run);
       for (int s = 1; s <= config.recovery().scenarios_size(); ++s)
@@ -83,13 +84,13 @@ int WriteReportTraces(const fs::path& run_dir, const fs::path& traces_dir) {
   int traced = 0;
   for (const auto& what : targets) {
     try {
-      const ReplayTarget target = ParseReplayTarget(what);
-      const ReplayPlan plan = PlanReplay(run_dir, target);
-      const std::string name = ReplayName(target);
-      CsvTraceWriter trace((traces_dir / (name + ".trace.csv")).string());
-      const ReplayOutcome outcome = RunReplay(plan, &trace);
+      const replay::ReplayTarget target = replay::ParseReplayTarget(what);
+      const replay::ReplayPlan plan = replay::PlanReplay(run_dir, target);
+      const std::string name = replay::ReplayName(target);
+      eval::CsvTraceWriter trace((traces_dir / (name + ".trace.csv")).string());
+      const replay::ReplayOutcome outcome = replay::RunReplay(plan, &trace);
       trace.Close();
-      WriteJsonFile((traces_dir / (name + ".result.json")).string(), outcome.result);
+      util::WriteJsonFile((traces_dir / (name + ".result.json")).string(), outcome.result);
       if (!outcome.row_matches || !outcome.result_matches)
         spdlog::error("report: the replay of {} differs from the stored row: {} instead of {}", plan.description,
                       outcome.replayed_row, plan.stored_row);
@@ -129,4 +130,4 @@ int ReportCommand(const fs::path& run_dir, const std::string& python) {
   return code;
 }
 
-}  // namespace evosig
+}  // namespace evosig::report

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-namespace evosig {
+namespace evosig::report {
 
 // Whether every stage finished: DIR/status.json says so, or (a run from before status files) the
 // merged result tables exist.
@@ -20,4 +20,4 @@ int WriteReportTraces(const std::filesystem::path& run_dir, const std::filesyste
 // The exit code of RunReport (0 written).
 int ReportCommand(const std::filesystem::path& run_dir, const std::string& python);
 
-}  // namespace evosig
+}  // namespace evosig::report

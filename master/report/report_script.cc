@@ -16,7 +16,7 @@
 
 extern char** environ;
 
-namespace evosig {
+namespace evosig::report {
 namespace {
 
 long MaxRssKib(int who) {
@@ -108,4 +108,4 @@ int RunReport(const std::filesystem::path& run_dir, const std::string& python,
   return 0;
 }
 
-}  // namespace evosig
+}  // namespace evosig::report

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace evosig {
+namespace evosig::report {
 
 // Exit code of make_report.py when it wrote the page but no figures (matplotlib not importable).
 inline constexpr int kReportWithoutFigures = 3;
@@ -25,4 +25,4 @@ inline constexpr const char* kDefaultPython = "/usr/bin/python3";
 int RunReport(const std::filesystem::path& run_dir, const std::string& python,
               const std::vector<std::string>& script_args = {});
 
-}  // namespace evosig
+}  // namespace evosig::report

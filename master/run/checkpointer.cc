@@ -9,7 +9,7 @@
 #include "common/transport/protocol.h"
 #include "master/checkpoint/checkpoint_file.h"
 
-namespace evosig {
+namespace evosig::run {
 
 namespace {
 // Test hook: EVOSIG_TEST_CHECKPOINT_PAUSE=<seconds> pauses between the durable write of a
@@ -40,27 +40,27 @@ double Checkpointer::elapsed_seconds() const {
   return elapsed_before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
 }
 
-void Checkpointer::MaybeWrite(Scheduler& scheduler, const SchedulerProgress& progress) {
+void Checkpointer::MaybeWrite(scheduling::Scheduler& scheduler, const scheduling::SchedulerProgress& progress) {
   const auto& c = config_.checkpoint();
   const bool by_time = std::chrono::steady_clock::now() - last_ >= std::chrono::duration<double>(c.interval_seconds());
   const bool by_batches = c.interval_batches() > 0 && progress.batches_done - batches_at_last_ >= c.interval_batches();
   if (by_time || by_batches) Write(scheduler, progress);
 }
 
-void Checkpointer::Write(Scheduler& scheduler, const SchedulerProgress& progress) {
+void Checkpointer::Write(scheduling::Scheduler& scheduler, const scheduling::SchedulerProgress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   v1::Checkpoint checkpoint;
-  checkpoint.set_format_version(kCheckpointFormatVersion);
-  checkpoint.set_build_id(BuildId());
+  checkpoint.set_format_version(checkpoint::kCheckpointFormatVersion);
+  checkpoint.set_build_id(transport::BuildId());
   checkpoint.set_sequence(sequence_++);
   *checkpoint.mutable_config() = config_;
   for (auto& state : scheduler.Snapshot()) *checkpoint.add_jobs() = std::move(state);
   checkpoint.set_evaluations_done(progress.evaluations_done);
   checkpoint.set_evaluations_failed(progress.evaluations_failed);
   checkpoint.set_evaluations_reused(progress.evaluations_reused);
-  SaveTallies(progress.tallies, checkpoint.mutable_tallies());
+  accounting::SaveTallies(progress.tallies, checkpoint.mutable_tallies());
   checkpoint.set_elapsed_seconds(elapsed_seconds());
-  const auto path = WriteCheckpoint(dir_, checkpoint, config_.checkpoint().keep(), PauseHook(dir_));
+  const auto path = checkpoint::WriteCheckpoint(dir_, checkpoint, config_.checkpoint().keep(), PauseHook(dir_));
   last_ = std::chrono::steady_clock::now();
   last_bytes_ = std::filesystem::file_size(path);
   last_wall_ = std::chrono::system_clock::now();
@@ -72,4 +72,4 @@ void Checkpointer::Write(Scheduler& scheduler, const SchedulerProgress& progress
               "checkpoint {} ({} bytes) written durably in {:.3f} s", path.filename().string(), last_bytes_, seconds);
 }
 
-}  // namespace evosig
+}  // namespace evosig::run

@@ -9,15 +9,15 @@
 #include "master/scheduling/scheduler.h"
 #include "proto/checkpoint.pb.h"
 
-namespace evosig {
+namespace evosig::run {
 
 class Checkpointer {
  public:
   // `previous`: the checkpoint resumed from, or nullptr for a fresh run.
   Checkpointer(std::filesystem::path run_dir, const v1::ExperimentConfig& config, const v1::Checkpoint* previous);
 
-  void MaybeWrite(Scheduler& scheduler, const SchedulerProgress& progress);
-  void Write(Scheduler& scheduler, const SchedulerProgress& progress);
+  void MaybeWrite(scheduling::Scheduler& scheduler, const scheduling::SchedulerProgress& progress);
+  void Write(scheduling::Scheduler& scheduler, const scheduling::SchedulerProgress& progress);
   double elapsed_seconds() const;
   std::uint64_t last_bytes() const { return last_bytes_; }  // of the newest checkpoint written
   // The last checkpoint this session wrote: its sequence number and when (none_written before the first).
@@ -37,4 +37,4 @@ class Checkpointer {
   bool written_ = false;
 };
 
-}  // namespace evosig
+}  // namespace evosig::run

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-namespace evosig {
+namespace evosig::run {
 
 void ConsoleSink::Clear() {
   if (!progress_.empty()) std::fputs("\r\033[K", stderr);  // carriage return, erase to the end of the line
@@ -28,4 +28,4 @@ void ConsoleSink::sink_it_(const spdlog::details::log_msg& message) {
 
 void ConsoleSink::flush_() { std::fflush(stderr); }
 
-}  // namespace evosig
+}  // namespace evosig::run

@@ -8,7 +8,7 @@
 #include <mutex>
 #include <string>
 
-namespace evosig {
+namespace evosig::run {
 
 class ConsoleSink : public spdlog::sinks::base_sink<std::mutex> {
  public:
@@ -28,4 +28,4 @@ class ConsoleSink : public spdlog::sinks::base_sink<std::mutex> {
   std::string progress_;
 };
 
-}  // namespace evosig
+}  // namespace evosig::run

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace evosig {
+namespace evosig::run {
 
 LocalWorkers::~LocalWorkers() { Stop(0.5); }
 
@@ -75,4 +75,4 @@ std::string DefaultWorkerBinary() {
   return "evosig-worker";
 }
 
-}  // namespace evosig
+}  // namespace evosig::run

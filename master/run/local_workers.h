@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace evosig {
+namespace evosig::run {
 
 class LocalWorkers {
  public:
@@ -31,4 +31,4 @@ class LocalWorkers {
 // The worker binary next to this executable (installed) or in the build tree's worker/.
 std::string DefaultWorkerBinary();
 
-}  // namespace evosig
+}  // namespace evosig::run

@@ -12,21 +12,21 @@
 #include "common/util/proto_io.h"
 #include "master/accounting/planned_tasks.h"
 
-namespace evosig {
+namespace evosig::run {
 namespace {
 
 double Unix(std::chrono::system_clock::time_point t) {
   return std::chrono::duration<double>(t.time_since_epoch()).count();
 }
 
-std::uint32_t PlannedRuns(const v1::ExperimentConfig& c, Stage stage) {
+std::uint32_t PlannedRuns(const v1::ExperimentConfig& c, jobs::Stage stage) {
   switch (stage) {
-    case Stage::kEvolution:
-    case Stage::kGait:
+    case jobs::Stage::kEvolution:
+    case jobs::Stage::kGait:
       return c.replicates();
-    case Stage::kSignature:
+    case jobs::Stage::kSignature:
       return c.signature().enabled() ? c.replicates() : 0;
-    case Stage::kRecovery:
+    case jobs::Stage::kRecovery:
       return c.recovery().enabled() ? c.replicates() * c.recovery().scenarios_size() : 0;
   }
   return 0;
@@ -43,8 +43,8 @@ std::string FormatDuration(double seconds) {
 }
 
 ProgressReporter::ProgressReporter(const std::filesystem::path& run_dir, const v1::ExperimentConfig& config,
-                                   const Broker& broker, const Scheduler& scheduler, const Checkpointer& checkpointer,
-                                   std::shared_ptr<ConsoleSink> console)
+                                   const cluster::Broker& broker, const scheduling::Scheduler& scheduler,
+                                   const Checkpointer& checkpointer, std::shared_ptr<ConsoleSink> console)
     : run_dir_(run_dir),
       config_(config),
       broker_(broker),
@@ -71,7 +71,7 @@ v1::RunStatus ProgressReporter::Status(v1::RunState state) {
   s.set_experiment(config_.name());
   s.set_surrogate(config_.surrogate());
   s.set_run_dir(std::filesystem::absolute(run_dir_).string());
-  s.set_host(HostName());
+  s.set_host(util::HostName());
   s.set_pid(getpid());
   s.set_started_unix(Unix(started_wall_));
   s.set_updated_unix(Unix(wall));
@@ -96,10 +96,10 @@ v1::RunStatus ProgressReporter::Status(v1::RunState state) {
 // Counts, the rates over the last minute and the session, and the ETA from the recent rate.
 void ProgressReporter::AddEvaluations(v1::RunState state, std::chrono::steady_clock::time_point now,
                                       v1::RunStatus& s) const {
-  const SchedulerProgress& p = scheduler_.progress();
+  const scheduling::SchedulerProgress& p = scheduler_.progress();
   auto* e = s.mutable_evaluations();
   e->set_done(p.evaluations_done);
-  e->set_planned(PlannedEvaluations(config_));
+  e->set_planned(accounting::PlannedEvaluations(config_));
   e->set_failed(p.evaluations_failed);
   e->set_reused(p.evaluations_reused);
   e->set_this_session(p.evaluations_done - done_at_start_);
@@ -114,7 +114,7 @@ void ProgressReporter::AddEvaluations(v1::RunState state, std::chrono::steady_cl
 
 // Stage progress per encoding, in the config's encoding order.
 void ProgressReporter::AddStages(v1::RunStatus& s) const {
-  using Key = std::pair<v1::Encoding, Stage>;
+  using Key = std::pair<v1::Encoding, jobs::Stage>;
   std::map<Key, v1::StageProgress> stages;
   std::map<Key, bool> any_unfinished;
   for (const auto& job : scheduler_.jobs()) {
@@ -133,15 +133,15 @@ void ProgressReporter::AddStages(v1::RunStatus& s) const {
   const auto& tallies = scheduler_.progress().tallies;
   for (int e : config_.encodings()) {
     const auto encoding = static_cast<v1::Encoding>(e);
-    for (Stage stage : kStages) {
+    for (jobs::Stage stage : jobs::kStages) {
       const std::uint32_t planned = PlannedRuns(config_, stage);
       if (planned == 0) continue;
       v1::StageProgress st = stages[{encoding, stage}];
-      st.set_stage(StageName(stage));
-      st.set_encoding(std::string(EncodingName(encoding)));
+      st.set_stage(jobs::StageName(stage));
+      st.set_encoding(std::string(genome::EncodingName(encoding)));
       st.set_runs_total(planned);
-      if (stage == Stage::kEvolution) st.set_generations(config_.evolution().generations());
-      if (stage == Stage::kRecovery) st.set_generations(config_.recovery().generations());
+      if (stage == jobs::Stage::kEvolution) st.set_generations(config_.evolution().generations());
+      if (stage == jobs::Stage::kRecovery) st.set_generations(config_.recovery().generations());
       const auto tally = tallies.find({stage, encoding});
       if (tally != tallies.end()) {
         st.set_tasks(tally->second.tasks);
@@ -188,12 +188,12 @@ std::string ProgressReporter::Line(const v1::RunStatus& s) const {
     }
   }
   std::string runs;
-  for (Stage stage : kStages) {
-    auto it = by_stage.find(StageName(stage));
+  for (jobs::Stage stage : jobs::kStages) {
+    auto it = by_stage.find(jobs::StageName(stage));
     if (it == by_stage.end() || it->second.started == 0) continue;
     const Count& c = it->second;
-    runs += fmt::format(" {} {}/{}", StageName(stage), c.finished, c.total);
-    if (IsGenerational(stage) && c.lowest != UINT64_MAX)
+    runs += fmt::format(" {} {}/{}", jobs::StageName(stage), c.finished, c.total);
+    if (jobs::IsGenerational(stage) && c.lowest != UINT64_MAX)
       runs +=
           c.lowest == c.highest ? fmt::format(" (gen {})", c.lowest) : fmt::format(" (gen {}-{})", c.lowest, c.highest);
   }
@@ -210,7 +210,7 @@ void ProgressReporter::WriteStatus(const v1::RunStatus& status) const {
   const auto temporary = run_dir_ / "status.json.tmp";
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << ToJson(status);
+    out << util::ToJson(status);
     if (!out) {
       spdlog::warn("cannot write {}", temporary.string());
       return;
@@ -221,7 +221,7 @@ void ProgressReporter::WriteStatus(const v1::RunStatus& status) const {
   if (error) spdlog::warn("cannot replace {}: {}", path.string(), error.message());
 }
 
-void ProgressReporter::operator()(const SchedulerProgress&) {
+void ProgressReporter::operator()(const scheduling::SchedulerProgress&) {
   const auto now = std::chrono::steady_clock::now();
   const v1::RunStatus status = Status(v1::RUN_STATE_RUNNING);
   const std::string line = Line(status);
@@ -244,4 +244,4 @@ void ProgressReporter::Finish(v1::RunState state) {
   WriteStatus(status);
 }
 
-}  // namespace evosig
+}  // namespace evosig::run

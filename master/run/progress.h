@@ -14,7 +14,7 @@
 #include "master/scheduling/scheduler.h"
 #include "proto/status.pb.h"
 
-namespace evosig {
+namespace evosig::run {
 
 inline constexpr double kStatusIntervalSeconds = 2;
 inline constexpr double kLogProgressIntervalSeconds = 30;
@@ -22,12 +22,13 @@ inline constexpr double kLogProgressIntervalSeconds = 30;
 class ProgressReporter {
  public:
   // `console` may be null (no in-place line).
-  ProgressReporter(const std::filesystem::path& run_dir, const v1::ExperimentConfig& config, const Broker& broker,
-                   const Scheduler& scheduler, const Checkpointer& checkpointer, std::shared_ptr<ConsoleSink> console);
+  ProgressReporter(const std::filesystem::path& run_dir, const v1::ExperimentConfig& config,
+                   const cluster::Broker& broker, const scheduling::Scheduler& scheduler,
+                   const Checkpointer& checkpointer, std::shared_ptr<ConsoleSink> console);
   ~ProgressReporter();
 
   // Called about once a second by the scheduler.
-  void operator()(const SchedulerProgress& progress);
+  void operator()(const scheduling::SchedulerProgress& progress);
   // The last status.json, with the run's final state (stopped or finished).
   void Finish(v1::RunState state);
 
@@ -42,8 +43,8 @@ class ProgressReporter {
 
   std::filesystem::path run_dir_;
   const v1::ExperimentConfig& config_;
-  const Broker& broker_;
-  const Scheduler& scheduler_;
+  const cluster::Broker& broker_;
+  const scheduling::Scheduler& scheduler_;
   const Checkpointer& checkpointer_;
   std::shared_ptr<ConsoleSink> console_;
   std::uint64_t done_at_start_;
@@ -56,4 +57,4 @@ class ProgressReporter {
 // "1h02m", "3m05s", "12s"; "?" when unknown.
 std::string FormatDuration(double seconds);
 
-}  // namespace evosig
+}  // namespace evosig::run

@@ -34,7 +34,7 @@
 #include "master/run/progress.h"
 #include "master/scheduling/scheduler.h"
 
-namespace evosig {
+namespace evosig::run {
 namespace {
 
 std::atomic<bool> g_stop{false};
@@ -54,29 +54,31 @@ std::shared_ptr<ConsoleSink> SetUpLogging(const std::filesystem::path& log_dir) 
 }
 
 // What this incarnation consumed, once its local workers are reaped (their CPU time is then known).
-void RecordUsage(const ServeOptions& options, const SchedulerProgress& before, const SchedulerProgress& p,
-                 bool finished, double incarnation_seconds, const Checkpointer& checkpointer, bool surrogate) {
+void RecordUsage(const ServeOptions& options, const scheduling::SchedulerProgress& before,
+                 const scheduling::SchedulerProgress& p, bool finished, double incarnation_seconds,
+                 const Checkpointer& checkpointer, bool surrogate) {
   v1::RunUsage usage;
   usage.set_finished(finished);
   usage.set_evaluations_done(p.evaluations_done);
   usage.set_evaluations_reused(p.evaluations_reused);
   usage.set_evaluations_failed(p.evaluations_failed);
-  SaveTallies(p.tallies, usage.mutable_tallies());
+  accounting::SaveTallies(p.tallies, usage.mutable_tallies());
   usage.set_elapsed_seconds(checkpointer.elapsed_seconds());
   usage.set_local_workers(static_cast<std::uint32_t>(options.local_workers));
-  usage.set_local_worker_cpu_seconds(ReapedChildrenCpuSeconds());
+  usage.set_local_worker_cpu_seconds(accounting::ReapedChildrenCpuSeconds());
   usage.set_incarnation_evaluated((p.evaluations_done - before.evaluations_done) -
                                   (p.evaluations_reused - before.evaluations_reused));
   usage.set_incarnation_seconds(incarnation_seconds);
   usage.set_checkpoint_bytes(checkpointer.last_bytes());
-  usage.set_master_peak_rss_bytes(PeakResidentBytes());
+  usage.set_master_peak_rss_bytes(accounting::PeakResidentBytes());
   usage.set_surrogate(surrogate);
-  WriteUsage(options.out, usage);
+  accounting::WriteUsage(options.out, usage);
 }
 
 // Serves one incarnation of the master: from the jobs in `scheduler` to the end or to a signal.
-int ServeIncarnation(std::shared_ptr<const ExperimentContext> context, const ServeOptions& options, Broker& broker,
-                     Scheduler& scheduler, Checkpointer& checkpointer, std::shared_ptr<ConsoleSink> console) {
+int ServeIncarnation(std::shared_ptr<const config::ExperimentContext> context, const ServeOptions& options,
+                     cluster::Broker& broker, scheduling::Scheduler& scheduler, Checkpointer& checkpointer,
+                     std::shared_ptr<ConsoleSink> console) {
   const auto& config = context->config;
   const auto& out = options.out;
   LocalWorkers workers;
@@ -88,7 +90,7 @@ int ServeIncarnation(std::shared_ptr<const ExperimentContext> context, const Ser
   workers.Start(options.worker_binary, broker.endpoint(), options.local_workers, out / "log", worker_keys);
 
   const auto started = std::chrono::steady_clock::now();
-  const SchedulerProgress before = scheduler.progress();
+  const scheduling::SchedulerProgress before = scheduler.progress();
   const std::uint64_t done_before = before.evaluations_done;
   checkpointer.Write(scheduler, scheduler.progress());  // resumable from the first second
   if (scheduler.reusing())
@@ -96,11 +98,12 @@ int ServeIncarnation(std::shared_ptr<const ExperimentContext> context, const Ser
   else if (config.cluster().reuse_evaluations())
     spdlog::info("not reusing results: the stepper draws random numbers, so only dWorldStep's are exact");
   ProgressReporter progress(out, config, broker, scheduler, checkpointer, console);
-  const auto outcome = scheduler.Run(g_stop, std::ref(progress),
-                                     [&](const SchedulerProgress& p) { checkpointer.MaybeWrite(scheduler, p); });
+  const auto outcome = scheduler.Run(g_stop, std::ref(progress), [&](const scheduling::SchedulerProgress& p) {
+    checkpointer.MaybeWrite(scheduler, p);
+  });
   checkpointer.Write(scheduler, scheduler.progress());
 
-  if (outcome == Scheduler::Outcome::kStopped) {
+  if (outcome == scheduling::Scheduler::Outcome::kStopped) {
     progress.Finish(v1::RUN_STATE_STOPPED);
     // Remote workers are not told to stop: to them the master's absence is a pause.
     spdlog::warn("stopped by a signal after a checkpoint; continue with `evosig-master resume {}`", out.string());
@@ -111,7 +114,7 @@ int ServeIncarnation(std::shared_ptr<const ExperimentContext> context, const Ser
                 config.surrogate());
     return 0;
   }
-  MergeResults(*context);
+  jobs::MergeResults(*context);
   progress.Finish(v1::RUN_STATE_FINISHED);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const auto& p = scheduler.progress();
@@ -124,7 +127,7 @@ int ServeIncarnation(std::shared_ptr<const ExperimentContext> context, const Ser
   workers.Stop();
   RecordUsage(options, before, p, true, seconds, checkpointer, config.surrogate());
   if (!options.report) return 0;
-  const int report = ReportCommand(out, options.python);
+  const int report = report::ReportCommand(out, options.python);
   if (report == 0) spdlog::info("report: {}", (out / "report" / "index.html").string());
   return report;
 }
@@ -132,12 +135,13 @@ int ServeIncarnation(std::shared_ptr<const ExperimentContext> context, const Ser
 // A full disk stops the master with one error naming the file, the space it needed and the
 // checkpoint to resume from. Nothing more is written: no checkpoint (the part files may hold rows
 // past the last one, which resume cuts off), no status, no usage.
-int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& options, Broker& broker,
-          Scheduler& scheduler, Checkpointer& checkpointer, std::shared_ptr<ConsoleSink> console) {
+int Serve(std::shared_ptr<const config::ExperimentContext> context, const ServeOptions& options,
+          cluster::Broker& broker, scheduling::Scheduler& scheduler, Checkpointer& checkpointer,
+          std::shared_ptr<ConsoleSink> console) {
   try {
     return ServeIncarnation(std::move(context), options, broker, scheduler, checkpointer, std::move(console));
-  } catch (const DiskFull& e) {
-    const auto checkpoints = CheckpointFiles(options.out / "checkpoint");
+  } catch (const util::DiskFull& e) {
+    const auto checkpoints = checkpoint::CheckpointFiles(options.out / "checkpoint");
     spdlog::error(
         "{}. Stopped without writing anything more: the newest valid checkpoint is {} and every finished "
         "result file is whole. Free space there and continue with `evosig-master resume {}`",
@@ -150,43 +154,44 @@ int Serve(std::shared_ptr<const ExperimentContext> context, const ServeOptions& 
 // The master's CURVE keys (made on first start) and a key for its local workers, authorized.
 std::string EnsureCurveKeys(const std::filesystem::path& keys) {
   std::filesystem::create_directories(keys / "authorized");
-  if (!std::filesystem::exists(keys / "master.key")) WriteKeyPair(keys / "master", GenerateCurveKeyPair());
+  if (!std::filesystem::exists(keys / "master.key"))
+    transport::WriteKeyPair(keys / "master", transport::GenerateCurveKeyPair());
   if (!std::filesystem::exists(keys / "local-worker.key")) {
-    const auto local = GenerateCurveKeyPair();
-    WriteKeyPair(keys / "local-worker", local);
-    WriteKeyPair(keys / "authorized" / "local-worker", {local.public_key, ""});
+    const auto local = transport::GenerateCurveKeyPair();
+    transport::WriteKeyPair(keys / "local-worker", local);
+    transport::WriteKeyPair(keys / "authorized" / "local-worker", {local.public_key, ""});
     std::filesystem::remove(keys / "authorized" / "local-worker.key");
   }
-  return ReadKeyFile(keys / "master.key");
+  return transport::ReadKeyFile(keys / "master.key");
 }
 
 // A master's network front: the ZAP handler (with CURVE) and the broker. Refuses to listen
 // beyond loopback without authentication unless told --insecure.
 struct Front {
-  std::unique_ptr<ZapAuthenticator> zap;
-  std::unique_ptr<Broker> broker;
+  std::unique_ptr<cluster::ZapAuthenticator> zap;
+  std::unique_ptr<cluster::Broker> broker;
 };
 
 void CheckBindPolicy(const ServeOptions& options) {
-  if (!options.curve && !options.insecure && !IsLoopbackEndpoint(options.bind))
-    throw InvalidConfig("refusing to bind " + options.bind +
-                        " without authentication: pass --curve (workers then need "
-                        "keys, see docs/deployment.md) or, on a trusted network only, --insecure");
+  if (!options.curve && !options.insecure && !cluster::IsLoopbackEndpoint(options.bind))
+    throw config::InvalidConfig("refusing to bind " + options.bind +
+                                " without authentication: pass --curve (workers then need "
+                                "keys, see docs/deployment.md) or, on a trusted network only, --insecure");
 }
 
 Front StartFront(zmq::context_t& zmq_context, const v1::ExperimentConfig& config, const ServeOptions& options) {
-  BrokerSettings settings = BrokerSettingsOf(config);
+  cluster::BrokerSettings settings = config::BrokerSettingsOf(config);
   settings.bind = options.bind;
-  settings.expected_build_id = BuildId();
-  settings.expected_settings_hash = EvaluatorSettingsHash(config.surrogate());
+  settings.expected_build_id = transport::BuildId();
+  settings.expected_settings_hash = eval::EvaluatorSettingsHash(config.surrogate());
   settings.surrogate = config.surrogate();
   Front front;
   if (options.curve) {
     settings.curve_secret_key = EnsureCurveKeys(options.out / "keys");
-    front.zap = std::make_unique<ZapAuthenticator>(zmq_context, options.out / "keys" / "authorized");
+    front.zap = std::make_unique<cluster::ZapAuthenticator>(zmq_context, options.out / "keys" / "authorized");
   }
-  front.broker = std::make_unique<Broker>(zmq_context, settings);
-  WriteFileAtomically(options.out / "master.endpoint", front.broker->endpoint() + "\n");
+  front.broker = std::make_unique<cluster::Broker>(zmq_context, settings);
+  util::WriteFileAtomically(options.out / "master.endpoint", front.broker->endpoint() + "\n");
   spdlog::info("experiment '{}' ({} encodings x {} replicates) in {}; workers connect to {}{}", config.name(),
                config.encodings_size(), config.replicates(), options.out.string(), front.broker->endpoint(),
                options.curve ? " with CURVE (master key: " + (options.out / "keys" / "master.pub").string() + ")" : "");
@@ -215,16 +220,17 @@ int RunExperiment(const v1::ExperimentConfig& config, const ServeOptions& option
   std::filesystem::create_directories(out / "results" / "parts");
   auto console = SetUpLogging(out / "log");
   CatchStopSignals();
-  WriteFileAtomically(out / "config.textproto", ConfigToText(config));
-  if (config.surrogate()) WriteFileAtomically(out / "results" / kSurrogateMarkerFile, kSurrogateMarkerText);
-  auto context = std::make_shared<const ExperimentContext>(config, out);
+  util::WriteFileAtomically(out / "config.textproto", config::ConfigToText(config));
+  if (config.surrogate())
+    util::WriteFileAtomically(out / "results" / eval::kSurrogateMarkerFile, eval::kSurrogateMarkerText);
+  auto context = std::make_shared<const config::ExperimentContext>(config, out);
   zmq::context_t zmq_context(1);
   auto front = StartFront(zmq_context, config, options);
-  Broker& broker = *front.broker;
-  Scheduler scheduler(broker, context->config, config.seed());
+  cluster::Broker& broker = *front.broker;
+  scheduling::Scheduler scheduler(broker, context->config, config.seed());
   for (int e : config.encodings())
     for (std::uint32_t r = 0; r < config.replicates(); ++r)
-      scheduler.Add(std::make_unique<EvolutionJob>(context, static_cast<v1::Encoding>(e), r));
+      scheduler.Add(std::make_unique<jobs::EvolutionJob>(context, static_cast<v1::Encoding>(e), r));
   Checkpointer checkpointer(out, context->config, nullptr);
   return Serve(context, options, broker, scheduler, checkpointer, console);
 }
@@ -241,40 +247,40 @@ int ResumeExperiment(const ServeOptions& options, const std::string& config_file
   CatchStopSignals();
   v1::Checkpoint checkpoint;
   try {
-    checkpoint = LoadNewestCheckpoint(out / "checkpoint");
-    ValidateConfig(checkpoint.config());
+    checkpoint = checkpoint::LoadNewestCheckpoint(out / "checkpoint");
+    config::ValidateConfig(checkpoint.config());
   } catch (const std::exception& e) {
     spdlog::error("cannot resume {}: {}", out.string(), e.what());
     return 2;
   }
   v1::ExperimentConfig config = checkpoint.config();
   if (!config_file.empty()) {
-    const v1::ExperimentConfig wanted = LoadConfigFile(config_file);  // InvalidConfig reaches main
-    for (const auto& path : ResumeConfigChanges(checkpoint, wanted))
+    const v1::ExperimentConfig wanted = config::LoadConfigFile(config_file);  // InvalidConfig reaches main
+    for (const auto& path : config::ResumeConfigChanges(checkpoint, wanted))
       spdlog::warn("resume with a changed config: {}", path);
     config = wanted;
-    WriteFileAtomically(out / "config.textproto", ConfigToText(config));
+    util::WriteFileAtomically(out / "config.textproto", config::ConfigToText(config));
   }
   spdlog::info("resuming from checkpoint {} ({} evaluations done)", checkpoint.sequence(),
                checkpoint.evaluations_done());
-  auto context = std::make_shared<const ExperimentContext>(config, out);
+  auto context = std::make_shared<const config::ExperimentContext>(config, out);
   zmq::context_t zmq_context(1);
   auto front = StartFront(zmq_context, config, options);
-  Broker& broker = *front.broker;
-  Scheduler scheduler(broker, context->config, config.seed());
+  cluster::Broker& broker = *front.broker;
+  scheduling::Scheduler scheduler(broker, context->config, config.seed());
   try {
     for (const auto& state : checkpoint.jobs())
-      scheduler.Add(RestoreJob(context, state), {state.partial().begin(), state.partial().end()});
+      scheduler.Add(jobs::RestoreJob(context, state), {state.partial().begin(), state.partial().end()});
   } catch (const std::exception& e) {
     spdlog::error("cannot resume {}: the checkpoint does not fit the experiment: {}", out.string(), e.what());
     return 2;
   }
-  SchedulerProgress progress;
+  scheduling::SchedulerProgress progress;
   progress.evaluations_done = checkpoint.evaluations_done();
   progress.evaluations_failed = checkpoint.evaluations_failed();
   progress.evaluations_reused = checkpoint.evaluations_reused();
   try {
-    progress.tallies = LoadTallies(checkpoint.tallies());
+    progress.tallies = accounting::LoadTallies(checkpoint.tallies());
   } catch (const std::exception& e) {
     spdlog::error("cannot resume {}: {}", out.string(), e.what());
     return 2;
@@ -290,4 +296,4 @@ int ResumeExperiment(const ServeOptions& options, const std::string& config_file
   return Serve(context, options, broker, scheduler, checkpointer, console);
 }
 
-}  // namespace evosig
+}  // namespace evosig::run

@@ -10,17 +10,17 @@
 #include "master/report/report_script.h"
 #include "proto/experiment.pb.h"
 
-namespace evosig {
+namespace evosig::run {
 
 struct ServeOptions {
   std::filesystem::path out;  // the run directory
-  std::string bind = kLoopbackEphemeralBind;
+  std::string bind = cluster::kLoopbackEphemeralBind;
   int local_workers = 0;
   std::string worker_binary;
   bool curve = false;     // CURVE encryption + authorized worker keys (DIR/keys)
   bool insecure = false;  // allow a non-loopback bind without CURVE
   bool report = true;     // write the report at the end
-  std::string python = kDefaultPython;
+  std::string python = report::kDefaultPython;
 };
 
 // Exit codes: 0 finished, or stopped by a signal after a checkpoint (resumable); 1 failure;
@@ -30,4 +30,4 @@ int RunExperiment(const v1::ExperimentConfig& config, const ServeOptions& option
 // change on resume (see ResumeConfigChanges in config_changes.h).
 int ResumeExperiment(const ServeOptions& options, const std::string& config_file);
 
-}  // namespace evosig
+}  // namespace evosig::run

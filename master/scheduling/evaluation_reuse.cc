@@ -5,13 +5,13 @@
 
 #include "common/genome/genome_identity.h"
 
-namespace evosig {
+namespace evosig::scheduling {
 
 bool ReuseIsExact(const v1::SimulationSettings& settings) { return settings.stepper() == v1::STEPPER_WORLD_STEP; }
 
 std::string EvaluationIdentity(const v1::Genome& genome, std::span<const std::uint32_t> removed_legs,
                                bool record_joint_targets) {
-  const std::string bytes = GenomeIdentity(genome);
+  const std::string bytes = genome::GenomeIdentity(genome);
   std::vector<std::uint32_t> legs(removed_legs.begin(), removed_legs.end());
   std::sort(legs.begin(), legs.end());
   // The genome's length first, so no genome's bytes can run into the legs'.
@@ -44,7 +44,7 @@ std::optional<std::size_t> IdentityIndex::Find(const std::string& identity) {
   return std::nullopt;
 }
 
-ReusePlan PlanReuse(const std::vector<TaskSpec>& batch, const std::vector<KnownResult>& known,
+ReusePlan PlanReuse(const std::vector<jobs::TaskSpec>& batch, const std::vector<jobs::KnownResult>& known,
                     const std::vector<bool>& have, const IdentityIndex::Hash& hash) {
   IdentityIndex known_index(hash);
   for (std::size_t k = 0; k < known.size(); ++k) {
@@ -75,4 +75,4 @@ ReusePlan PlanReuse(const std::vector<TaskSpec>& batch, const std::vector<KnownR
   return plan;
 }
 
-}  // namespace evosig
+}  // namespace evosig::scheduling

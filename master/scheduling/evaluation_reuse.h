@@ -19,7 +19,7 @@
 #include "master/jobs/job.h"
 #include "proto/evaluation.pb.h"
 
-namespace evosig {
+namespace evosig::scheduling {
 
 // Whether results may be reused under these settings (the stepper draws no random numbers).
 bool ReuseIsExact(const v1::SimulationSettings& settings);
@@ -58,7 +58,7 @@ struct ReusePlan {
 
 // `have[i]`: position i already has its result (restored from a checkpoint). Known results that
 // record a failed evaluation are never reused: a failure is not a property of the genome.
-ReusePlan PlanReuse(const std::vector<TaskSpec>& batch, const std::vector<KnownResult>& known,
+ReusePlan PlanReuse(const std::vector<jobs::TaskSpec>& batch, const std::vector<jobs::KnownResult>& known,
                     const std::vector<bool>& have, const IdentityIndex::Hash& hash = {});
 
-}  // namespace evosig
+}  // namespace evosig::scheduling

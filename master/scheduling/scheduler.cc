@@ -10,7 +10,7 @@
 #include "master/jobs/evaluation_task.h"
 #include "master/scheduling/evaluation_reuse.h"
 
-namespace evosig {
+namespace evosig::scheduling {
 
 v1::EvaluationResult FailedEvaluation(const v1::EvaluationTask& task, const std::string& why) {
   v1::EvaluationResult r;
@@ -18,14 +18,14 @@ v1::EvaluationResult FailedEvaluation(const v1::EvaluationTask& task, const std:
   r.set_dead(true);
   r.set_death_reason(v1::DEATH_REASON_EVALUATION_FAILED);
   r.set_death_detail(why);
-  const auto rows = static_cast<std::uint32_t>(ControlSteps(task.settings()));
+  const auto rows = static_cast<std::uint32_t>(sim::ControlSteps(task.settings()));
   r.set_contact_rows(rows);
   r.set_contact_legs(6);
-  r.set_contacts(std::string(PackedBytes(static_cast<std::size_t>(rows) * 6), '\0'));
+  r.set_contacts(std::string(util::PackedBytes(static_cast<std::size_t>(rows) * 6), '\0'));
   return r;
 }
 
-Scheduler::Scheduler(TaskEvaluator& evaluator, const v1::ExperimentConfig& config, std::uint64_t seed,
+Scheduler::Scheduler(cluster::TaskEvaluator& evaluator, const v1::ExperimentConfig& config, std::uint64_t seed,
                      AdmissionWindow window)
     : evaluator_(evaluator),
       config_(config),
@@ -39,7 +39,7 @@ Scheduler::Scheduler(TaskEvaluator& evaluator, const v1::ExperimentConfig& confi
   id_prefix_ = (static_cast<std::uint64_t>(entropy()) & 0xffffULL) << 48;
 }
 
-void Scheduler::Add(std::unique_ptr<Job> job, std::vector<v1::PartialResult> partial) {
+void Scheduler::Add(std::unique_ptr<jobs::Job> job, std::vector<v1::PartialResult> partial) {
   jobs_.push_back(std::move(job));
   if (!partial.empty()) restored_partial_[jobs_.size() - 1] = std::move(partial);
 }
@@ -73,10 +73,10 @@ void Scheduler::Admit() {
 }
 
 void Scheduler::Submit(std::size_t index, std::size_t position) {
-  Job& job = *jobs_[index];
+  jobs::Job& job = *jobs_[index];
   Running& running = running_.at(index);
-  v1::EvaluationTask task = MakeEvaluationTask(std::move(running.specs[position]), config_.simulation(),
-                                               TaskSeed(seed_, job.key(), job.batch_number(), position));
+  v1::EvaluationTask task = jobs::MakeEvaluationTask(std::move(running.specs[position]), config_.simulation(),
+                                                     jobs::TaskSeed(seed_, job.key(), job.batch_number(), position));
   const std::uint64_t id = id_prefix_ | (next_id_++ & 0xffffffffffffULL);
   task.set_task_id(id);
   owners_[id] = {index, position};
@@ -84,8 +84,8 @@ void Scheduler::Submit(std::size_t index, std::size_t position) {
 }
 
 bool Scheduler::StartBatch(std::size_t index, std::vector<v1::PartialResult> partial) {
-  Job& job = *jobs_[index];
-  std::vector<TaskSpec> batch = job.Batch();
+  jobs::Job& job = *jobs_[index];
+  std::vector<jobs::TaskSpec> batch = job.Batch();
   Running& running = running_[index];
   running.results.assign(batch.size(), std::nullopt);
   running.copy_of.assign(batch.size(), std::nullopt);
@@ -109,7 +109,7 @@ bool Scheduler::StartBatch(std::size_t index, std::vector<v1::PartialResult> par
         running.results[i] = std::move(plan.known[i]);
         running.results[i]->clear_task_id();
         // The seed this task would have been evaluated with: with reuse off the result says the same.
-        running.results[i]->set_seed(TaskSeed(seed_, key, job.batch_number(), i));
+        running.results[i]->set_seed(jobs::TaskSeed(seed_, key, job.batch_number(), i));
       }
       running.copy_of[i] = plan.copy_of[i];
     }
@@ -125,7 +125,7 @@ bool Scheduler::StartBatch(std::size_t index, std::vector<v1::PartialResult> par
   return false;
 }
 
-void Scheduler::Accept(CompletedTask& completed) {
+void Scheduler::Accept(cluster::CompletedTask& completed) {
   auto owner = owners_.find(completed.task_id);
   if (owner == owners_.end()) return;
   const auto [index, position] = owner->second;
@@ -152,15 +152,15 @@ void Scheduler::Accept(CompletedTask& completed) {
 
 std::vector<std::size_t> Scheduler::FinishBatch(std::size_t index) {
   Running& running = running_[index];
-  Job& job = *jobs_[index];
+  jobs::Job& job = *jobs_[index];
   // A copy's source is never a copy itself, so one pass fills them all.
   const std::string key = job.key();
   for (std::size_t i = 0; i < running.copy_of.size(); ++i) {
     if (!running.copy_of[i]) continue;
     running.results[i] = running.results[*running.copy_of[i]];
-    running.results[i]->set_seed(TaskSeed(seed_, key, job.batch_number(), i));  // its own, as evaluated
+    running.results[i]->set_seed(jobs::TaskSeed(seed_, key, job.batch_number(), i));  // its own, as evaluated
   }
-  EvaluationTally& tally = progress_.tallies[{job.stage(), job.encoding()}];
+  accounting::EvaluationTally& tally = progress_.tallies[{job.stage(), job.encoding()}];
   tally.tasks += running.results.size();
   tally.reused += running.reused;
   std::vector<v1::EvaluationResult> results;
@@ -244,4 +244,4 @@ std::vector<v1::JobState> Scheduler::Snapshot() {
   return states;
 }
 
-}  // namespace evosig
+}  // namespace evosig::scheduling

@@ -26,7 +26,7 @@
 #include "master/jobs/job.h"
 #include "proto/experiment.pb.h"
 
-namespace evosig {
+namespace evosig::scheduling {
 
 struct SchedulerProgress {
   std::uint64_t batches_done = 0;  // completed batches (generations) of all jobs, this incarnation
@@ -34,7 +34,7 @@ struct SchedulerProgress {
   std::uint64_t evaluations_failed = 0;  // tasks given up on after max_attempts
   // Of evaluations_done, those whose result was known and reused, not evaluated (evaluation_reuse.h).
   std::uint64_t evaluations_reused = 0;
-  EvaluationTallies tallies;  // over the whole experiment (restored from the checkpoint)
+  accounting::EvaluationTallies tallies;  // over the whole experiment (restored from the checkpoint)
   std::size_t jobs_running = 0;
   std::size_t jobs_finished = 0;
 };
@@ -64,14 +64,14 @@ class Scheduler {
  public:
   enum class Outcome { kFinished, kStopped };
 
-  Scheduler(TaskEvaluator& evaluator, const v1::ExperimentConfig& config, std::uint64_t seed,
+  Scheduler(cluster::TaskEvaluator& evaluator, const v1::ExperimentConfig& config, std::uint64_t seed,
             AdmissionWindow window = {});
 
   // Whether known results are reused: cluster.reuse_evaluations and an exact stepper.
   bool reusing() const { return reuse_; }
 
   // `partial`: results of the job's current batch already in (from a checkpoint); not sent again.
-  void Add(std::unique_ptr<Job> job, std::vector<v1::PartialResult> partial = {});
+  void Add(std::unique_ptr<jobs::Job> job, std::vector<v1::PartialResult> partial = {});
   // Until every job (and follow-up) has finished, or `stop` becomes true (then in-flight
   // evaluations are abandoned; Snapshot keeps the results already in). `tick` is called about
   // once a second, `between_batches` after every loop turn, when no job is inside Complete.
@@ -82,7 +82,7 @@ class Scheduler {
   std::vector<v1::JobState> Snapshot();
   void set_progress(const SchedulerProgress& progress) { progress_ = progress; }
 
-  const std::vector<std::unique_ptr<Job>>& jobs() const { return jobs_; }
+  const std::vector<std::unique_ptr<jobs::Job>>& jobs() const { return jobs_; }
   // Tasks at the broker now (queued or in flight), and the most there were at once.
   std::size_t outstanding() const { return owners_.size(); }
   std::size_t most_outstanding() const { return most_outstanding_; }
@@ -101,7 +101,7 @@ class Scheduler {
     std::vector<bool> reused_at;                      // positions filled without an evaluation
     std::size_t missing = 0;                          // results still expected from workers
     std::uint64_t reused = 0;
-    std::vector<TaskSpec> specs;  // the batch; a position's spec is moved out when it is submitted
+    std::vector<jobs::TaskSpec> specs;  // the batch; a position's spec is moved out when it is submitted
   };
   struct PendingStart {
     std::size_t job;
@@ -119,15 +119,15 @@ class Scheduler {
   bool Pending(std::size_t job_index) const;
   // Tells the job its batch; returns the jobs whose next batch is to start (itself or follow-ups).
   std::vector<std::size_t> FinishBatch(std::size_t job_index);
-  void Accept(CompletedTask& completed);  // takes the result
+  void Accept(cluster::CompletedTask& completed);  // takes the result
 
-  TaskEvaluator& evaluator_;
+  cluster::TaskEvaluator& evaluator_;
   const v1::ExperimentConfig& config_;
   std::uint64_t seed_;
   bool reuse_;
   std::uint64_t id_prefix_;
   std::uint64_t next_id_ = 0;
-  std::vector<std::unique_ptr<Job>> jobs_;
+  std::vector<std::unique_ptr<jobs::Job>> jobs_;
   std::unordered_map<std::size_t, Running> running_;  // by job index
   std::unordered_map<std::size_t, std::vector<v1::PartialResult>> restored_partial_;
   std::unordered_map<std::uint64_t, std::pair<std::size_t, std::size_t>> owners_;  // task id -> (job, position)
@@ -143,4 +143,4 @@ class Scheduler {
 // The result recorded for a task that failed on every attempt: dead, with the reason.
 v1::EvaluationResult FailedEvaluation(const v1::EvaluationTask& task, const std::string& why);
 
-}  // namespace evosig
+}  // namespace evosig::scheduling

@@ -6,7 +6,7 @@
 
 #include "tests/support/process.h"
 
-namespace evosig {
+namespace evosig::checkpoint {
 namespace {
 
 v1::Checkpoint Sample(std::uint64_t sequence) {
@@ -93,4 +93,4 @@ TEST(CheckpointFile, MissingOrEmptyDirectoryIsAClearError) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::checkpoint

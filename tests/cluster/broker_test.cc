@@ -15,7 +15,7 @@
 #include "common/transport/protocol.h"
 #include "common/util/contact_bits.h"
 
-namespace evosig {
+namespace evosig::cluster {
 namespace {
 
 using namespace std::chrono_literals;
@@ -24,19 +24,19 @@ constexpr auto kBound = 10s;  // only reached when the awaited event never comes
 v1::EvaluationTask MakeTask(std::uint64_t id) {
   v1::EvaluationTask task;
   task.set_task_id(id);
-  *task.mutable_settings() = DefaultSimulationSettings();
+  *task.mutable_settings() = sim::DefaultSimulationSettings();
   return task;
 }
 
 // A result of the shape the broker checks for (the task's contact matrix), tagged by `x`.
 v1::EvaluationResult ResultFor(const v1::EvaluationTask& task, double x) {
   v1::EvaluationResult r;
-  const auto rows = static_cast<std::uint32_t>(ControlSteps(task.settings()));
+  const auto rows = static_cast<std::uint32_t>(sim::ControlSteps(task.settings()));
   r.set_task_id(task.task_id());
   r.set_x(x);
   r.set_contact_rows(rows);
   r.set_contact_legs(6);
-  r.set_contacts(std::string(PackedBytes(rows * 6ULL), '\0'));
+  r.set_contacts(std::string(util::PackedBytes(rows * 6ULL), '\0'));
   return r;
 }
 
@@ -49,13 +49,14 @@ class FakeWorker {
     socket_.connect(endpoint);
   }
 
-  void Send(const v1::Envelope& envelope) { socket_.send(Pack(envelope), zmq::send_flags::none); }
+  void Send(const v1::Envelope& envelope) { socket_.send(transport::Pack(envelope), zmq::send_flags::none); }
   void SendFrames(const std::vector<std::string>& frames) {
     for (std::size_t i = 0; i < frames.size(); ++i)
       socket_.send(zmq::buffer(frames[i]), i + 1 < frames.size() ? zmq::send_flags::sndmore : zmq::send_flags::none);
   }
-  void Hello(std::uint32_t capacity, const std::string& build = BuildId(), std::uint32_t version = kProtocolVersion) {
-    auto e = MakeEnvelope();
+  void Hello(std::uint32_t capacity, const std::string& build = transport::BuildId(),
+             std::uint32_t version = transport::kProtocolVersion) {
+    auto e = transport::MakeEnvelope();
     e.set_protocol_version(version);
     e.mutable_hello()->set_build_id(build);
     e.mutable_hello()->set_capacity(capacity);
@@ -63,17 +64,17 @@ class FakeWorker {
     Send(e);
   }
   void Heartbeat() {
-    auto e = MakeEnvelope();
+    auto e = transport::MakeEnvelope();
     e.mutable_heartbeat();
     Send(e);
   }
   void Answer(const v1::EvaluationTask& task, double x) {
-    auto e = MakeEnvelope();
+    auto e = transport::MakeEnvelope();
     *e.mutable_outcome()->mutable_result() = ResultFor(task, x);
     Send(e);
   }
   void Fail(std::uint64_t task_id, const std::string& message) {
-    auto e = MakeEnvelope();
+    auto e = transport::MakeEnvelope();
     e.mutable_outcome()->mutable_failure()->set_task_id(task_id);
     e.mutable_outcome()->mutable_failure()->set_message(message);
     Send(e);
@@ -83,7 +84,7 @@ class FakeWorker {
     zmq::message_t frame;
     while (socket_.recv(frame, zmq::recv_flags::dontwait)) {
       std::string error;
-      auto e = Unpack(frame, error);
+      auto e = transport::Unpack(frame, error);
       EXPECT_TRUE(e) << error;
       if (e && !e->has_heartbeat()) return e;
     }
@@ -168,10 +169,11 @@ TEST_F(BrokerTest, AMatchingHelloIsWelcomedWithTheHeartbeatSettings) {
 TEST_F(BrokerTest, AHelloOfAnotherProtocolVersionIsRefusedWithTheReason) {
   Start();
   FakeWorker& w = Connect("old");
-  w.Hello(1, BuildId(), kProtocolVersion + 1);
+  w.Hello(1, transport::BuildId(), transport::kProtocolVersion + 1);
   const auto reply = Next(w);
   ASSERT_TRUE(reply.has_refuse());
-  EXPECT_NE(reply.refuse().reason().find("protocol version " + std::to_string(kProtocolVersion + 1)), std::string::npos)
+  EXPECT_NE(reply.refuse().reason().find("protocol version " + std::to_string(transport::kProtocolVersion + 1)),
+            std::string::npos)
       << reply.refuse().reason();
   EXPECT_EQ(broker_->worker_count(), 0u);
   EXPECT_EQ(broker_->stats().refused, 1u);
@@ -213,8 +215,8 @@ TEST_F(BrokerTest, ASurrogateWorkerIsRefusedByAPhysicsRunAndThePhysicsOneByASurr
     settings.surrogate = surrogate_run;
     Start(settings);
     FakeWorker& w = Connect(surrogate_run ? "physics-worker" : "surrogate-worker");
-    auto e = MakeEnvelope();
-    e.mutable_hello()->set_build_id(BuildId());
+    auto e = transport::MakeEnvelope();
+    e.mutable_hello()->set_build_id(transport::BuildId());
     e.mutable_hello()->set_capacity(1);
     e.mutable_hello()->set_default_settings_hash(1234);  // even with the master's hash
     e.mutable_hello()->set_surrogate(!surrogate_run);
@@ -358,11 +360,11 @@ TEST_F(BrokerTest, MalformedFramesAreCountedAndDroppedWithoutHarm) {
   hostile.SendFrames({std::string("\x0a\xff\x01", 3)});  // a truncated field: not an Envelope
   hostile.SendFrames({""});                              // an Envelope without a body
   hostile.SendFrames({"two", "frames"});
-  auto wrong_version = MakeEnvelope();
-  wrong_version.set_protocol_version(kProtocolVersion + 9);
+  auto wrong_version = transport::MakeEnvelope();
+  wrong_version.set_protocol_version(transport::kProtocolVersion + 9);
   wrong_version.mutable_heartbeat();
   hostile.Send(wrong_version);
-  auto unexpected = MakeEnvelope();  // a master's message, from a peer
+  auto unexpected = transport::MakeEnvelope();  // a master's message, from a peer
   unexpected.mutable_welcome();
   hostile.Send(unexpected);
   ASSERT_TRUE(ServeUntil([&] { return broker_->stats().malformed == 5; }));
@@ -376,9 +378,9 @@ TEST_F(BrokerTest, MalformedFramesAreCountedAndDroppedWithoutHarm) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::cluster
 
-namespace evosig {
+namespace evosig::cluster {
 namespace {
 
 TEST_F(BrokerTest, CreditIsSpreadOverWorkersAndRefilledWhenAResultFreesIt) {
@@ -399,9 +401,9 @@ TEST_F(BrokerTest, CreditIsSpreadOverWorkersAndRefilledWhenAResultFreesIt) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::cluster
 
-namespace evosig {
+namespace evosig::cluster {
 namespace {
 
 // An outage loses every task in flight; that must never turn a task into a recorded failure.
@@ -444,4 +446,4 @@ TEST_F(BrokerTest, ATaskLostWithMaxLossesWorkersCompletesAsFailed) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::cluster

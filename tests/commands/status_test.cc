@@ -7,7 +7,7 @@
 #include "common/util/host_name.h"
 #include "master/commands/status_command.h"
 
-namespace evosig {
+namespace evosig::commands {
 namespace {
 
 v1::RunStatus Running(double updated, std::int64_t pid) {
@@ -15,7 +15,7 @@ v1::RunStatus Running(double updated, std::int64_t pid) {
   s.set_state(v1::RUN_STATE_RUNNING);
   s.set_experiment("demo");
   s.set_run_dir("/runs/demo");
-  s.set_host(HostName());
+  s.set_host(util::HostName());
   s.set_pid(pid);
   s.set_started_unix(updated - 100);
   s.set_updated_unix(updated);
@@ -82,4 +82,4 @@ TEST(Status, AWorkersAgeIsFromNowNotFromTheLastStatusWrite) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::commands

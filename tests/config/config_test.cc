@@ -4,7 +4,7 @@
 
 #include "master/accounting/planned_tasks.h"
 
-namespace evosig {
+namespace evosig::config {
 namespace {
 
 template <typename F>
@@ -43,7 +43,7 @@ TEST(Config, EveryPresetIsValidAndThePaperPresetHasTheSpecNumbers) {
     EXPECT_TRUE(c.cluster().reuse_evaluations()) << name;
   }
   // protocol §9: 5 x 20 x (8000 + 3 x 10000) x 100 ≈ 3.8e8 evaluations.
-  EXPECT_NEAR(static_cast<double>(PlannedEvaluations(paper)), 3.8e8, 0.02e8);
+  EXPECT_NEAR(static_cast<double>(accounting::PlannedEvaluations(paper)), 3.8e8, 0.02e8);
 }
 
 TEST(Config, TextOverridesThePresetAndRepeatedFieldsReplace) {
@@ -120,4 +120,4 @@ mutation_intensity { reading: INTENSITY_DIVIDES_ETA })",
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::config

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-namespace evosig {
+namespace evosig::control {
 namespace {
 
 TEST(Activation, MatchesTheSpecFormulas) {
@@ -29,4 +29,4 @@ TEST(Activation, SigmoidIsCentredAndBounded) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::control

@@ -11,34 +11,34 @@
 #include "common/genome/random_genome.h"
 #include "common/sim/settings.h"
 
-namespace evosig {
+namespace evosig::control {
 namespace {
 
 const v1::SimulationSettings& Settings() {
-  static const v1::SimulationSettings s = DefaultSimulationSettings();
+  static const v1::SimulationSettings s = sim::DefaultSimulationSettings();
   return s;
 }
 
-FootContacts RandomContacts(Rng& rng) {
+FootContacts RandomContacts(random::Rng& rng) {
   FootContacts c{};
   for (auto& f : c) f = rng.Bernoulli(0.5);
   return c;
 }
 
 TEST(Controllers, EveryEncodingKeepsTargetsWithinTheServoRanges) {
-  Rng rng(5);
+  random::Rng rng(5);
   const double s1 = Settings().s1_range(), s2 = Settings().s2_range();
-  for (auto encoding : AllEncodings()) {
+  for (auto encoding : genome::AllEncodings()) {
     for (int g = 0; g < 20; ++g) {
-      auto controller = Develop(RandomGenome(encoding, rng), Settings());
+      auto controller = Develop(genome::RandomGenome(encoding, rng), Settings());
       controller->Reset();
       JointTargets targets{};
       for (int k = 0; k < 334; ++k) {
         controller->Step(k * 0.015, RandomContacts(rng), targets);
         for (int leg = 0; leg < kLegs; ++leg) {
           ASSERT_TRUE(std::isfinite(targets[leg][0]) && std::isfinite(targets[leg][1]));
-          ASSERT_LE(std::abs(targets[leg][0]), s1 + 1e-12) << EncodingName(encoding);
-          ASSERT_LE(std::abs(targets[leg][1]), s2 + 1e-12) << EncodingName(encoding);
+          ASSERT_LE(std::abs(targets[leg][0]), s1 + 1e-12) << genome::EncodingName(encoding);
+          ASSERT_LE(std::abs(targets[leg][1]), s2 + 1e-12) << genome::EncodingName(encoding);
         }
       }
     }
@@ -46,20 +46,20 @@ TEST(Controllers, EveryEncodingKeepsTargetsWithinTheServoRanges) {
 }
 
 TEST(Controllers, ResetReplaysTheSameTargets) {
-  Rng rng(6);
-  for (auto encoding : AllEncodings()) {
-    auto controller = Develop(RandomGenome(encoding, rng), Settings());
+  random::Rng rng(6);
+  for (auto encoding : genome::AllEncodings()) {
+    auto controller = Develop(genome::RandomGenome(encoding, rng), Settings());
     std::vector<double> first, second;
     for (auto* run : {&first, &second}) {
       controller->Reset();
-      Rng contacts(9);
+      random::Rng contacts(9);
       JointTargets t{};
       for (int k = 0; k < 100; ++k) {
         controller->Step(k * 0.015, RandomContacts(contacts), t);
         for (auto& leg : t) run->insert(run->end(), leg.begin(), leg.end());
       }
     }
-    EXPECT_EQ(first, second) << EncodingName(encoding);
+    EXPECT_EQ(first, second) << genome::EncodingName(encoding);
   }
 }
 
@@ -75,8 +75,8 @@ TEST(Controllers, DirectGenesMapToAmplitudesAndBiases) {
 
 // A CPPN whose outputs are linear(w0 · bias) and linear(w1 · bias): constants.
 v1::Genome ConstantCppn(v1::Encoding encoding, double w0, double w1) {
-  Rng rng(1);
-  v1::Genome g = RandomGenome(encoding, rng);
+  random::Rng rng(1);
+  v1::Genome g = genome::RandomGenome(encoding, rng);
   const int inputs = encoding == v1::ENCODING_SUPG ? 4 : 5;
   for (int o = 0; o < 2; ++o) g.mutable_cppn()->mutable_neurons(inputs + o)->set_activation(v1::ACTIVATION_LINEAR);
   for (auto& c : *g.mutable_cppn()->mutable_connections()) {
@@ -181,8 +181,8 @@ TEST(Controllers, SupgTimerRestartsOnTouchdownAndSaturatesAtOne) {
 }
 
 TEST(Controllers, AnnAveragesFourSubSamplesAndFeedsBackItsOutputs) {
-  Rng rng(8);
-  const v1::Genome g = RandomGenome(v1::ENCODING_ANN, rng);
+  random::Rng rng(8);
+  const v1::Genome g = genome::RandomGenome(v1::ENCODING_ANN, rng);
   AnnController ann(Cppn(g.cppn()), Settings());
   Eigen::Matrix<double, kAnnOutputs, 1> previous = Eigen::Matrix<double, kAnnOutputs, 1>::Zero();
   JointTargets t{};
@@ -207,8 +207,8 @@ TEST(Controllers, AnnAveragesFourSubSamplesAndFeedsBackItsOutputs) {
 }
 
 TEST(Controllers, AnnNeuronIsTanhOfFiveTimesThePotentialPlusBias) {
-  Rng rng(12);
-  const v1::Genome g = RandomGenome(v1::ENCODING_ANN, rng);
+  random::Rng rng(12);
+  const v1::Genome g = genome::RandomGenome(v1::ENCODING_ANN, rng);
   AnnController ann(Cppn(g.cppn()), Settings());
   const AnnWeights& w = ann.weights();
   Eigen::Matrix<double, kAnnInputs, 1> in = Eigen::Matrix<double, kAnnInputs, 1>::Constant(0.3);
@@ -222,4 +222,4 @@ TEST(Controllers, AnnNeuronIsTanhOfFiveTimesThePotentialPlusBias) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::control

@@ -6,7 +6,7 @@
 #include "common/control/cpg_network.h"
 #include "common/random/rng.h"
 
-namespace evosig {
+namespace evosig::control {
 namespace {
 
 constexpr double kTwoPi = 2 * std::numbers::pi;
@@ -19,7 +19,7 @@ double WrapToPi(double a) {
 }
 
 CpgParameters RandomParameters(std::uint64_t seed) {
-  Rng rng(seed);
+  random::Rng rng(seed);
   CpgParameters p;
   for (auto& a : p.amplitude) a = rng.Uniform(0.05, 0.7);
   for (auto& b : p.tree_bias) b = rng.Uniform(0, kTwoPi);
@@ -105,4 +105,4 @@ TEST(CpgNetwork, OriginalCodeTimingRunsAtFourThirdsHertz) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::control

@@ -7,7 +7,7 @@
 #include "common/genome/random_genome.h"
 #include "common/genome/validate.h"
 
-namespace evosig {
+namespace evosig::control {
 namespace {
 
 v1::Neuron* AddNeuron(v1::Cppn& c, std::uint32_t id, v1::NeuronRole role, v1::Activation a) {
@@ -28,11 +28,11 @@ void Connect(v1::Cppn& c, std::uint32_t s, std::uint32_t t, double w) {
 // nn2's add-connection may add an edge parallel to an existing one (the default, docs/fidelity.md):
 // the potential sums over edges, so a doubled edge acts as one edge of twice the weight.
 TEST(Cppn, ParallelEdgesAddUp) {
-  Rng rng(9);
-  v1::Genome genome = RandomGenome(v1::ENCODING_SUPG, rng);
+  random::Rng rng(9);
+  v1::Genome genome = genome::RandomGenome(v1::ENCODING_SUPG, rng);
   v1::Genome doubled = genome;
   *genome.mutable_cppn()->add_connections() = genome.cppn().connections(0);
-  ValidateGenome(genome);
+  genome::ValidateGenome(genome);
   doubled.mutable_cppn()->mutable_connections(0)->set_weight(2 * genome.cppn().connections(0).weight());
   const Cppn a(genome.cppn()), b(doubled.cppn());
   const double in[4] = {0.4, -0.5, 0.3, 1.0};
@@ -80,10 +80,10 @@ TEST(Cppn, InputsPassRawValuesAndUnconnectedOutputsSeeZero) {
 }
 
 TEST(Cppn, RandomInitialGenomeIsFullyConnectedAndValid) {
-  Rng rng(11);
+  random::Rng rng(11);
   for (auto encoding : {v1::ENCODING_CPG, v1::ENCODING_CPG_FB, v1::ENCODING_ANN, v1::ENCODING_SUPG}) {
-    const v1::Genome g = RandomGenome(encoding, rng);
-    ASSERT_NO_THROW(ValidateGenome(g));
+    const v1::Genome g = genome::RandomGenome(encoding, rng);
+    ASSERT_NO_THROW(genome::ValidateGenome(g));
     const int inputs = encoding == v1::ENCODING_SUPG ? 4 : 5;
     EXPECT_EQ(g.cppn().neurons_size(), inputs + 2);
     EXPECT_EQ(g.cppn().connections_size(), inputs * 2);
@@ -98,4 +98,4 @@ TEST(Cppn, RandomInitialGenomeIsFullyConnectedAndValid) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::control

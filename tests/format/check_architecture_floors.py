@@ -7,6 +7,9 @@
 A room is a folder of C++ code (proto, common/X, worker, master/X; master's main.cc is the room
 "master"); room A uses room B when a file of A includes one of B. A room's floor is one above the
 highest floor it uses, so every arrow runs down; a cycle between rooms is an error by itself.
+It also checks that each room's code is in the namespace named after its folder, evosig::<room>
+(common/sim -> evosig::sim, master/jobs -> evosig::jobs, worker -> evosig::worker), so a
+qualified name says where to look; a room may nest namespaces inside its own.
 """
 import os
 import re
@@ -48,6 +51,25 @@ def graph(repo):
     return uses
 
 
+NAMESPACE = re.compile(r'^namespace (evosig(?:::\w+)*) \{')
+
+
+def misplaced_namespaces(repo):
+    files = subprocess.run(["git", "-C", repo, "ls-files", "common", "worker", "master"],
+                           capture_output=True, text=True, check=True).stdout.split()
+    wrong = []
+    for f in files:
+        room = room_of(f)
+        if room in (None, "master") or not f.endswith((".h", ".cc")):
+            continue
+        wanted = "evosig::" + room.split("/")[-1]
+        for number, line in enumerate(open(os.path.join(repo, f), encoding="utf-8", errors="replace"), 1):
+            m = NAMESPACE.match(line)
+            if m and m.group(1) != wanted and not m.group(1).startswith(wanted + "::"):
+                wrong.append("%s:%d: namespace %s, not %s" % (f, number, m.group(1), wanted))
+    return wrong
+
+
 def floors(uses):
     floor, visiting = {}, set()
 
@@ -87,6 +109,10 @@ def main():
         return 1
     head, rest = doc.split(BEGIN, 1)
     current, tail = rest.split(END, 1)
+    wrong = misplaced_namespaces(repo)
+    if wrong:
+        print("code outside its room's namespace:\n" + "\n".join(wrong))
+        return 1
     wanted = block(repo)
     if "--write" in sys.argv[2:]:
         open(doc_path, "w").write(head + BEGIN + "\n" + wanted + "\n" + END + tail)
@@ -96,7 +122,7 @@ def main():
         print("docs/architecture.md's rooms by floor are stale; the tree gives:\n" + wanted)
         print("(rewrite with: /usr/bin/python3 tests/format/check_architecture_floors.py . --write)")
         return 1
-    print("rooms by floor: as in the tree")
+    print("rooms by floor: as in the tree; every room's code in evosig::<room>")
     return 0
 
 

@@ -8,7 +8,7 @@
 #include "common/genome/encoding.h"
 #include "common/genome/random_genome.h"
 
-namespace evosig {
+namespace evosig::genome {
 namespace {
 
 void ExpectInvalid(const v1::Genome& g, const std::string& fragment) {
@@ -21,12 +21,12 @@ void ExpectInvalid(const v1::Genome& g, const std::string& fragment) {
 }
 
 v1::Genome Cppn(std::uint64_t seed = 3) {
-  Rng rng(seed);
+  random::Rng rng(seed);
   return RandomGenome(v1::ENCODING_ANN, rng);
 }
 
 TEST(ValidateGenome, AcceptsEveryRandomInitialGenome) {
-  Rng rng(1);
+  random::Rng rng(1);
   for (auto e : AllEncodings())
     for (int i = 0; i < 50; ++i) EXPECT_NO_THROW(ValidateGenome(RandomGenome(e, rng)));
 }
@@ -39,7 +39,7 @@ TEST(ValidateGenome, RejectsUnknownEncoding) {
 }
 
 TEST(ValidateGenome, RejectsWrongDirectGeneCountAndBadValues) {
-  Rng rng(2);
+  random::Rng rng(2);
   v1::Genome g = RandomGenome(v1::ENCODING_DIRECT, rng);
   g.add_direct_genes(0.5);
   ExpectInvalid(g, "needs 23 genes, got 24");
@@ -109,4 +109,4 @@ TEST(ValidateGenome, RejectsMixedGenomes) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::genome

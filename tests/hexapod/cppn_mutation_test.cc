@@ -35,7 +35,7 @@ int HiddenCount(const v1::Cppn& cppn) {
 }
 
 TEST(CppnMutation, HundredThousandMutationsStayValid) {
-  Rng rng(2015);
+  random::Rng rng(2015);
   const CppnMutationSettings settings;
   const v1::Encoding encodings[] = {v1::ENCODING_CPG, v1::ENCODING_CPG_FB, v1::ENCODING_ANN, v1::ENCODING_SUPG};
   const double intensities[] = {0.25, 1.0, 4.0};
@@ -44,10 +44,10 @@ TEST(CppnMutation, HundredThousandMutationsStayValid) {
   for (int lineage = 0; lineage < 100; ++lineage) {
     const v1::Encoding encoding = encodings[lineage % 4];
     const double k = intensities[lineage % 3];
-    v1::Genome genome = RandomGenome(encoding, rng);
+    v1::Genome genome = genome::RandomGenome(encoding, rng);
     for (int step = 0; step < 1000; ++step, ++mutations) {
       MutateCppn(genome, settings, k, rng);
-      ASSERT_NO_THROW(ValidateGenome(genome)) << "lineage " << lineage << " step " << step;
+      ASSERT_NO_THROW(genome::ValidateGenome(genome)) << "lineage " << lineage << " step " << step;
     }
     max_hidden = std::max(max_hidden, HiddenCount(genome.cppn()));
   }
@@ -56,22 +56,22 @@ TEST(CppnMutation, HundredThousandMutationsStayValid) {
 }
 
 TEST(CppnMutation, RespectsSizeLimits) {
-  Rng rng(9);
+  random::Rng rng(9);
   CppnMutationSettings settings;
   settings.max_neurons = 12;
   settings.max_connections = 16;
-  v1::Genome genome = RandomGenome(v1::ENCODING_SUPG, rng);  // 6 neurons, 8 connections
+  v1::Genome genome = genome::RandomGenome(v1::ENCODING_SUPG, rng);  // 6 neurons, 8 connections
   for (int step = 0; step < 5000; ++step) {
     MutateCppn(genome, settings, 4.0, rng);
     ASSERT_LE(genome.cppn().neurons_size(), 12);
     ASSERT_LE(genome.cppn().connections_size(), 16);
-    ValidateGenome(genome);
+    genome::ValidateGenome(genome);
   }
 }
 
 TEST(CppnMutation, AddNeuronSplitsAConnectionKeepingItsWeight) {
-  Rng rng(1);
-  v1::Genome genome = RandomGenome(v1::ENCODING_CPG, rng);
+  random::Rng rng(1);
+  v1::Genome genome = genome::RandomGenome(v1::ENCODING_CPG, rng);
   const v1::Genome before = genome;
   MutateCppn(genome, Only(&CppnMutationSettings::add_neuron_probability), 1.0, rng);
   const v1::Cppn& cppn = genome.cppn();
@@ -95,12 +95,12 @@ TEST(CppnMutation, AddNeuronSplitsAConnectionKeepingItsWeight) {
     }
   EXPECT_TRUE(found);
   for (const auto& c : cppn.connections()) EXPECT_FALSE(c.source() == in.source() && c.target() == out.target());
-  ValidateGenome(genome);
+  genome::ValidateGenome(genome);
 }
 
 TEST(CppnMutation, DeleteNeuronRemovesItsEdges) {
-  Rng rng(2);
-  v1::Genome genome = RandomGenome(v1::ENCODING_ANN, rng);
+  random::Rng rng(2);
+  v1::Genome genome = genome::RandomGenome(v1::ENCODING_ANN, rng);
   MutateCppn(genome, Only(&CppnMutationSettings::add_neuron_probability), 1.0, rng);
   const std::uint32_t hidden = genome.cppn().neurons(genome.cppn().neurons_size() - 1).id();
   const int connections = genome.cppn().connections_size();
@@ -124,16 +124,16 @@ CppnMutationSettings OnlyAddConnection(bool duplicates) {
 }
 
 TEST(CppnMutation, AddConnectionIsFeedForwardAndWithoutDuplicatesNew) {
-  Rng rng(3);
+  random::Rng rng(3);
   int added = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    v1::Genome genome = RandomGenome(v1::ENCODING_CPG, rng);
+    v1::Genome genome = genome::RandomGenome(v1::ENCODING_CPG, rng);
     for (int i = 0; i < 4; ++i) MutateCppn(genome, Only(&CppnMutationSettings::add_neuron_probability), 1.0, rng);
     const int before = genome.cppn().connections_size();
     MutateCppn(genome, OnlyAddConnection(false), 1.0, rng);
     ASSERT_LE(genome.cppn().connections_size(), before + 1);
     added += genome.cppn().connections_size() - before;
-    ValidateGenome(genome);  // acyclic, no edge into an input
+    genome::ValidateGenome(genome);  // acyclic, no edge into an input
     ASSERT_FALSE(HasDuplicateEdge(genome.cppn()));
   }
   EXPECT_GT(added, 100);
@@ -142,8 +142,8 @@ TEST(CppnMutation, AddConnectionIsFeedForwardAndWithoutDuplicatesNew) {
 TEST(CppnMutation, AddConnectionWithoutDuplicatesIsANoOpOnTheInitialGenome) {
   // Initial genomes wire every input to every output: the only sources are inputs and every
   // allowed target is already connected, so nothing new can be added.
-  Rng rng(4);
-  v1::Genome genome = RandomGenome(v1::ENCODING_SUPG, rng);
+  random::Rng rng(4);
+  v1::Genome genome = genome::RandomGenome(v1::ENCODING_SUPG, rng);
   const std::string before = genome.SerializeAsString();
   MutateCppn(genome, OnlyAddConnection(false), 1.0, rng);
   EXPECT_EQ(genome.SerializeAsString(), before);
@@ -152,35 +152,35 @@ TEST(CppnMutation, AddConnectionWithoutDuplicatesIsANoOpOnTheInitialGenome) {
 TEST(CppnMutation, AddConnectionAsNn2AddsAParallelEdgeOnTheInitialGenome) {
   // nn2's DnnFF::_add_conn excludes only the source's ancestors and the inputs, so on an initial
   // genome it always adds a second edge from an input to an output, with a fresh weight.
-  Rng rng(4);
+  random::Rng rng(4);
   std::set<std::pair<std::uint32_t, std::uint32_t>> drawn;
   for (int trial = 0; trial < 200; ++trial) {
-    v1::Genome genome = RandomGenome(v1::ENCODING_SUPG, rng);
+    v1::Genome genome = genome::RandomGenome(v1::ENCODING_SUPG, rng);
     const int before = genome.cppn().connections_size();
     MutateCppn(genome, OnlyAddConnection(true), 1.0, rng);
     ASSERT_EQ(genome.cppn().connections_size(), before + 1);
     ASSERT_TRUE(HasDuplicateEdge(genome.cppn()));
     const auto& added = genome.cppn().connections(before);
     drawn.emplace(added.source(), added.target());
-    ASSERT_GE(added.weight(), kCppnWeightMin);
-    ASSERT_LE(added.weight(), kCppnWeightMax);
-    ValidateGenome(genome);
+    ASSERT_GE(added.weight(), genome::kCppnWeightMin);
+    ASSERT_LE(added.weight(), genome::kCppnWeightMax);
+    genome::ValidateGenome(genome);
   }
   EXPECT_EQ(drawn.size(), 4u * 2u);  // every (input, output) pair of the 4-input, 2-output SUPG CPPN
 }
 
 TEST(CppnMutation, DeleteConnectionRemovesOne) {
-  Rng rng(5);
-  v1::Genome genome = RandomGenome(v1::ENCODING_CPG, rng);
+  random::Rng rng(5);
+  v1::Genome genome = genome::RandomGenome(v1::ENCODING_CPG, rng);
   MutateCppn(genome, Only(&CppnMutationSettings::delete_connection_probability), 1.0, rng);
   EXPECT_EQ(genome.cppn().connections_size(), 9);
 }
 
 TEST(CppnMutation, ActivationRedrawUsesTheEncodingSetAndSparesInputs) {
-  Rng rng(6);
+  random::Rng rng(6);
   std::set<int> seen;
   for (int trial = 0; trial < 200; ++trial) {
-    v1::Genome genome = RandomGenome(v1::ENCODING_SUPG, rng);
+    v1::Genome genome = genome::RandomGenome(v1::ENCODING_SUPG, rng);
     MutateCppn(genome, Only(&CppnMutationSettings::activation_probability), 1.0, rng);
     for (const auto& n : genome.cppn().neurons()) {
       if (n.role() == v1::NEURON_ROLE_INPUT) {
@@ -189,9 +189,9 @@ TEST(CppnMutation, ActivationRedrawUsesTheEncodingSetAndSparesInputs) {
         seen.insert(n.activation());
       }
     }
-    ValidateGenome(genome);
+    genome::ValidateGenome(genome);
   }
-  EXPECT_EQ(seen.size(), TraitsOf(v1::ENCODING_SUPG).activations.size());
+  EXPECT_EQ(seen.size(), genome::TraitsOf(v1::ENCODING_SUPG).activations.size());
 }
 
 class CppnWeightIntensity : public ::testing::TestWithParam<double> {};
@@ -200,17 +200,17 @@ TEST_P(CppnWeightIntensity, RateAndPerturbationScaleWithK) {
   const double k = GetParam();
   CppnMutationSettings settings = Only(&CppnMutationSettings::weight_probability);
   settings.weight_probability = 0.1;
-  Rng rng(8);
+  random::Rng rng(8);
   std::size_t connections = 0, changed = 0;
   double total_gene_change = 0.0;
   for (int trial = 0; trial < 4000; ++trial) {
-    v1::Genome genome = RandomGenome(v1::ENCODING_CPG, rng);
+    v1::Genome genome = genome::RandomGenome(v1::ENCODING_CPG, rng);
     for (auto& c : *genome.mutable_cppn()->mutable_connections()) c.set_weight(0.0);  // gene 0.5
     MutateCppn(genome, settings, k, rng);
     for (const auto& c : genome.cppn().connections()) {
       ++connections;
-      ASSERT_GE(c.weight(), kCppnWeightMin);
-      ASSERT_LE(c.weight(), kCppnWeightMax);
+      ASSERT_GE(c.weight(), genome::kCppnWeightMin);
+      ASSERT_LE(c.weight(), genome::kCppnWeightMax);
       if (c.weight() != 0.0) {
         ++changed;
         total_gene_change += std::fabs(c.weight()) / 4.0;
@@ -233,11 +233,11 @@ TEST(CppnMutation, StructuralRatesScaleWithIntensity) {
   // Delete-connection fires with probability min(1, 0.1 k): count removals over many calls.
   CppnMutationSettings settings = Only(&CppnMutationSettings::delete_connection_probability);
   settings.delete_connection_probability = 0.1;
-  Rng rng(10);
+  random::Rng rng(10);
   for (double k : {0.25, 1.0, 4.0}) {
     int fired = 0;
     constexpr int kTrials = 40000;
-    v1::Genome base = RandomGenome(v1::ENCODING_CPG, rng);
+    v1::Genome base = genome::RandomGenome(v1::ENCODING_CPG, rng);
     for (int t = 0; t < kTrials; ++t) {
       v1::Genome genome = base;
       MutateCppn(genome, settings, k, rng);
@@ -250,8 +250,8 @@ TEST(CppnMutation, StructuralRatesScaleWithIntensity) {
 
 TEST(CppnMutation, SameSeedSameResult) {
   auto run = [](std::uint64_t seed) {
-    Rng rng(seed);
-    v1::Genome genome = RandomGenome(v1::ENCODING_ANN, rng);
+    random::Rng rng(seed);
+    v1::Genome genome = genome::RandomGenome(v1::ENCODING_ANN, rng);
     for (int i = 0; i < 200; ++i) MutateCppn(genome, {}, 1.0, rng);
     return genome.SerializeAsString();
   };

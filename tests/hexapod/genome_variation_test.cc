@@ -9,8 +9,8 @@ namespace evosig::hexapod {
 namespace {
 
 TEST(GenomeVariation, CppnCrossoverCopiesTheParents) {
-  Rng rng(1);
-  const v1::Genome a = RandomGenome(v1::ENCODING_SUPG, rng), b = RandomGenome(v1::ENCODING_SUPG, rng);
+  random::Rng rng(1);
+  const v1::Genome a = genome::RandomGenome(v1::ENCODING_SUPG, rng), b = genome::RandomGenome(v1::ENCODING_SUPG, rng);
   for (int i = 0; i < 50; ++i) {
     const auto [c1, c2] = CrossGenomes(a, b, {}, rng);
     EXPECT_EQ(c1.SerializeAsString(), a.SerializeAsString());
@@ -19,21 +19,22 @@ TEST(GenomeVariation, CppnCrossoverCopiesTheParents) {
 }
 
 TEST(GenomeVariation, DirectCrossoverWithPairProbability) {
-  Rng rng(2);
+  random::Rng rng(2);
   GenomeVariationSettings settings;  // p_c = 0.1
-  const v1::Genome a = RandomGenome(v1::ENCODING_DIRECT, rng), b = RandomGenome(v1::ENCODING_DIRECT, rng);
+  const v1::Genome a = genome::RandomGenome(v1::ENCODING_DIRECT, rng),
+                   b = genome::RandomGenome(v1::ENCODING_DIRECT, rng);
   int crossed = 0;
   for (int i = 0; i < 10000; ++i) {
     const auto [c1, c2] = CrossGenomes(a, b, settings, rng);
-    ValidateGenome(c1);
-    ValidateGenome(c2);
+    genome::ValidateGenome(c1);
+    genome::ValidateGenome(c2);
     crossed += c1.SerializeAsString() != a.SerializeAsString();
   }
   EXPECT_NEAR(crossed / 10000.0, 0.1, 0.015);
 }
 
 TEST(GenomeVariation, MutationKeepsEveryEncodingValid) {
-  Rng rng(3);
+  random::Rng rng(3);
   for (v1::Encoding e :
        {v1::ENCODING_DIRECT, v1::ENCODING_CPG, v1::ENCODING_CPG_FB, v1::ENCODING_ANN, v1::ENCODING_SUPG}) {
     GenomeVariation variation(e, {}, 4.0);
@@ -43,15 +44,16 @@ TEST(GenomeVariation, MutationKeepsEveryEncodingValid) {
       const std::string before = genome.SerializeAsString();
       variation.Mutate(genome, rng);
       changed |= genome.SerializeAsString() != before;
-      ASSERT_NO_THROW(ValidateGenome(genome));
+      ASSERT_NO_THROW(genome::ValidateGenome(genome));
     }
     EXPECT_TRUE(changed);
   }
 }
 
 TEST(GenomeVariation, MixedEncodingsCannotBeCrossed) {
-  Rng rng(4);
-  EXPECT_THROW(CrossGenomes(RandomGenome(v1::ENCODING_DIRECT, rng), RandomGenome(v1::ENCODING_CPG, rng), {}, rng),
+  random::Rng rng(4);
+  EXPECT_THROW(CrossGenomes(genome::RandomGenome(v1::ENCODING_DIRECT, rng), genome::RandomGenome(v1::ENCODING_CPG, rng),
+                            {}, rng),
                std::invalid_argument);
 }
 

@@ -78,8 +78,8 @@ TEST(HexapodObjectives, DiversityAtPaperScale) {
   // 200 gaits of 2004 bits; individual i has its first i bits set, so Hamming(i, j) = |i - j|.
   std::vector<v1::EvaluationResult> pop;
   for (std::size_t i = 0; i < 200; ++i) {
-    std::string bits(PackedBytes(2004), '\0');
-    for (std::size_t k = 0; k < i; ++k) SetBit(bits, k);
+    std::string bits(util::PackedBytes(2004), '\0');
+    for (std::size_t k = 0; k < i; ++k) util::SetBit(bits, k);
     pop.push_back(Result(0, 1, 0, bits));
   }
   const auto objectives = HexapodObjectives(Pointers(pop), {});
@@ -91,13 +91,13 @@ TEST(HexapodObjectives, DiversityAtPaperScale) {
 }
 
 TEST(HexapodObjectives, DiversityEqualsThePairwiseHammingSum) {
-  Rng rng(12);
+  random::Rng rng(12);
   std::vector<v1::EvaluationResult> pop;
   for (std::size_t i = 0; i < 60; ++i) {
-    std::string bits(PackedBytes(2004), '\0');
+    std::string bits(util::PackedBytes(2004), '\0');
     const double density = rng.Uniform01();
     for (std::size_t k = 0; k < 2004; ++k)
-      if (rng.Bernoulli(density)) SetBit(bits, k);
+      if (rng.Bernoulli(density)) util::SetBit(bits, k);
     pop.push_back(Result(0, 1, 0, bits, rng.Bernoulli(0.2)));
   }
   const auto diversity = BehaviouralDiversity(Pointers(pop));
@@ -105,7 +105,7 @@ TEST(HexapodObjectives, DiversityEqualsThePairwiseHammingSum) {
     std::uint64_t sum = 0;
     if (!pop[i].dead())
       for (std::size_t j = 0; j < pop.size(); ++j)
-        if (j != i && !pop[j].dead()) sum += HammingDistance(pop[i].contacts(), pop[j].contacts());
+        if (j != i && !pop[j].dead()) sum += util::HammingDistance(pop[i].contacts(), pop[j].contacts());
     ASSERT_EQ(diversity[i], static_cast<double>(sum) / 60.0) << i;
   }
 }

@@ -23,12 +23,12 @@ struct Sampled {
 };
 Sampled SampleUnchanged(const v1::Genome& genome, const GenomeVariationSettings& settings, double k, int draws,
                         double predicted, std::uint64_t seed) {
-  Rng rng(seed);
+  random::Rng rng(seed);
   int unchanged = 0;
   for (int i = 0; i < draws; ++i) {
     v1::Genome mutant = genome;
     MutateGenome(mutant, settings, k, rng);
-    unchanged += SameGenome(mutant, genome);
+    unchanged += genome::SameGenome(mutant, genome);
   }
   return {static_cast<double>(unchanged) / draws, std::sqrt(predicted * (1 - predicted) / draws)};
 }
@@ -37,8 +37,8 @@ Sampled SampleUnchanged(const v1::Genome& genome, const GenomeVariationSettings&
 // shrinks a CPPN without selection) and to push weights to the bounds: hidden neurons, parallel edges,
 // weights at +-2.
 v1::Genome Grown(v1::Encoding encoding, int steps, std::uint64_t seed) {
-  Rng rng(seed);
-  v1::Genome genome = RandomGenome(encoding, rng);
+  random::Rng rng(seed);
+  v1::Genome genome = genome::RandomGenome(encoding, rng);
   GenomeVariationSettings growing;
   growing.cppn.weight_probability = 0.5;
   growing.cppn.add_connection_probability = 0.6;
@@ -50,13 +50,14 @@ v1::Genome Grown(v1::Encoding encoding, int steps, std::uint64_t seed) {
 
 int WeightsAtBound(const v1::Genome& g) {
   int n = 0;
-  for (const auto& c : g.cppn().connections()) n += c.weight() <= kCppnWeightMin || c.weight() >= kCppnWeightMax;
+  for (const auto& c : g.cppn().connections())
+    n += c.weight() <= genome::kCppnWeightMin || c.weight() >= genome::kCppnWeightMax;
   return n;
 }
 
 // The issue's form: 0.9^E (1 - 0.01 (1 - 1/n_af))^N 0.95 0.9 0.95 (0.99 with hidden neurons), no weight at a bound.
 double IssueForm(const v1::Genome& g) {
-  const int n_af = static_cast<int>(TraitsOf(g.encoding()).activations.size());
+  const int n_af = static_cast<int>(genome::TraitsOf(g.encoding()).activations.size());
   int non_input = 0, hidden = 0;
   for (const auto& n : g.cppn().neurons()) {
     non_input += n.role() != v1::NEURON_ROLE_INPUT;
@@ -80,10 +81,10 @@ TEST(UnchangedProbability, MatchesEvosigsCppnOperatorWithinSamplingError) {
         const double predicted = UnchangedProbability(genome, settings, k);
         const Sampled s = SampleUnchanged(genome, settings, k, kDraws, predicted, 1000 + checked);
         std::printf("%-7s E=%-3d N=%-3d at bound %-2d k=%-4g predicted %.4f measured %.4f (sigma %.4f)\n",
-                    std::string(EncodingName(encoding)).c_str(), genome.cppn().connections_size(),
+                    std::string(genome::EncodingName(encoding)).c_str(), genome.cppn().connections_size(),
                     genome.cppn().neurons_size(), WeightsAtBound(genome), k, predicted, s.share, s.sigma);
         EXPECT_NEAR(s.share, predicted, 4 * s.sigma + 1e-12)
-            << EncodingName(encoding) << " after " << steps << " mutations, k = " << k
+            << genome::EncodingName(encoding) << " after " << steps << " mutations, k = " << k
             << ": E = " << genome.cppn().connections_size() << ", neurons = " << genome.cppn().neurons_size()
             << ", weights at a bound = " << WeightsAtBound(genome);
         ++checked;
@@ -111,7 +112,7 @@ TEST(UnchangedProbability, AWeightAtABoundChangesHalfAsOften) {
   const GenomeVariationSettings settings;
   v1::Genome genome = Grown(v1::ENCODING_SUPG, 0, 8);
   const double interior = UnchangedProbability(genome, settings, 1.0);
-  genome.mutable_cppn()->mutable_connections(0)->set_weight(kCppnWeightMax);
+  genome.mutable_cppn()->mutable_connections(0)->set_weight(genome::kCppnWeightMax);
   const double pinned = UnchangedProbability(genome, settings, 1.0);
   EXPECT_NEAR(pinned / interior, 0.95 / 0.9, 1e-12);
   const Sampled s = SampleUnchanged(genome, settings, 1.0, kDraws, pinned, 77);
@@ -120,8 +121,8 @@ TEST(UnchangedProbability, AWeightAtABoundChangesHalfAsOften) {
 
 TEST(UnchangedProbability, MatchesTheDirectOperator) {
   const GenomeVariationSettings settings;
-  Rng rng(3);
-  v1::Genome genome = RandomGenome(v1::ENCODING_DIRECT, rng);
+  random::Rng rng(3);
+  v1::Genome genome = genome::RandomGenome(v1::ENCODING_DIRECT, rng);
   genome.set_direct_genes(0, 0.0);  // two genes at a bound
   genome.set_direct_genes(5, 1.0);
   for (double k : {0.25, 1.0, 4.0}) {

@@ -10,17 +10,17 @@
 #include "common/sim/settings.h"
 #include "common/util/proto_io.h"
 
-namespace evosig {
+namespace evosig::jobs {
 namespace {
 
 v1::EvaluationResult EvaluateTripod(v1::CpgTiming timing) {
   v1::EvaluationTask task;
-  *task.mutable_genome() = ReadJsonFile<v1::Genome>(std::string(EVOSIG_TEST_DATA) + "/tripod_direct.json");
-  *task.mutable_settings() = DefaultSimulationSettings();
+  *task.mutable_genome() = util::ReadJsonFile<v1::Genome>(std::string(EVOSIG_TEST_DATA) + "/tripod_direct.json");
+  *task.mutable_settings() = sim::DefaultSimulationSettings();
   task.mutable_settings()->set_cpg_timing(timing);
   task.set_record_joint_targets(true);
-  StartStateCache cache;
-  return Evaluate(task, cache);
+  sim::StartStateCache cache;
+  return eval::Evaluate(task, cache);
 }
 
 TEST(GaitFrequency, RecordedTargetsHaveEighteenServosPerControllerCall) {
@@ -32,7 +32,7 @@ TEST(GaitFrequency, RecordedTargetsHaveEighteenServosPerControllerCall) {
 }
 
 TEST(GaitFrequency, TheCpgGaitOscillatesAtOneHertzAndAtFourThirdsWithTheOriginalTiming) {
-  const auto settings = DefaultSimulationSettings();
+  const auto settings = sim::DefaultSimulationSettings();
   const auto simulated = ComputeServoFrequencies(EvaluateTripod(v1::CPG_TIMING_SIMULATED), settings);
   const auto original = ComputeServoFrequencies(EvaluateTripod(v1::CPG_TIMING_ORIGINAL_CODE), settings);
   EXPECT_NEAR(simulated.dft_mean, 1.0, 0.05);
@@ -48,7 +48,7 @@ TEST(GaitFrequency, TheCpgGaitOscillatesAtOneHertzAndAtFourThirdsWithTheOriginal
 // A hand-made signal through ComputeServoFrequencies: the count divides by min(time, duration),
 // repeats the t = 0 sample as the original records it, and leaves s3 out of the maximum.
 TEST(GaitFrequency, CountOfAHandMadeSignal) {
-  const auto settings = DefaultSimulationSettings();  // 5 s, 15 ms
+  const auto settings = sim::DefaultSimulationSettings();  // 5 s, 15 ms
   v1::EvaluationResult r;
   const int rows = 334;
   for (int call = 0; call <= rows; ++call)  // call 0: the warm-up at t = 0
@@ -68,11 +68,11 @@ TEST(GaitFrequency, CountOfAHandMadeSignal) {
 
 TEST(GaitFrequency, NoRecordedSignalGivesZero) {
   v1::EvaluationResult r;
-  const auto f = ComputeServoFrequencies(r, DefaultSimulationSettings());
+  const auto f = ComputeServoFrequencies(r, sim::DefaultSimulationSettings());
   EXPECT_EQ(f.count_mean, 0.0);
   EXPECT_EQ(f.count_max, 0.0);
   EXPECT_EQ(f.dft_mean, 0.0);
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::jobs

@@ -9,7 +9,7 @@
 
 #include "tests/support/process.h"
 
-namespace evosig {
+namespace evosig::jobs {
 namespace {
 
 using evosig::testing::ReadFile;
@@ -120,4 +120,4 @@ TEST_F(PartFileTest, ToHexIsLowercaseWithLeadingZeros) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::jobs

@@ -18,7 +18,7 @@
 #include "master/jobs/signature_job.h"
 #include "tests/support/process.h"
 
-namespace evosig {
+namespace evosig::jobs {
 namespace {
 
 using evosig::testing::ReadFile;
@@ -26,7 +26,7 @@ using evosig::testing::TreeContents;
 
 // Two encodings, deliberately not in enum or alphabetical order, two replicates, three scenarios.
 v1::ExperimentConfig TwoByTwo() {
-  auto c = Preset("smoke");
+  auto c = config::Preset("smoke");
   c.clear_encodings();
   c.add_encodings(v1::ENCODING_SUPG);
   c.add_encodings(v1::ENCODING_DIRECT);
@@ -40,7 +40,7 @@ std::filesystem::path FreshDir(const std::string& name) {
   return dir;
 }
 
-void WritePart(const ExperimentContext& c, const std::string& name) {
+void WritePart(const config::ExperimentContext& c, const std::string& name) {
   std::filesystem::create_directories(c.parts_dir);
   std::ofstream(c.parts_dir / name, std::ios::binary) << name << ",row 1\n" << name << ",row 2\n";
 }
@@ -60,12 +60,12 @@ std::vector<std::string> AllParts() {
 
 TEST(MergeResults, PartsFollowTheHeaderInTheConfigsOrder) {
   const auto dir = FreshDir("order");
-  const ExperimentContext c(TwoByTwo(), dir);
+  const config::ExperimentContext c(TwoByTwo(), dir);
   for (const char* name :
        {"evolution_direct_r01.csv", "evolution_supg_r01.csv", "evolution_direct_r00.csv", "evolution_supg_r00.csv"})
     WritePart(c, name);
   MergeResults(c);
-  std::string expected = schema::HeaderLine(schema::kEvolution) + "\n";
+  std::string expected = analysis::schema::HeaderLine(analysis::schema::kEvolution) + "\n";
   for (const char* name :
        {"evolution_supg_r00.csv", "evolution_supg_r01.csv", "evolution_direct_r00.csv", "evolution_direct_r01.csv"})
     expected += std::string(name) + ",row 1\n" + name + ",row 2\n";
@@ -75,7 +75,7 @@ TEST(MergeResults, PartsFollowTheHeaderInTheConfigsOrder) {
 
 TEST(MergeResults, TablesAreByteIdenticalWhateverOrderThePartsWereWrittenIn) {
   const auto forward_dir = FreshDir("forward"), backward_dir = FreshDir("backward");
-  const ExperimentContext forward(TwoByTwo(), forward_dir), backward(TwoByTwo(), backward_dir);
+  const config::ExperimentContext forward(TwoByTwo(), forward_dir), backward(TwoByTwo(), backward_dir);
   auto names = AllParts();
   for (const auto& name : names) WritePart(forward, name);
   std::reverse(names.begin(), names.end());
@@ -89,7 +89,7 @@ TEST(MergeResults, TablesAreByteIdenticalWhateverOrderThePartsWereWrittenIn) {
   EXPECT_EQ(tables, TreeContents(backward.results_dir));
   // Recovery parts: scenario varies fastest, inside replicate, inside encoding.
   const std::string recovery = ReadFile(forward.results_dir / "recovery.csv");
-  EXPECT_EQ(recovery.rfind(schema::HeaderLine(schema::kRecovery), 0), 0u);
+  EXPECT_EQ(recovery.rfind(analysis::schema::HeaderLine(analysis::schema::kRecovery), 0), 0u);
   EXPECT_LT(recovery.find("recovery_supg_r00_s3"), recovery.find("recovery_supg_r01_s1"));
   EXPECT_LT(recovery.find("recovery_supg_r01_s3"), recovery.find("recovery_direct_r00_s1"));
   std::filesystem::remove_all(forward_dir);
@@ -98,12 +98,12 @@ TEST(MergeResults, TablesAreByteIdenticalWhateverOrderThePartsWereWrittenIn) {
 
 TEST(MergeResults, AMissingPartIsSkippedAndATableWithNoPartsIsNotWritten) {
   const auto dir = FreshDir("missing");
-  const ExperimentContext c(TwoByTwo(), dir);
+  const config::ExperimentContext c(TwoByTwo(), dir);
   WritePart(c, "signature_direct_r00.csv");
   WritePart(c, "signature_supg_r01.csv");
   MergeResults(c);
   EXPECT_EQ(ReadFile(c.results_dir / "signature.csv"),
-            schema::HeaderLine(schema::kSignature) +
+            analysis::schema::HeaderLine(analysis::schema::kSignature) +
                 "\nsignature_supg_r01.csv,row 1\nsignature_supg_r01.csv,row 2\n"
                 "signature_direct_r00.csv,row 1\nsignature_direct_r00.csv,row 2\n");
   for (const char* table :
@@ -116,14 +116,14 @@ TEST(MergeResults, AMissingPartIsSkippedAndATableWithNoPartsIsNotWritten) {
 
 TEST(ResultSchema, DeclaresEveryTableOnceAndWritesItsHeaderAndJson) {
   std::set<std::string_view> files;
-  for (const schema::Table* t : schema::kTables) {
+  for (const analysis::schema::Table* t : analysis::schema::kTables) {
     EXPECT_TRUE(files.insert(t->file).second) << t->file;
     std::set<std::string_view> columns(t->columns.begin(), t->columns.end());
     EXPECT_EQ(columns.size(), t->columns.size()) << t->file << " names a column twice";
   }
-  EXPECT_EQ(schema::HeaderLine(schema::kChampions),
+  EXPECT_EQ(analysis::schema::HeaderLine(analysis::schema::kChampions),
             "encoding,replicate,displacement,angle,gait,cppn_neurons,cppn_connections");
-  const std::string json = schema::SchemaJson();
+  const std::string json = analysis::schema::SchemaJson();
   EXPECT_NE(json.find("\"champions.csv\": [\"encoding\", \"replicate\", \"displacement\", \"angle\", \"gait\", "
                       "\"cppn_neurons\", \"cppn_connections\"]"),
             std::string::npos)
@@ -132,4 +132,4 @@ TEST(ResultSchema, DeclaresEveryTableOnceAndWritesItsHeaderAndJson) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::jobs

@@ -13,20 +13,20 @@
 #include "master/config/config.h"
 #include "master/hexapod/unchanged_probability.h"
 
-namespace evosig {
+namespace evosig::jobs {
 namespace {
 
-std::shared_ptr<const ExperimentContext> Context(v1::UnchangedMutants mode, std::uint32_t mutants = 400) {
-  v1::ExperimentConfig config = Preset("smoke");
+std::shared_ptr<const config::ExperimentContext> Context(v1::UnchangedMutants mode, std::uint32_t mutants = 400) {
+  v1::ExperimentConfig config = config::Preset("smoke");
   config.mutable_signature()->set_mutants(mutants);
   config.mutable_signature()->set_unchanged_mutants(mode);
-  return std::make_shared<const ExperimentContext>(config, std::filesystem::temp_directory_path() / "unused");
+  return std::make_shared<const config::ExperimentContext>(config, std::filesystem::temp_directory_path() / "unused");
 }
 
 // A CPPN champion small enough that many of its mutants are clones (about half at k = 0.25).
 v1::Genome Champion() {
-  Rng rng(21);
-  return RandomGenome(v1::ENCODING_SUPG, rng);
+  random::Rng rng(21);
+  return genome::RandomGenome(v1::ENCODING_SUPG, rng);
 }
 
 SignatureJob Job(v1::UnchangedMutants mode, std::uint32_t mutants = 400) {
@@ -36,16 +36,16 @@ SignatureJob Job(v1::UnchangedMutants mode, std::uint32_t mutants = 400) {
 TEST(SignatureJob, KeepIsOneCallPerMutantFromTheJobStream) {
   const auto context = Context(v1::UNCHANGED_MUTANTS_KEEP);
   const SignatureJob job(context, v1::ENCODING_SUPG, 0, Champion(), v1::EvaluationResult());
-  Rng rng(context->SeedFor(job.key()));
+  random::Rng rng(context->SeedFor(job.key()));
   const auto mutants = job.Mutants();
   ASSERT_EQ(mutants.size(), job.intensities().size());
   std::size_t clones = 0;
   for (std::size_t i = 0; i < mutants.size(); ++i) {
     v1::Genome expected = Champion();
     hexapod::MutateGenome(expected, context->variation, job.intensities()[i], rng);
-    ASSERT_EQ(GenomeIdentity(mutants[i]), GenomeIdentity(expected)) << i;
+    ASSERT_EQ(genome::GenomeIdentity(mutants[i]), genome::GenomeIdentity(expected)) << i;
     EXPECT_EQ(job.draws()[i], 1u);
-    EXPECT_EQ(job.unchanged()[i], SameGenome(expected, Champion()));
+    EXPECT_EQ(job.unchanged()[i], genome::SameGenome(expected, Champion()));
     clones += job.unchanged()[i];
   }
   EXPECT_GT(clones, mutants.size() / 10);  // a champion with clones, so REDRAW has work below
@@ -55,14 +55,14 @@ TEST(SignatureJob, RedrawNeverYieldsTheChampionAndKeepsEveryChangedMutant) {
   const SignatureJob keep = Job(v1::UNCHANGED_MUTANTS_KEEP), redraw = Job(v1::UNCHANGED_MUTANTS_REDRAW);
   const auto keep_mutants = keep.Mutants(), redraw_mutants = redraw.Mutants();
   ASSERT_EQ(keep_mutants.size(), redraw_mutants.size());
-  const std::string champion = GenomeIdentity(Champion());
+  const std::string champion = genome::GenomeIdentity(Champion());
   std::size_t redrawn = 0, calls = 0;
   for (std::size_t i = 0; i < redraw_mutants.size(); ++i) {
-    EXPECT_NE(GenomeIdentity(redraw_mutants[i]), champion) << i;
+    EXPECT_NE(genome::GenomeIdentity(redraw_mutants[i]), champion) << i;
     EXPECT_FALSE(redraw.unchanged()[i]);
     calls += redraw.draws()[i];
     if (!keep.unchanged()[i]) {
-      EXPECT_EQ(GenomeIdentity(redraw_mutants[i]), GenomeIdentity(keep_mutants[i])) << i;
+      EXPECT_EQ(genome::GenomeIdentity(redraw_mutants[i]), genome::GenomeIdentity(keep_mutants[i])) << i;
       EXPECT_EQ(redraw.draws()[i], 1u);
     } else {
       EXPECT_GE(redraw.draws()[i], 2u);
@@ -76,7 +76,7 @@ TEST(SignatureJob, RedrawNeverYieldsTheChampionAndKeepsEveryChangedMutant) {
   const auto again_mutants = again.Mutants();
   ASSERT_EQ(again_mutants.size(), redraw_mutants.size());
   for (std::size_t i = 0; i < again_mutants.size(); ++i) {
-    EXPECT_EQ(GenomeIdentity(again_mutants[i]), GenomeIdentity(redraw_mutants[i]));
+    EXPECT_EQ(genome::GenomeIdentity(again_mutants[i]), genome::GenomeIdentity(redraw_mutants[i]));
     EXPECT_EQ(again.draws()[i], redraw.draws()[i]);
   }
 }
@@ -107,8 +107,8 @@ TEST(SignatureJob, BatchMakesTheSameMutantsAgainAndAJobRestoredFinishedMakesNone
     ASSERT_EQ(batch.size(), mutants.size());
     ASSERT_EQ(again.size(), mutants.size());
     for (std::size_t i = 0; i < mutants.size(); ++i) {
-      EXPECT_EQ(GenomeIdentity(batch[i].genome), GenomeIdentity(mutants[i])) << i;
-      EXPECT_EQ(GenomeIdentity(again[i].genome), GenomeIdentity(mutants[i])) << i;
+      EXPECT_EQ(genome::GenomeIdentity(batch[i].genome), genome::GenomeIdentity(mutants[i])) << i;
+      EXPECT_EQ(genome::GenomeIdentity(again[i].genome), genome::GenomeIdentity(mutants[i])) << i;
       EXPECT_TRUE(batch[i].removed_legs.empty());
     }
     EXPECT_EQ(job.evaluations_done(), 0u);
@@ -120,9 +120,9 @@ TEST(SignatureJob, BatchMakesTheSameMutantsAgainAndAJobRestoredFinishedMakesNone
 }
 
 TEST(SignatureJob, RedrawWithAnOperatorThatNeverChangesAnythingIsAClearError) {
-  v1::ExperimentConfig config = Preset("smoke");
+  v1::ExperimentConfig config = config::Preset("smoke");
   config.mutable_signature()->set_unchanged_mutants(v1::UNCHANGED_MUTANTS_REDRAW);
-  auto context = std::make_shared<ExperimentContext>(config, std::filesystem::temp_directory_path() / "unused");
+  auto context = std::make_shared<config::ExperimentContext>(config, std::filesystem::temp_directory_path() / "unused");
   auto& cppn = context->variation.cppn;
   cppn.weight_probability = cppn.activation_probability = cppn.add_connection_probability =
       cppn.delete_connection_probability = cppn.add_neuron_probability = cppn.delete_neuron_probability = 0;
@@ -136,4 +136,4 @@ TEST(SignatureJob, RedrawWithAnOperatorThatNeverChangesAnythingIsAClearError) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::jobs

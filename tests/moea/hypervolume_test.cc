@@ -48,7 +48,7 @@ TEST(Hypervolume, ThreeObjectivesByHand) {
 }
 
 TEST(Hypervolume, MatchesInclusionExclusionOnRandomSets) {
-  Rng rng(42);
+  random::Rng rng(42);
   for (std::size_t d : {2u, 3u, 4u})
     for (int trial = 0; trial < 40; ++trial) {
       Points points(1 + rng.Below(9));

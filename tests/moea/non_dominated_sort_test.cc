@@ -41,7 +41,7 @@ TEST(NonDominatedSort, TiesOnOneObjective) {
 TEST(NonDominatedSort, EmptyPopulation) { EXPECT_TRUE(NonDominatedFronts({}).empty()); }
 
 TEST(NonDominatedSort, RandomSetsSatisfyTheDefinition) {
-  Rng rng(7);
+  random::Rng rng(7);
   for (int trial = 0; trial < 50; ++trial) {
     std::vector<Objectives> pop(60);
     for (auto& o : pop)

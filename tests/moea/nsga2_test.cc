@@ -34,7 +34,7 @@ RealVariationSettings DebSettings(std::size_t variables) {
 
 RealNsga2 MakeZdt1(std::uint64_t seed) {
   return RealNsga2({100}, std::make_shared<RealVectorVariation>(30, DebSettings(30)),
-                   std::make_shared<MinimisedObjectives>(2), Rng(seed));
+                   std::make_shared<MinimisedObjectives>(2), random::Rng(seed));
 }
 
 void StepZdt1(RealNsga2& ea) {
@@ -68,16 +68,16 @@ v1::EvaluationResult FakeEvaluate(const v1::Genome& genome, std::uint64_t task_i
   r.set_y(3.0 * sum / static_cast<double>(v.size()));
   r.set_angle_degrees(std::atan2(-r.x(), r.y()) * 180.0 / std::numbers::pi);
   r.set_dead(v[1] < 0.05);
-  std::string bits(PackedBytes(2004), '\0');
+  std::string bits(util::PackedBytes(2004), '\0');
   for (std::size_t k = 0; k < 2004; ++k)
-    if (v[k % v.size()] > static_cast<double>(k % 97) / 97.0) SetBit(bits, k);
+    if (v[k % v.size()] > static_cast<double>(k % 97) / 97.0) util::SetBit(bits, k);
   r.set_contacts(bits);
   return r;
 }
 
 HexapodNsga2 MakeHexapod(v1::Encoding encoding, std::uint64_t seed) {
   return HexapodNsga2({100}, std::make_shared<hexapod::GenomeVariation>(encoding, hexapod::GenomeVariationSettings{}),
-                      std::make_shared<hexapod::HexapodObjectiveFunction>(), Rng(seed));
+                      std::make_shared<hexapod::HexapodObjectiveFunction>(), random::Rng(seed));
 }
 
 std::vector<v1::EvaluationResult> EvaluateBatch(const std::vector<v1::Genome>& batch, std::uint64_t& next_id) {
@@ -109,9 +109,9 @@ TEST(Nsga2, AskTellProtocol) {
 TEST(Nsga2, RejectsBadSettings) {
   auto variation = std::make_shared<RealVectorVariation>(3, RealVariationSettings{});
   auto objectives = std::make_shared<MinimisedObjectives>(2);
-  EXPECT_THROW(RealNsga2({10}, variation, objectives, Rng(1)), std::invalid_argument);
-  EXPECT_THROW(RealNsga2({0}, variation, objectives, Rng(1)), std::invalid_argument);
-  EXPECT_THROW(RealNsga2({8}, variation, objectives, Rng(1), std::vector<std::vector<double>>(4, {0, 0, 0})),
+  EXPECT_THROW(RealNsga2({10}, variation, objectives, random::Rng(1)), std::invalid_argument);
+  EXPECT_THROW(RealNsga2({0}, variation, objectives, random::Rng(1)), std::invalid_argument);
+  EXPECT_THROW(RealNsga2({8}, variation, objectives, random::Rng(1), std::vector<std::vector<double>>(4, {0, 0, 0})),
                std::invalid_argument);
 }
 
@@ -128,7 +128,7 @@ TEST(Nsga2, GivenInitialPopulationComesFirst) {
   std::vector<std::vector<double>> initial(8, std::vector<double>(3, 0.25));
   initial[3][0] = 0.75;
   RealNsga2 ea({8}, std::make_shared<RealVectorVariation>(3, RealVariationSettings{}),
-               std::make_shared<MinimisedObjectives>(2), Rng(1), initial);
+               std::make_shared<MinimisedObjectives>(2), random::Rng(1), initial);
   EXPECT_EQ(ea.Ask(), initial);
 }
 
@@ -232,7 +232,7 @@ TEST(Nsga2, HexapodRunsKeepGenomesValidAndTheBestDistance) {
     std::uint64_t next_id = 0;
     double best = -1e300;
     for (int g = 0; g <= 40; ++g) {
-      for (const auto& genome : ea.Ask()) ASSERT_NO_THROW(ValidateGenome(genome));
+      for (const auto& genome : ea.Ask()) ASSERT_NO_THROW(genome::ValidateGenome(genome));
       ea.Tell(EvaluateBatch(ea.Ask(), next_id));
       double generation_best = -1e300;
       for (const auto& i : ea.population()) generation_best = std::max(generation_best, i.objectives[0]);

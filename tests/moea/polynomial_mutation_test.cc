@@ -18,7 +18,7 @@ TEST(PolynomialDelta, MatchesTheFormula) {
 
 TEST(PolynomialDelta, MeanMagnitudeIsOneOverEtaPlusTwo) {
   // |delta| = 1 - v^(1/(eta+1)) with v uniform, whose mean is 1/(eta+2).
-  Rng rng(2);
+  random::Rng rng(2);
   for (double eta : {10.0, 20.0}) {
     double sum = 0.0;
     constexpr int kSamples = 200000;
@@ -28,11 +28,11 @@ TEST(PolynomialDelta, MeanMagnitudeIsOneOverEtaPlusTwo) {
 }
 
 TEST(PolynomialMutate, SimpleFormScalesDeltaByIntensityAndRangeThenClips) {
-  Rng rng(3);
+  random::Rng rng(3);
   for (double k : {0.25, 1.0, 4.0})
     for (int i = 0; i < 1000; ++i) {
       const double x = rng.Uniform(-1.0, 3.0);
-      Rng copy = rng;
+      random::Rng copy = rng;
       const double got = PolynomialMutate(x, -1.0, 3.0, 10.0, PolynomialForm::kSimple, k, rng);
       const double want = std::clamp(x + k * PolynomialDelta(copy.Uniform01(), 10.0) * 4.0, -1.0, 3.0);
       ASSERT_EQ(got, want);
@@ -41,18 +41,18 @@ TEST(PolynomialMutate, SimpleFormScalesDeltaByIntensityAndRangeThenClips) {
 }
 
 TEST(PolynomialMutate, DividesEtaReadingUsesEtaOverKAndAnUnscaledDelta) {
-  Rng rng(4);
+  random::Rng rng(4);
   for (double k : {0.25, 1.0, 4.0})
     for (int i = 0; i < 1000; ++i) {
       const double x = rng.Uniform01();
-      Rng copy = rng;
+      random::Rng copy = rng;
       const double got =
           PolynomialMutate(x, 0.0, 1.0, 10.0, PolynomialForm::kSimple, k, rng, IntensityReading::kDividesEta);
       const double want = std::clamp(x + PolynomialDelta(copy.Uniform01(), 10.0 / k), 0.0, 1.0);
       ASSERT_EQ(got, want);
     }
   // At k = 1 both readings are the same operator.
-  Rng a(5), b(5);
+  random::Rng a(5), b(5);
   EXPECT_EQ(PolynomialMutate(0.4, 0.0, 1.0, 10.0, PolynomialForm::kSimple, 1.0, a, IntensityReading::kDividesEta),
             PolynomialMutate(0.4, 0.0, 1.0, 10.0, PolynomialForm::kSimple, 1.0, b, IntensityReading::kScalesStep));
 }
@@ -66,7 +66,7 @@ TEST(BoundaryAwarePolynomialDelta, MatchesDebsFormula) {
 }
 
 TEST(BoundaryAwarePolynomialDelta, NeverLeavesTheBounds) {
-  Rng rng(4);
+  random::Rng rng(4);
   for (int i = 0; i < 100000; ++i) {
     const double x = rng.Uniform01();
     const double d = BoundaryAwarePolynomialDelta(x, 0.0, 1.0, rng.Uniform01(), 20.0);

@@ -33,7 +33,7 @@ TEST_P(RealMutationIntensity, RateAndMeanPerturbationScaleWithK) {
   RealVariationSettings settings;  // protocol §4: p 0.1, eta 10, [0, 1], simple form
   constexpr std::size_t kGenes = 200000;
   std::vector<double> genes(kGenes, 0.5);
-  Rng rng(17);
+  random::Rng rng(17);
   MutateRealGenes(genes, settings, k, rng);
   std::size_t changed = 0;
   double total_change = 0.0;
@@ -61,7 +61,7 @@ INSTANTIATE_TEST_SUITE_P(SpecIntensities, RealMutationIntensity, ::testing::Valu
 TEST(CrossRealGenes, PairProbabilityAndGeneProbability) {
   RealVariationSettings settings;
   settings.crossover_probability = 0.1;
-  Rng rng(5);
+  random::Rng rng(5);
   int crossed = 0;
   constexpr int kPairs = 20000;
   for (int i = 0; i < kPairs; ++i) {
@@ -91,7 +91,7 @@ TEST(CrossRealGenes, PairProbabilityAndGeneProbability) {
 
 TEST(CrossRealGenes, RejectsDifferentLengths) {
   std::vector<double> a(3, 0.1), b(4, 0.2);
-  Rng rng(1);
+  random::Rng rng(1);
   EXPECT_THROW(CrossRealGenes(a, b, {}, rng), std::invalid_argument);
 }
 

@@ -35,8 +35,8 @@ TEST(Sbx, SymmetricBoundsGiveChildrenCentredOnTheParents) {
 }
 
 TEST(Sbx, EqualGenesAreInheritedWithoutDrawing) {
-  Rng rng(1);
-  const Rng::State before = rng.state();
+  random::Rng rng(1);
+  const random::Rng::State before = rng.state();
   double a = 0.3, b = 0.3;
   SbxCrossGene(a, b, 0.0, 1.0, 10.0, SbxEqualGenes::kInherit, rng);
   EXPECT_EQ(a, 0.3);
@@ -47,8 +47,8 @@ TEST(Sbx, EqualGenesAreInheritedWithoutDrawing) {
 TEST(Sbx, EqualGenesAreHalvedAsThe2014Sferes2DidWithoutDrawing) {
   // sferes2-2014: the children are fresh genomes (gen::Float() fills 0.5f) and the equal-gene branch
   // of CrossOver_f<sbx> writes nothing (bench/original/operator_compare.py measured it on their code).
-  Rng rng(1);
-  const Rng::State before = rng.state();
+  random::Rng rng(1);
+  const random::Rng::State before = rng.state();
   for (double delta : {0.0, 1e-8, 1.1e-7}) {
     double a = 0.3, b = 0.3 + delta;
     SbxCrossGene(a, b, 0.0, 1.0, 10.0, SbxEqualGenes::kHalf, rng);
@@ -63,8 +63,8 @@ TEST(Sbx, EqualGenesAreHalvedAsThe2014Sferes2DidWithoutDrawing) {
 }
 
 TEST(Sbx, EqualGenesAreZeroedByTheEarlierReadingWithoutDrawing) {
-  Rng rng(1);
-  const Rng::State before = rng.state();
+  random::Rng rng(1);
+  const random::Rng::State before = rng.state();
   for (double delta : {0.0, 1e-8, 1.1e-7}) {  // within FLT_EPSILON (1.19e-7) of each other
     double a = 0.3, b = 0.3 + delta;
     SbxCrossGene(a, b, 0.0, 1.0, 10.0, SbxEqualGenes::kZero, rng);
@@ -79,7 +79,7 @@ TEST(Sbx, EqualGenesAreZeroedByTheEarlierReadingWithoutDrawing) {
 }
 
 TEST(Sbx, ChildrenStayInBoundsAndKeepTheMeanOnAverage) {
-  Rng rng(2);
+  random::Rng rng(2);
   double mean_shift = 0.0;
   constexpr int kTrials = 100000;
   for (int i = 0; i < kTrials; ++i) {
@@ -95,7 +95,7 @@ TEST(Sbx, ChildrenStayInBoundsAndKeepTheMeanOnAverage) {
 }
 
 TEST(Sbx, CoinDecidesWhichChildGetsWhich) {
-  Rng rng(3);
+  random::Rng rng(3);
   int low_first = 0;
   for (int i = 0; i < 10000; ++i) {
     double a = 0.2, b = 0.7;

@@ -10,8 +10,8 @@ namespace {
 TEST(Tournament, DominanceBeatsCrowding) {
   const std::vector<Objectives> objs = {{2, 2}, {1, 1}};
   const std::vector<double> crowd = {0.0, 1e14};
-  Rng rng(1);
-  const Rng::State before = rng.state();
+  random::Rng rng(1);
+  const random::Rng::State before = rng.state();
   EXPECT_EQ(TournamentWinner(0, 1, objs, crowd, rng), 0u);
   EXPECT_EQ(TournamentWinner(1, 0, objs, crowd, rng), 0u);
   EXPECT_EQ(rng.state(), before);  // no coin needed
@@ -20,7 +20,7 @@ TEST(Tournament, DominanceBeatsCrowding) {
 TEST(Tournament, LargerCrowdingWinsWhenNeitherDominates) {
   const std::vector<Objectives> objs = {{2, 1}, {1, 2}};
   const std::vector<double> crowd = {0.5, 0.7};
-  Rng rng(1);
+  random::Rng rng(1);
   EXPECT_EQ(TournamentWinner(0, 1, objs, crowd, rng), 1u);
   EXPECT_EQ(TournamentWinner(1, 0, objs, crowd, rng), 1u);
 }
@@ -28,11 +28,11 @@ TEST(Tournament, LargerCrowdingWinsWhenNeitherDominates) {
 TEST(Tournament, FairCoinOnFullTie) {
   const std::vector<Objectives> objs = {{1, 1}, {1, 1}};
   const std::vector<double> crowd = {0.5, 0.5};
-  Rng rng(3);
+  random::Rng rng(3);
   int first = 0;
   constexpr int kTrials = 20000;
   for (int t = 0; t < kTrials; ++t) {
-    Rng copy = rng;
+    random::Rng copy = rng;
     const std::size_t w = TournamentWinner(0, 1, objs, crowd, rng);
     copy.Below(2);
     ASSERT_EQ(rng.state(), copy.state());  // exactly one coin drawn
@@ -50,8 +50,8 @@ TEST(MatingPairs, FollowsTheTwoPermutations) {
     objs[i] = {static_cast<double>(i), -static_cast<double>(i)};
     crowd[i] = static_cast<double>((i * 7) % n);
   }
-  Rng rng(11);
-  Rng copy = rng;
+  random::Rng rng(11);
+  random::Rng copy = rng;
   const auto pairs = SelectMatingPairs(objs, crowd, rng);
   const auto a1 = copy.Permutation(n);
   const auto a2 = copy.Permutation(n);
@@ -70,7 +70,7 @@ TEST(MatingPairs, EveryParentEntersExactlyTwoTournaments) {
   std::vector<Objectives> objs(n, Objectives{0, 0});
   objs[5] = {1, 1};
   const std::vector<double> crowd(n, 1.0);
-  Rng rng(5);
+  random::Rng rng(5);
   for (int trial = 0; trial < 200; ++trial) {
     int wins = 0;
     for (const auto& [a, b] : SelectMatingPairs(objs, crowd, rng)) wins += (a == 5) + (b == 5);
@@ -81,7 +81,7 @@ TEST(MatingPairs, EveryParentEntersExactlyTwoTournaments) {
 TEST(MatingPairs, RejectsSizesNotMultipleOfFour) {
   std::vector<Objectives> objs(6, Objectives{0});
   std::vector<double> crowd(6, 0.0);
-  Rng rng(1);
+  random::Rng rng(1);
   EXPECT_THROW(SelectMatingPairs(objs, crowd, rng), std::invalid_argument);
 }
 

@@ -8,7 +8,7 @@
 #include "master/accounting/planned_tasks.h"
 #include "master/config/config.h"
 
-namespace evosig {
+namespace evosig::plan {
 namespace {
 
 std::vector<v1::EncodingCalibration> FlatCalibration(const v1::ExperimentConfig& config, double ms, double steps) {
@@ -25,9 +25,9 @@ std::vector<v1::EncodingCalibration> FlatCalibration(const v1::ExperimentConfig&
 }
 
 TEST(CostProjection, TasksAreTheConfigsExactlyAndTheCostIsTasksTimesCost) {
-  const auto paper = Preset("paper");
+  const auto paper = config::Preset("paper");
   const auto plan = ProjectCost(paper, FlatCalibration(paper, 50, 400), nullptr, {.cores = 1000});
-  EXPECT_EQ(plan.tasks(), PlannedEvaluations(paper));
+  EXPECT_EQ(plan.tasks(), accounting::PlannedEvaluations(paper));
   EXPECT_EQ(plan.stages_size(), 5 * 4);
   // 5 x 20 x (100 x 8001 + 1 + 3000 + 3 x 100 x 10001) tasks at 50 ms, no reuse without a run.
   const double tasks = 5.0 * 20 * (100.0 * 8001 + 1 + 3000 + 3 * 100.0 * 10001);
@@ -40,11 +40,11 @@ TEST(CostProjection, TasksAreTheConfigsExactlyAndTheCostIsTasksTimesCost) {
 }
 
 TEST(CostProjection, AMeasuredRunGivesReuseStepsAndSizes) {
-  const auto demo = Preset("demo");
+  const auto demo = config::Preset("demo");
   MeasuredRun run;
   run.dir = "measured";
-  for (const auto& [key, planned] : PlannedTasks(demo)) {
-    EvaluationTally& t = run.tallies[key];
+  for (const auto& [key, planned] : accounting::PlannedTasks(demo)) {
+    accounting::EvaluationTally& t = run.tallies[key];
     t.tasks = 1000;
     t.reused = 250;               // a quarter reused
     t.physics_steps = 750 * 200;  // 200 steps per evaluation, half the calibration's
@@ -81,14 +81,14 @@ TEST(CostProjection, AMeasuredRunGivesReuseStepsAndSizes) {
 }
 
 TEST(CostProjection, NoNumberOfCoresBeatsTheGenerationsInTurn) {
-  const auto paper = Preset("paper");
+  const auto paper = config::Preset("paper");
   const auto plan = ProjectCost(paper, FlatCalibration(paper, 50, 400), nullptr, {.cores = 10000000});
   EXPECT_NEAR(plan.critical_path_hours(), (8001.0 + 10001.0) * 0.05 / 3600, 1e-9);
   EXPECT_DOUBLE_EQ(plan.wall_hours(), plan.critical_path_hours());
 }
 
 TEST(CostProjection, RecoveryStepsCostTheMeanOfItsScenariosRatios) {
-  const auto demo = Preset("demo");
+  const auto demo = config::Preset("demo");
   std::vector<v1::ScenarioCalibration> scenarios(2);
   scenarios[0].set_step_ratio(0.5);
   scenarios[1].set_step_ratio(0.25);
@@ -99,27 +99,27 @@ TEST(CostProjection, RecoveryStepsCostTheMeanOfItsScenariosRatios) {
 }
 
 TEST(CostProjection, AnEncodingWithoutCalibrationIsAnError) {
-  const auto paper = Preset("paper");
+  const auto paper = config::Preset("paper");
   auto calibration = FlatCalibration(paper, 50, 400);
   calibration.pop_back();
   EXPECT_THROW(ProjectCost(paper, calibration, nullptr, {}), std::invalid_argument);
 }
 
 TEST(EvaluationTallies, SurviveTheirMessagesAndRejectAnUnknownStage) {
-  EvaluationTallies tallies;
-  tallies[{Stage::kRecovery, v1::ENCODING_SUPG}] = {10, 3, 4000, 3340, 3000};
+  accounting::EvaluationTallies tallies;
+  tallies[{jobs::Stage::kRecovery, v1::ENCODING_SUPG}] = {10, 3, 4000, 3340, 3000};
   google::protobuf::RepeatedPtrField<v1::EvaluationTallyMessage> messages;
-  SaveTallies(tallies, &messages);
-  const auto back = LoadTallies(messages);
+  accounting::SaveTallies(tallies, &messages);
+  const auto back = accounting::LoadTallies(messages);
   ASSERT_EQ(back.size(), 1u);
-  const auto& t = back.at({Stage::kRecovery, v1::ENCODING_SUPG});
+  const auto& t = back.at({jobs::Stage::kRecovery, v1::ENCODING_SUPG});
   EXPECT_EQ(t.tasks, 10u);
   EXPECT_EQ(t.reused, 3u);
   EXPECT_EQ(t.physics_steps, 4000u);
   EXPECT_EQ(t.rows_simulated, 3000u);
   messages[0].set_stage("painting");
-  EXPECT_THROW(LoadTallies(messages), std::invalid_argument);
+  EXPECT_THROW(accounting::LoadTallies(messages), std::invalid_argument);
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::plan

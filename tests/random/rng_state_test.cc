@@ -2,7 +2,7 @@
 
 #include "common/random/rng.h"
 
-namespace evosig {
+namespace evosig::random {
 namespace {
 
 TEST(RngState, RestoredStreamContinuesIdentically) {
@@ -25,4 +25,4 @@ TEST(RngState, RestoredStreamContinuesIdentically) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::random

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-namespace evosig {
+namespace evosig::replay {
 namespace {
 
 TEST(ReplayTarget, ChampionMutantAndRecoveryIndividual) {
@@ -56,4 +56,4 @@ TEST(ReplayTarget, BadTargetsNameWhatIsWrong) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::replay

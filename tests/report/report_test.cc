@@ -10,7 +10,7 @@
 #include "master/report/report_script.h"
 #include "tests/support/synthetic_run.h"
 
-namespace evosig {
+namespace evosig::report {
 namespace {
 
 // The synthetic run and its file helpers live with the analysis tests' support.
@@ -121,4 +121,4 @@ TEST_F(ReportTest, MissingInterpreterOrMalformedCsvFails) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::report

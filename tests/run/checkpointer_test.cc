@@ -15,7 +15,7 @@
 #include "tests/support/fake_evaluator.h"
 #include "tests/support/fake_job.h"
 
-namespace evosig {
+namespace evosig::run {
 namespace {
 
 using testing::FakeJob;
@@ -28,7 +28,7 @@ class CheckpointerTest : public ::testing::Test {
             std::to_string(getpid()));
     std::filesystem::remove_all(dir_);
     config_.set_seed(5);
-    *config_.mutable_simulation() = DefaultSimulationSettings();
+    *config_.mutable_simulation() = sim::DefaultSimulationSettings();
     auto* c = config_.mutable_checkpoint();
     c->set_interval_seconds(3600);
     c->set_interval_batches(0);
@@ -36,8 +36,8 @@ class CheckpointerTest : public ::testing::Test {
   }
   ~CheckpointerTest() override { std::filesystem::remove_all(dir_); }
 
-  Scheduler& MakeScheduler() {
-    scheduler_ = std::make_unique<Scheduler>(evaluator_, config_, 1);
+  scheduling::Scheduler& MakeScheduler() {
+    scheduler_ = std::make_unique<scheduling::Scheduler>(evaluator_, config_, 1);
     scheduler_->Add(std::make_unique<FakeJob>(3, 2, 5));
     scheduler_->Add(std::make_unique<FakeJob>(4, 2, 5));
     return *scheduler_;
@@ -49,8 +49,8 @@ class CheckpointerTest : public ::testing::Test {
     std::sort(names.begin(), names.end());
     return names;
   }
-  static SchedulerProgress AfterBatches(std::uint64_t batches) {
-    SchedulerProgress p;
+  static scheduling::SchedulerProgress AfterBatches(std::uint64_t batches) {
+    scheduling::SchedulerProgress p;
     p.batches_done = batches;
     return p;
   }
@@ -58,13 +58,13 @@ class CheckpointerTest : public ::testing::Test {
   testing::FakeEvaluator evaluator_{
       [](const testing::Held&) { return std::vector<std::size_t>{}; }};  // answers nothing
   v1::ExperimentConfig config_;
-  std::unique_ptr<Scheduler> scheduler_;
+  std::unique_ptr<scheduling::Scheduler> scheduler_;
   std::filesystem::path dir_;
 };
 
 TEST_F(CheckpointerTest, WritesAfterEveryIntervalBatchesCompletedBatches) {
   config_.mutable_checkpoint()->set_interval_batches(2);
-  Scheduler& scheduler = MakeScheduler();
+  scheduling::Scheduler& scheduler = MakeScheduler();
   Checkpointer checkpointer(dir_, config_, nullptr);
   checkpointer.MaybeWrite(scheduler, AfterBatches(0));
   checkpointer.MaybeWrite(scheduler, AfterBatches(1));
@@ -79,7 +79,7 @@ TEST_F(CheckpointerTest, WritesAfterEveryIntervalBatchesCompletedBatches) {
 
 TEST_F(CheckpointerTest, WritesOnceIntervalSecondsHavePassedAndNotBefore) {
   config_.mutable_checkpoint()->set_interval_seconds(0.05);
-  Scheduler& scheduler = MakeScheduler();
+  scheduling::Scheduler& scheduler = MakeScheduler();
   const auto created = std::chrono::steady_clock::now();
   Checkpointer checkpointer(dir_, config_, nullptr);
   // Asked over and over, as the runner does between scheduler turns, until it writes.
@@ -93,15 +93,15 @@ TEST_F(CheckpointerTest, WritesOnceIntervalSecondsHavePassedAndNotBefore) {
 }
 
 TEST_F(CheckpointerTest, TheCheckpointHoldsTheConfigEveryJobsStateAndTheProgress) {
-  Scheduler& scheduler = MakeScheduler();
+  scheduling::Scheduler& scheduler = MakeScheduler();
   Checkpointer checkpointer(dir_, config_, nullptr);
-  SchedulerProgress progress;
+  scheduling::SchedulerProgress progress;
   progress.evaluations_done = 17;
   progress.evaluations_failed = 2;
   checkpointer.Write(scheduler, progress);
-  const auto c = LoadNewestCheckpoint(dir_ / "checkpoint");
-  EXPECT_EQ(c.format_version(), kCheckpointFormatVersion);
-  EXPECT_EQ(c.build_id(), BuildId());
+  const auto c = checkpoint::LoadNewestCheckpoint(dir_ / "checkpoint");
+  EXPECT_EQ(c.format_version(), checkpoint::kCheckpointFormatVersion);
+  EXPECT_EQ(c.build_id(), transport::BuildId());
   EXPECT_EQ(c.sequence(), 0u);
   EXPECT_EQ(c.config().SerializeAsString(), config_.SerializeAsString());
   ASSERT_EQ(c.jobs_size(), 2);  // in the scheduler's order, each as the job saved itself
@@ -114,26 +114,26 @@ TEST_F(CheckpointerTest, TheCheckpointHoldsTheConfigEveryJobsStateAndTheProgress
 }
 
 TEST_F(CheckpointerTest, AResumedRunContinuesTheSequenceAndTheElapsedTime) {
-  Scheduler& scheduler = MakeScheduler();
+  scheduling::Scheduler& scheduler = MakeScheduler();
   v1::Checkpoint previous;
   previous.set_sequence(41);
   previous.set_elapsed_seconds(1000);
   Checkpointer checkpointer(dir_, config_, &previous);
   checkpointer.Write(scheduler, {});
   EXPECT_EQ(Files(), std::vector<std::string>{"ckpt-0000000042.pb"});
-  const auto c = LoadNewestCheckpoint(dir_ / "checkpoint");
+  const auto c = checkpoint::LoadNewestCheckpoint(dir_ / "checkpoint");
   EXPECT_EQ(c.sequence(), 42u);
   EXPECT_GE(c.elapsed_seconds(), 1000.0);
 }
 
 TEST_F(CheckpointerTest, KeepsOnlyTheNewestKCheckpoints) {
   config_.mutable_checkpoint()->set_keep(2);
-  Scheduler& scheduler = MakeScheduler();
+  scheduling::Scheduler& scheduler = MakeScheduler();
   Checkpointer checkpointer(dir_, config_, nullptr);
   for (int i = 0; i < 5; ++i) checkpointer.Write(scheduler, {});
   EXPECT_EQ(Files(), (std::vector<std::string>{"ckpt-0000000003.pb", "ckpt-0000000004.pb"}));  // and no .tmp
-  EXPECT_EQ(LoadNewestCheckpoint(dir_ / "checkpoint").sequence(), 4u);
+  EXPECT_EQ(checkpoint::LoadNewestCheckpoint(dir_ / "checkpoint").sequence(), 4u);
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::run

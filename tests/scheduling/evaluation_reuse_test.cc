@@ -5,7 +5,7 @@
 
 #include "common/sim/settings.h"
 
-namespace evosig {
+namespace evosig::scheduling {
 namespace {
 
 v1::Genome Direct(std::initializer_list<double> genes) {
@@ -32,7 +32,7 @@ TEST(EvaluationIdentity, AnythingTheResultDependsOnChangesTheBytes) {
 }
 
 TEST(EvaluationIdentity, OnlyTheExactStepperAllowsReuse) {
-  v1::SimulationSettings s = DefaultSimulationSettings();
+  v1::SimulationSettings s = sim::DefaultSimulationSettings();
   EXPECT_TRUE(ReuseIsExact(s));
   s.set_stepper(v1::STEPPER_QUICK_STEP);
   EXPECT_FALSE(ReuseIsExact(s));
@@ -50,15 +50,15 @@ TEST(IdentityIndex, AHashCollisionIsCountedAndNeverAHit) {
   EXPECT_EQ(index.collisions(), 1u);
 }
 
-TaskSpec Spec(std::initializer_list<double> genes, std::vector<std::uint32_t> legs = {}) {
-  return TaskSpec{Direct(genes), std::move(legs), false};
+jobs::TaskSpec Spec(std::initializer_list<double> genes, std::vector<std::uint32_t> legs = {}) {
+  return jobs::TaskSpec{Direct(genes), std::move(legs), false};
 }
 
 TEST(PlanReuse, KnownResultsThenEarlierPositionsThenEvaluation) {
   const v1::Genome parent = Direct({1});
   v1::EvaluationResult parent_result;
   parent_result.set_x(11);
-  const std::vector<TaskSpec> batch{Spec({2}), Spec({1}), Spec({2}), Spec({1}, {3}), Spec({3}), Spec({2})};
+  const std::vector<jobs::TaskSpec> batch{Spec({2}), Spec({1}), Spec({2}), Spec({1}, {3}), Spec({3}), Spec({2})};
   const ReusePlan plan = PlanReuse(batch, {{&parent, {}, false, &parent_result}}, std::vector<bool>(6, false));
   EXPECT_FALSE(plan.known[0] || plan.copy_of[0]);
   ASSERT_TRUE(plan.known[1]);
@@ -96,4 +96,4 @@ TEST(PlanReuse, CollidingHashesStillEvaluateDistinctTasks) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::scheduling

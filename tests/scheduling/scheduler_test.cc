@@ -18,7 +18,7 @@
 #include "tests/support/fake_evaluator.h"
 #include "tests/support/fake_job.h"
 
-namespace evosig {
+namespace evosig::scheduling {
 namespace {
 
 using testing::FakeJob;
@@ -60,7 +60,7 @@ Policy HoldThenInterleave(std::size_t n) {
 struct Rig {
   explicit Rig(Policy policy, std::function<bool(double)> fails = {}, std::uint32_t max_attempts = 3)
       : worker(std::move(policy), std::move(fails), max_attempts) {
-    *config.mutable_simulation() = DefaultSimulationSettings();
+    *config.mutable_simulation() = sim::DefaultSimulationSettings();
   }
   v1::ExperimentConfig config;
   testing::FakeEvaluator worker;
@@ -195,7 +195,7 @@ TEST(Scheduler, ATaskFailingEveryAttemptIsRecordedDeadAsEvaluationFailed) {
   EXPECT_TRUE(results[1].dead());
   EXPECT_EQ(results[1].death_reason(), v1::DEATH_REASON_EVALUATION_FAILED);
   EXPECT_NE(results[1].death_detail().find("fake failure of tag"), std::string::npos) << results[1].death_detail();
-  EXPECT_EQ(results[1].contact_rows(), static_cast<std::uint32_t>(ControlSteps(rig.config.simulation())));
+  EXPECT_EQ(results[1].contact_rows(), static_cast<std::uint32_t>(sim::ControlSteps(rig.config.simulation())));
   EXPECT_EQ(rig.worker.received(), 4u);  // the failing task twice
   EXPECT_EQ(scheduler.progress().evaluations_failed, 1u);
   EXPECT_EQ(scheduler.progress().evaluations_done, 3u);
@@ -243,15 +243,15 @@ struct ReusingRig : Rig {
 class RepeatingJob : public FakeJob {
  public:
   RepeatingJob(std::size_t size, std::uint64_t batches) : FakeJob(0, size, batches), size_(size) {}
-  std::vector<TaskSpec> Batch() override {
-    std::vector<TaskSpec> batch(size_);
+  std::vector<jobs::TaskSpec> Batch() override {
+    std::vector<jobs::TaskSpec> batch(size_);
     for (std::size_t i = 0; i < size_; ++i) batch[i].genome.add_direct_genes(100.0 * batch_number() + i % 3);
     known_genome_.clear_direct_genes();
     known_genome_.add_direct_genes(100.0 * batch_number());
     known_result_.set_x(-5);
     return batch;
   }
-  std::vector<KnownResult> KnownResults() const override { return {{&known_genome_, {}, false, &known_result_}}; }
+  std::vector<jobs::KnownResult> KnownResults() const override { return {{&known_genome_, {}, false, &known_result_}}; }
 
  private:
   std::size_t size_;
@@ -348,13 +348,13 @@ TEST(Scheduler, ASnapshotLeavesReusedResultsOutSoAResumeReusesTheSameWay) {
 class AllKnownJob : public FakeJob {
  public:
   explicit AllKnownJob(std::uint64_t batches) : FakeJob(0, 4, batches) { known_result_.set_x(7); }
-  std::vector<TaskSpec> Batch() override {
-    std::vector<TaskSpec> batch(4);
+  std::vector<jobs::TaskSpec> Batch() override {
+    std::vector<jobs::TaskSpec> batch(4);
     for (auto& task : batch) task.genome.add_direct_genes(1.0);
     genome_ = batch[0].genome;
     return batch;
   }
-  std::vector<KnownResult> KnownResults() const override { return {{&genome_, {}, false, &known_result_}}; }
+  std::vector<jobs::KnownResult> KnownResults() const override { return {{&genome_, {}, false, &known_result_}}; }
 
  private:
   v1::Genome genome_;
@@ -521,4 +521,4 @@ TEST(Scheduler, ASnapshotKeepsTheRestoredResultsOfABatchTheWindowHasNotStartedYe
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::scheduling

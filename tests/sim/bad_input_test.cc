@@ -10,7 +10,7 @@
 #include "tests/support/run_command.h"
 #include "tests/support/sim_fixtures.h"
 
-namespace evosig {
+namespace evosig::sim {
 namespace {
 
 using testing::TaskFor;
@@ -30,24 +30,24 @@ TEST(BadInput, InvalidGenomeIsRejectedBeforeSimulating) {
   auto task = TaskFor(TripodGenome());
   task.mutable_genome()->set_direct_genes(3, -0.2);
   StartStateCache cache;
-  ExpectThrowsWith<InvalidGenome>([&] { Evaluate(task, cache); }, "direct gene 3");
+  ExpectThrowsWith<genome::InvalidGenome>([&] { eval::Evaluate(task, cache); }, "direct gene 3");
 }
 
 TEST(BadInput, InvalidTasksNameTheProblem) {
   StartStateCache cache;
   auto leg = TaskFor(TripodGenome(), {7});
-  ExpectThrowsWith<InvalidTask>([&] { Evaluate(leg, cache); }, "removed leg 7");
+  ExpectThrowsWith<eval::InvalidTask>([&] { eval::Evaluate(leg, cache); }, "removed leg 7");
   auto twice = TaskFor(TripodGenome(), {2, 2});
-  ExpectThrowsWith<InvalidTask>([&] { Evaluate(twice, cache); }, "listed twice");
+  ExpectThrowsWith<eval::InvalidTask>([&] { eval::Evaluate(twice, cache); }, "listed twice");
   auto missing = TaskFor(TripodGenome());
   missing.mutable_settings()->clear_friction_mu();
-  ExpectThrowsWith<InvalidTask>([&] { Evaluate(missing, cache); }, "'friction_mu' is missing");
+  ExpectThrowsWith<eval::InvalidTask>([&] { eval::Evaluate(missing, cache); }, "'friction_mu' is missing");
   auto nan = TaskFor(TripodGenome());
   nan.mutable_settings()->set_servo_gain(std::nan(""));
-  ExpectThrowsWith<InvalidTask>([&] { Evaluate(nan, cache); }, "'servo_gain' is not finite");
+  ExpectThrowsWith<eval::InvalidTask>([&] { eval::Evaluate(nan, cache); }, "'servo_gain' is not finite");
   auto negative = TaskFor(TripodGenome());
   negative.mutable_settings()->set_torso_mass(-1);
-  ExpectThrowsWith<InvalidTask>([&] { Evaluate(negative, cache); }, "'torso_mass' must be > 0");
+  ExpectThrowsWith<eval::InvalidTask>([&] { eval::Evaluate(negative, cache); }, "'torso_mass' must be > 0");
 }
 
 TEST(BadInput, UnstableStartPoseIsAnInvalidTask) {
@@ -57,20 +57,20 @@ TEST(BadInput, UnstableStartPoseIsAnInvalidTask) {
   task.mutable_settings()->set_servo_max_torque(1e9);
   task.mutable_settings()->set_drop_step(0.2);
   StartStateCache cache;
-  ExpectThrowsWith<InvalidTask>([&] { Evaluate(task, cache); }, "stable start pose");
+  ExpectThrowsWith<eval::InvalidTask>([&] { eval::Evaluate(task, cache); }, "stable start pose");
 }
 
 TEST(BadInput, BlownUpSimulationIsDeadNonFiniteAndTheNextEvaluationIsNormal) {
   StartStateCache cache;
-  const auto normal = Evaluate(TaskFor(TripodGenome()), cache);
+  const auto normal = eval::Evaluate(TaskFor(TripodGenome()), cache);
   auto task = TaskFor(TripodGenome());
   task.mutable_settings()->set_control_step(0.3);
-  const auto r = Evaluate(task, cache);
+  const auto r = eval::Evaluate(task, cache);
   EXPECT_TRUE(r.dead());
   EXPECT_EQ(r.death_reason(), v1::DEATH_REASON_NON_FINITE);
   EXPECT_EQ(r.x(), 0.0);
   EXPECT_TRUE(std::isfinite(r.angle_degrees()));
-  const auto again = Evaluate(TaskFor(TripodGenome()), cache);
+  const auto again = eval::Evaluate(TaskFor(TripodGenome()), cache);
   EXPECT_EQ(again.SerializeAsString(), normal.SerializeAsString());
 }
 
@@ -90,7 +90,7 @@ TEST(BadInput, OdeInternalAssertionsBecomeExceptionsNotAborts) {
   dWorldDestroy(world);
   // The process lives on and still simulates correctly.
   StartStateCache cache;
-  EXPECT_GT(Evaluate(TaskFor(TripodGenome()), cache).forward_displacement(), 0.4);
+  EXPECT_GT(eval::Evaluate(TaskFor(TripodGenome()), cache).forward_displacement(), 0.4);
 }
 
 TEST(BadInput, WorkerCommandLineReportsBadFilesClearly) {
@@ -116,4 +116,4 @@ TEST(BadInput, WorkerCommandLineReportsBadFilesClearly) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::sim

@@ -3,7 +3,7 @@
 #include "tests/support/run_command.h"
 #include "tests/support/sim_fixtures.h"
 
-namespace evosig {
+namespace evosig::sim {
 namespace {
 
 using testing::TaskFor;
@@ -18,35 +18,35 @@ std::string Bytes(const v1::EvaluationResult& r) {
 }
 
 TEST(Determinism, SameTaskGivesIdenticalResultAfterManyOtherEvaluations) {
-  Rng rng(31);
+  random::Rng rng(31);
   std::vector<v1::EvaluationTask> tasks;
-  for (auto e : AllEncodings()) tasks.push_back(TaskFor(RandomGenome(e, rng)));
+  for (auto e : genome::AllEncodings()) tasks.push_back(TaskFor(genome::RandomGenome(e, rng)));
   tasks.push_back(TaskFor(testing::TripodGenome(), {1, 4}));
 
   StartStateCache cache;
   std::vector<std::string> first;
-  for (const auto& t : tasks) first.push_back(Bytes(Evaluate(t, cache)));
+  for (const auto& t : tasks) first.push_back(Bytes(eval::Evaluate(t, cache)));
   // Many unrelated evaluations (other genomes, other damage, QuickStep) in between.
   for (int i = 0; i < 60; ++i) {
-    auto other = TaskFor(RandomGenome(AllEncodings()[i % 5], rng),
+    auto other = TaskFor(genome::RandomGenome(genome::AllEncodings()[i % 5], rng),
                          i % 3 ? std::vector<std::uint32_t>{} : std::vector<std::uint32_t>{1, 3});
     if (i % 7 == 0) other.mutable_settings()->set_stepper(v1::STEPPER_QUICK_STEP);
     other.set_seed(i);
-    Evaluate(other, cache);
+    eval::Evaluate(other, cache);
   }
   StartStateCache fresh;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
-    EXPECT_EQ(Bytes(Evaluate(tasks[i], cache)), first[i]) << "task " << i << " with the warm cache";
-    EXPECT_EQ(Bytes(Evaluate(tasks[i], fresh)), first[i]) << "task " << i << " with a fresh cache";
+    EXPECT_EQ(Bytes(eval::Evaluate(tasks[i], cache)), first[i]) << "task " << i << " with the warm cache";
+    EXPECT_EQ(Bytes(eval::Evaluate(tasks[i], fresh)), first[i]) << "task " << i << " with a fresh cache";
   }
 }
 
 // What makes evaluation reuse exact (master/scheduling/evaluation_reuse.h): under dWorldStep the task
 // seed reaches nothing, so two tasks that differ only in their seed have the same result.
 TEST(Determinism, UnderWorldStepTheSeedChangesNothing) {
-  Rng rng(33);
+  random::Rng rng(33);
   std::vector<v1::EvaluationTask> tasks;
-  for (auto e : AllEncodings()) tasks.push_back(TaskFor(RandomGenome(e, rng)));
+  for (auto e : genome::AllEncodings()) tasks.push_back(TaskFor(genome::RandomGenome(e, rng)));
   tasks.push_back(TaskFor(testing::TripodGenome()));
   tasks.push_back(TaskFor(testing::TripodGenome(), {1, 4}));
   StartStateCache cache;
@@ -54,7 +54,7 @@ TEST(Determinism, UnderWorldStepTheSeedChangesNothing) {
     ASSERT_EQ(tasks[i].settings().stepper(), v1::STEPPER_WORLD_STEP);
     // The result records its task's seed (for replay); everything else must not depend on it.
     const auto without_seed = [&](const v1::EvaluationTask& task) {
-      v1::EvaluationResult r = Evaluate(task, cache);
+      v1::EvaluationResult r = eval::Evaluate(task, cache);
       EXPECT_EQ(r.seed(), task.seed());
       r.clear_seed();
       return Bytes(r);
@@ -68,34 +68,34 @@ TEST(Determinism, UnderWorldStepTheSeedChangesNothing) {
 }
 
 TEST(Determinism, QuickStepIsReproducibleBecauseOdeIsSeededPerTask) {
-  Rng rng(32);
-  auto task = TaskFor(RandomGenome(v1::ENCODING_SUPG, rng));
+  random::Rng rng(32);
+  auto task = TaskFor(genome::RandomGenome(v1::ENCODING_SUPG, rng));
   task.mutable_settings()->set_stepper(v1::STEPPER_QUICK_STEP);
   StartStateCache cache;
-  const std::string a = Bytes(Evaluate(task, cache));
-  Evaluate(TaskFor(RandomGenome(v1::ENCODING_ANN, rng)), cache);
-  EXPECT_EQ(Bytes(Evaluate(task, cache)), a);
+  const std::string a = Bytes(eval::Evaluate(task, cache));
+  eval::Evaluate(TaskFor(genome::RandomGenome(v1::ENCODING_ANN, rng)), cache);
+  EXPECT_EQ(Bytes(eval::Evaluate(task, cache)), a);
 }
 
 TEST(Determinism, AnotherProcessGivesTheSameResult) {
-  Rng rng(33);
-  for (auto e : AllEncodings()) {
-    const v1::Genome genome = RandomGenome(e, rng);
-    const std::string path = ::testing::TempDir() + "/determinism_" + std::string(EncodingName(e)) + ".json";
-    WriteJsonFile(path, genome);
+  random::Rng rng(33);
+  for (auto e : genome::AllEncodings()) {
+    const v1::Genome genome = genome::RandomGenome(e, rng);
+    const std::string path = ::testing::TempDir() + "/determinism_" + std::string(genome::EncodingName(e)) + ".json";
+    util::WriteJsonFile(path, genome);
     auto task = TaskFor(genome, {1});
     task.set_task_id(0);
     task.set_seed(5);
     StartStateCache cache;
-    const auto local = Evaluate(task, cache);
+    const auto local = eval::Evaluate(task, cache);
     const auto run =
         testing::RunCommand(std::string(EVOSIG_WORKER_BIN) + " eval --genome " + path + " --damage 1 --seed 5");
     ASSERT_EQ(run.exit_code, 0) << run.output;
     v1::EvaluationResult remote;
-    ParseJson(run.output, remote, "worker output");
-    EXPECT_EQ(Bytes(remote), Bytes(local)) << EncodingName(e);
+    util::ParseJson(run.output, remote, "worker output");
+    EXPECT_EQ(Bytes(remote), Bytes(local)) << genome::EncodingName(e);
   }
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::sim

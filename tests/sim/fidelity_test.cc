@@ -13,7 +13,7 @@
 #include "common/util/contact_bits.h"
 #include "tests/support/sim_fixtures.h"
 
-namespace evosig {
+namespace evosig::sim {
 namespace {
 
 using testing::StillGenome;
@@ -21,7 +21,7 @@ using testing::TaskFor;
 using testing::TripodGenome;
 
 bool Contact(const v1::EvaluationResult& r, int t, int leg) {
-  return GetBit(r.contacts(), static_cast<std::size_t>(t) * 6 + leg);
+  return util::GetBit(r.contacts(), static_cast<std::size_t>(t) * 6 + leg);
 }
 
 TEST(Fidelity, TheSettledStateCarriesTheStaleServoOffsetOfItsLastDropStep) {
@@ -43,9 +43,9 @@ TEST(Fidelity, TheSettledStateCarriesTheStaleServoOffsetOfItsLastDropStep) {
 TEST(Fidelity, RunsStartAtRestOrWithTheSettledVelocities) {
   StartStateCache cache;
   auto task = TaskFor(TripodGenome());
-  const auto at_rest = Evaluate(task, cache);
+  const auto at_rest = eval::Evaluate(task, cache);
   task.mutable_settings()->set_start_at_rest(false);
-  const auto moving = Evaluate(task, cache);
+  const auto moving = eval::Evaluate(task, cache);
   ASSERT_FALSE(at_rest.dead());
   ASSERT_FALSE(moving.dead());
   // The settled velocities are tiny, so the walk is the same to well under a millimetre but not bit for bit.
@@ -71,7 +71,7 @@ std::vector<double> StepResponse(v1::ServoAngle source) {
   s.set_gravity(0.0);
   s.set_servo_angle(source);
   HexapodWorld world(s, {});
-  JointTargets targets{};
+  control::JointTargets targets{};
   targets[0][0] = 0.3;  // leg 0, s1
   std::vector<double> angles = {world.JointAngle(0, 0)};
   for (int k = 0; k < 40; ++k) {
@@ -158,7 +158,7 @@ v1::EvaluationTask TorsoDownTask() { return TaskFor(StillGenome(), {0, 1, 2}); }
 TEST(Fidelity, StopAtDeathEndsTheSimulationAndKeepsOnlyTheRowsBeforeIt) {
   StartStateCache cache;
   auto task = TorsoDownTask();
-  const auto stopped = Evaluate(task, cache);
+  const auto stopped = eval::Evaluate(task, cache);
   ASSERT_TRUE(stopped.dead());
   EXPECT_EQ(stopped.death_reason(), v1::DEATH_REASON_TORSO_CONTACT);
   // Row 0 (a fresh world's flags) is recorded; the test at step 1 reads step 0's torso contact.
@@ -169,7 +169,7 @@ TEST(Fidelity, StopAtDeathEndsTheSimulationAndKeepsOnlyTheRowsBeforeIt) {
     for (int leg = 0; leg < 6; ++leg) ASSERT_FALSE(Contact(stopped, t, leg));
 
   task.mutable_settings()->set_stop_at_death(false);
-  const auto continued = Evaluate(task, cache);
+  const auto continued = eval::Evaluate(task, cache);
   ASSERT_TRUE(continued.dead());
   EXPECT_EQ(continued.death_reason(), v1::DEATH_REASON_TORSO_CONTACT);
   EXPECT_EQ(continued.contact_rows_recorded(), 334u);
@@ -180,8 +180,8 @@ TEST(Fidelity, ContactRowsAfterEachStepHoldTheSettledPoseFromTheStart) {
   StartStateCache cache;
   auto task = TaskFor(StillGenome());
   task.mutable_settings()->set_contact_rows(v1::CONTACT_ROWS_AFTER_STEP);
-  const auto after = Evaluate(task, cache);
-  const auto before = Evaluate(TaskFor(StillGenome()), cache);
+  const auto after = eval::Evaluate(task, cache);
+  const auto before = eval::Evaluate(TaskFor(StillGenome()), cache);
   for (int t = 0; t < 334; ++t)
     for (int leg = 0; leg < 6; ++leg) ASSERT_TRUE(Contact(after, t, leg)) << t;
   // Before each step: row 0 is empty and row t + 1 is row t of the other alignment.
@@ -197,9 +197,9 @@ TEST(Fidelity, SettleDriftIsMeasuredAtTheEndOrAfterEveryStep) {
   StartStateCache cache;
   auto task = TaskFor(TripodGenome());
   task.mutable_settings()->set_settle_max_drift(1e-12);
-  const auto at_end = Evaluate(task, cache);
+  const auto at_end = eval::Evaluate(task, cache);
   task.mutable_settings()->set_settle_drift_check(v1::SETTLE_DRIFT_EVERY_STEP);
-  const auto every_step = Evaluate(task, cache);
+  const auto every_step = eval::Evaluate(task, cache);
   ASSERT_EQ(at_end.death_reason(), v1::DEATH_REASON_SETTLE_DRIFT);
   ASSERT_EQ(every_step.death_reason(), v1::DEATH_REASON_SETTLE_DRIFT);
   EXPECT_EQ(every_step.physics_steps(), 334u + 1u);
@@ -210,9 +210,9 @@ TEST(Fidelity, SettleDriftIsMeasuredAtTheEndOrAfterEveryStep) {
 TEST(Fidelity, TheFlipCheckRunsAfterSettlingOfALivingRobot) {
   StartStateCache cache;
   auto task = TaskFor(TripodGenome());
-  const auto with_check = Evaluate(task, cache);
+  const auto with_check = eval::Evaluate(task, cache);
   task.mutable_settings()->set_flip_check_steps(0);
-  const auto without = Evaluate(task, cache);
+  const auto without = eval::Evaluate(task, cache);
   ASSERT_FALSE(with_check.dead()) << with_check.death_detail();
   EXPECT_EQ(with_check.physics_steps(), without.physics_steps() + 25u);
   EXPECT_EQ(with_check.x(), without.x());  // the position is the settled one, taken before the check
@@ -220,31 +220,32 @@ TEST(Fidelity, TheFlipCheckRunsAfterSettlingOfALivingRobot) {
 }
 
 // The ANN's targets of two successive calls at t = 0 (its inputs carry its previous outputs).
-std::pair<JointTargets, JointTargets> TwoCallsAtZero(const v1::Genome& genome, const v1::SimulationSettings& s) {
-  auto controller = Develop(genome, s);
+std::pair<control::JointTargets, control::JointTargets> TwoCallsAtZero(const v1::Genome& genome,
+                                                                       const v1::SimulationSettings& s) {
+  auto controller = control::Develop(genome, s);
   controller->Reset();
-  std::pair<JointTargets, JointTargets> calls{};
-  controller->Step(0.0, FootContacts{}, calls.first);
-  controller->Step(0.0, FootContacts{}, calls.second);
+  std::pair<control::JointTargets, control::JointTargets> calls{};
+  controller->Step(0.0, control::FootContacts{}, calls.first);
+  controller->Step(0.0, control::FootContacts{}, calls.second);
   return calls;
 }
 
 TEST(Fidelity, TheWarmUpCallAdvancesTheAnnByOneCallBeforeTheRun) {
   // A random ANN whose second call differs from its first (a saturated one repeats itself).
-  Rng rng(12);
+  random::Rng rng(12);
   const auto settings = DefaultSimulationSettings();
   v1::Genome genome;
-  std::pair<JointTargets, JointTargets> calls;
+  std::pair<control::JointTargets, control::JointTargets> calls;
   do {
-    genome = RandomGenome(v1::ENCODING_ANN, rng);
+    genome = genome::RandomGenome(v1::ENCODING_ANN, rng);
     calls = TwoCallsAtZero(genome, settings);
   } while (calls.first == calls.second);
   auto task = TaskFor(genome);
   task.set_record_joint_targets(true);
   StartStateCache cache;
-  const auto warm = Evaluate(task, cache);
+  const auto warm = eval::Evaluate(task, cache);
   task.mutable_settings()->set_controller_warmup_call(false);
-  const auto cold = Evaluate(task, cache);
+  const auto cold = eval::Evaluate(task, cache);
   ASSERT_EQ(warm.joint_targets_size(), 335 * 18);
   ASSERT_EQ(cold.joint_targets_size(), 334 * 18);
   // Both start with the same call at t = 0; with the warm-up the second call at t = 0, made from the
@@ -258,4 +259,4 @@ TEST(Fidelity, TheWarmUpCallAdvancesTheAnnByOneCallBeforeTheRun) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::sim

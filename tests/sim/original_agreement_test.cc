@@ -11,7 +11,7 @@
 #include "common/sim/settings.h"
 #include "common/util/proto_io.h"
 
-namespace evosig {
+namespace evosig::sim {
 namespace {
 
 class OriginalAgreement : public ::testing::TestWithParam<std::string> {};
@@ -19,12 +19,12 @@ class OriginalAgreement : public ::testing::TestWithParam<std::string> {};
 TEST_P(OriginalAgreement, DefaultsReproduceTheAuthorsEvaluation) {
   const std::string base = std::string(EVOSIG_TEST_DATA) + "/original_supg/" + GetParam();
   v1::EvaluationTask task;
-  *task.mutable_genome() = ReadJsonFile<v1::Genome>(base + ".genome.json");
+  *task.mutable_genome() = util::ReadJsonFile<v1::Genome>(base + ".genome.json");
   *task.mutable_settings() = DefaultSimulationSettings();
   task.set_seed(1);
-  const auto original = ReadJsonFile<v1::EvaluationResult>(base + ".original.json");
+  const auto original = util::ReadJsonFile<v1::EvaluationResult>(base + ".original.json");
   StartStateCache cache;
-  const auto r = Evaluate(task, cache);
+  const auto r = eval::Evaluate(task, cache);
   EXPECT_EQ(r.dead(), original.dead()) << r.death_detail();
   ASSERT_EQ(r.contact_rows(), original.contact_rows());
   EXPECT_TRUE(r.contacts() == original.contacts()) << "the gait matrices differ";
@@ -37,4 +37,4 @@ INSTANTIATE_TEST_SUITE_P(SupgGenomes, OriginalAgreement,
                                            "random007", "random040"));
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::sim

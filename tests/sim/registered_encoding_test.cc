@@ -26,7 +26,7 @@
 #include "tests/support/synthetic_run.h"
 #include "worker/eval_command.h"
 
-namespace evosig {
+namespace evosig::sim {
 namespace {
 
 // An encoding number no built-in uses (proto3 enums carry unknown values).
@@ -34,12 +34,12 @@ constexpr auto kStaticPose = static_cast<v1::Encoding>(100);
 constexpr std::array<v1::Activation, 2> kStaticPoseFunctions = {v1::ACTIVATION_SINE, v1::ACTIVATION_LINEAR};
 
 // --- the controller file of the new encoding ---------------------------------------------------
-class StaticPoseController : public Controller {
+class StaticPoseController : public control::Controller {
  public:
-  StaticPoseController(const Cppn& cppn, const v1::SimulationSettings& s) {
-    for (int leg = 0; leg < kLegs; ++leg)
+  StaticPoseController(const control::Cppn& cppn, const v1::SimulationSettings& s) {
+    for (int leg = 0; leg < control::kLegs; ++leg)
       for (int joint = 0; joint < 2; ++joint) {
-        const Point2 p = kServoPositions[leg][joint];
+        const control::Point2 p = control::kServoPositions[leg][joint];
         const double in[3] = {p.x, p.y, 1.0};
         double out[1];
         cppn.Query(in, out);
@@ -47,40 +47,41 @@ class StaticPoseController : public Controller {
       }
   }
   void Reset() override {}
-  void Step(double, const FootContacts&, JointTargets& targets) override { targets = pose_; }
+  void Step(double, const control::FootContacts&, control::JointTargets& targets) override { targets = pose_; }
 
  private:
-  JointTargets pose_{};
+  control::JointTargets pose_{};
 };
 
-std::unique_ptr<Controller> DevelopStaticPose(const v1::Genome& genome, const v1::SimulationSettings& s) {
-  return std::make_unique<StaticPoseController>(Cppn(genome.cppn()), s);
+std::unique_ptr<control::Controller> DevelopStaticPose(const v1::Genome& genome, const v1::SimulationSettings& s) {
+  return std::make_unique<StaticPoseController>(control::Cppn(genome.cppn()), s);
 }
 
 // --- the one registration line -------------------------------------------------------------------
 const bool kRegistered =
-    (RegisterEncoding({kStaticPose, "static-pose", true, 3, 1, kStaticPoseFunctions, "Static pose"},
-                      &DevelopStaticPose),
+    (control::RegisterEncoding({kStaticPose, "static-pose", true, 3, 1, kStaticPoseFunctions, "Static pose"},
+                               &DevelopStaticPose),
      true);
 
 TEST(RegisteredEncoding, IsKnownByNameAndTraits) {
   ASSERT_TRUE(kRegistered);
-  EXPECT_EQ(EncodingFromName("static-pose"), kStaticPose);
-  EXPECT_EQ(EncodingName(kStaticPose), "static-pose");
-  EXPECT_EQ(TraitsOf(kStaticPose).cppn_inputs, 3);
-  EXPECT_EQ(AllEncodings().size(), 5u);  // the paper's five stay the presets' encodings
-  EXPECT_THROW(
-      RegisterEncoding({kStaticPose, "another", true, 3, 1, kStaticPoseFunctions, "Another"}, &DevelopStaticPose),
-      std::invalid_argument);
-  EXPECT_THROW(RegisterEncoding({static_cast<v1::Encoding>(101), "supg", true, 3, 1, kStaticPoseFunctions, "SUPG"},
-                                &DevelopStaticPose),
+  EXPECT_EQ(genome::EncodingFromName("static-pose"), kStaticPose);
+  EXPECT_EQ(genome::EncodingName(kStaticPose), "static-pose");
+  EXPECT_EQ(genome::TraitsOf(kStaticPose).cppn_inputs, 3);
+  EXPECT_EQ(genome::AllEncodings().size(), 5u);  // the paper's five stay the presets' encodings
+  EXPECT_THROW(control::RegisterEncoding({kStaticPose, "another", true, 3, 1, kStaticPoseFunctions, "Another"},
+                                         &DevelopStaticPose),
                std::invalid_argument);
+  EXPECT_THROW(
+      control::RegisterEncoding({static_cast<v1::Encoding>(101), "supg", true, 3, 1, kStaticPoseFunctions, "SUPG"},
+                                &DevelopStaticPose),
+      std::invalid_argument);
 }
 
 TEST(RegisteredEncoding, RandomGenomesValidateAndMutationsStayInItsFunctions) {
-  Rng rng(3);
-  v1::Genome genome = RandomGenome(kStaticPose, rng);
-  EXPECT_NO_THROW(ValidateGenome(genome));
+  random::Rng rng(3);
+  v1::Genome genome = genome::RandomGenome(kStaticPose, rng);
+  EXPECT_NO_THROW(genome::ValidateGenome(genome));
   int inputs = 0, outputs = 0;
   for (const auto& n : genome.cppn().neurons()) {
     inputs += n.role() == v1::NEURON_ROLE_INPUT;
@@ -90,7 +91,7 @@ TEST(RegisteredEncoding, RandomGenomesValidateAndMutationsStayInItsFunctions) {
   EXPECT_EQ(outputs, 1);
   for (int i = 0; i < 300; ++i) {
     hexapod::MutateCppn(genome, hexapod::CppnMutationSettings{}, 4.0, rng);
-    ASSERT_NO_THROW(ValidateGenome(genome));
+    ASSERT_NO_THROW(genome::ValidateGenome(genome));
     for (const auto& n : genome.cppn().neurons())
       if (n.role() != v1::NEURON_ROLE_INPUT)
         ASSERT_TRUE(n.activation() == v1::ACTIVATION_SINE || n.activation() == v1::ACTIVATION_LINEAR);
@@ -98,19 +99,19 @@ TEST(RegisteredEncoding, RandomGenomesValidateAndMutationsStayInItsFunctions) {
 }
 
 TEST(RegisteredEncoding, EvaluatesAndHoldsItsPose) {
-  Rng rng(4);
+  random::Rng rng(4);
   v1::EvaluationTask task;
-  *task.mutable_genome() = RandomGenome(kStaticPose, rng);
+  *task.mutable_genome() = genome::RandomGenome(kStaticPose, rng);
   *task.mutable_settings() = DefaultSimulationSettings();
   task.set_record_joint_targets(true);
   StartStateCache cache;
-  const auto r = Evaluate(task, cache);
+  const auto r = eval::Evaluate(task, cache);
   ASSERT_EQ(r.joint_targets_size(), 335 * 18);
-  StaticPoseController expected(Cppn(task.genome().cppn()), task.settings());
-  JointTargets pose{};
+  StaticPoseController expected(control::Cppn(task.genome().cppn()), task.settings());
+  control::JointTargets pose{};
   expected.Step(0, {}, pose);
   for (int call = 0; call < 335; ++call)
-    for (int leg = 0; leg < kLegs; ++leg) {
+    for (int leg = 0; leg < control::kLegs; ++leg) {
       ASSERT_EQ(r.joint_targets(call * 18 + 3 * leg), pose[leg][0]);
       ASSERT_EQ(r.joint_targets(call * 18 + 3 * leg + 1), pose[leg][1]);
     }
@@ -122,25 +123,25 @@ TEST(RegisteredEncoding, EvaluatesAndHoldsItsPose) {
 TEST(RegisteredEncoding, IsAChoiceOfTheEvalCommand) {
   CLI::App app;
   int exit_code = 0;
-  AddEvalCommand(app, exit_code);
+  worker::AddEvalCommand(app, exit_code);
   const std::string help = app.get_subcommand("eval")->help();
   EXPECT_NE(help.find("direct, cpg, cpg-fb, ann, supg or static-pose"), std::string::npos) << help;
   // Taken on the command line, and evaluated (the result goes to stdout).
   EXPECT_NO_THROW(app.parse("eval --encoding static-pose --random-genome --seed 5", false));
   EXPECT_EQ(exit_code, 0);
   CLI::App again;
-  AddEvalCommand(again, exit_code);
+  worker::AddEvalCommand(again, exit_code);
   EXPECT_THROW(again.parse("eval --encoding nonsense --random-genome", false), CLI::ValidationError);
 }
 
 TEST(RegisteredEncoding, IsAReplayTarget) {
-  const ReplayTarget target = ParseReplayTarget("static-pose/3");
+  const replay::ReplayTarget target = replay::ParseReplayTarget("static-pose/3");
   EXPECT_EQ(target.encoding, kStaticPose);
   EXPECT_EQ(target.replicate, 3u);
   try {
-    ParseReplayTarget("nonsense/3");
+    replay::ParseReplayTarget("nonsense/3");
     FAIL() << "an unknown encoding was taken";
-  } catch (const InvalidReplayTarget& e) {
+  } catch (const replay::InvalidReplayTarget& e) {
     EXPECT_NE(std::string(e.what()).find("supg or static-pose"), std::string::npos) << e.what();
   }
 }
@@ -154,7 +155,7 @@ TEST(RegisteredEncoding, ResultTablesAndTheReportOrderAndLabelItAfterThePapersFi
   // registry: the script itself, given the schema this process writes.
   const auto results = std::filesystem::path(::testing::TempDir()) / ("registered_" + std::to_string(getpid()));
   std::filesystem::create_directories(results);
-  std::ofstream(results / "schema.json") << schema::SchemaJson();
+  std::ofstream(results / "schema.json") << analysis::schema::SchemaJson();
   const std::string script =
       "import sys; sys.path.insert(0, '" EVOSIG_REPORT_DIR
       "'); import report_reading as m; "
@@ -173,7 +174,7 @@ TEST(RegisteredEncoding, AReportOfARunWithItShowsItsRowsLabelledAfterThePapersFi
   analysis::WriteSyntheticRun(
       dir.path(),
       {.replicates = 2, .generations = 3, .mutants = 4, .encodings = {"static-pose", "supg"}});  // written out of order
-  ASSERT_EQ(RunReport(dir.path(), "/usr/bin/python3"), 0);  // the statistics, then make_report.py
+  ASSERT_EQ(report::RunReport(dir.path(), "/usr/bin/python3"), 0);  // the statistics, then make_report.py
   const std::string page = analysis::ReadText(dir.path() / "report" / "index.html");
   const auto headline = page.find("1. This run against the paper");
   ASSERT_NE(headline, std::string::npos);
@@ -184,4 +185,4 @@ TEST(RegisteredEncoding, AReportOfARunWithItShowsItsRowsLabelledAfterThePapersFi
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::sim

@@ -6,18 +6,18 @@
 #include "common/util/contact_bits.h"
 #include "tests/support/sim_fixtures.h"
 
-namespace evosig {
+namespace evosig::sim {
 namespace {
 
 using testing::StillGenome;
 using testing::TaskFor;
 using testing::TripodGenome;
 
-bool Contact(const v1::EvaluationResult& r, int t, int leg) { return GetBit(r.contacts(), t * 6 + leg); }
+bool Contact(const v1::EvaluationResult& r, int t, int leg) { return util::GetBit(r.contacts(), t * 6 + leg); }
 
 TEST(Simulation, SettledPoseStandsOnSixFeet) {
   const RobotState start = SettleStartState(DefaultSimulationSettings(), {});
-  for (int leg = 0; leg < kLegs; ++leg) EXPECT_TRUE(start.contacts[leg]) << "leg " << leg;
+  for (int leg = 0; leg < control::kLegs; ++leg) EXPECT_TRUE(start.contacts[leg]) << "leg " << leg;
   const auto& torso = start.bodies[0];
   // Tibia tips hang 0.145 m below the torso centre; they rest on the ground within a few mm.
   EXPECT_NEAR(torso.position[2], 0.145, 0.01);
@@ -37,7 +37,7 @@ TEST(Simulation, DamagedStartPoseHasNoContactForRemovedLegs) {
 
 TEST(Simulation, HandDesignedTripodWalksForward) {
   StartStateCache cache;
-  const auto r = Evaluate(TaskFor(TripodGenome()), cache);
+  const auto r = eval::Evaluate(TaskFor(TripodGenome()), cache);
   EXPECT_FALSE(r.dead()) << r.death_detail();
   EXPECT_GT(r.forward_displacement(), 0.4);
   EXPECT_LT(std::abs(r.angle_degrees()), 20.0);
@@ -49,7 +49,7 @@ TEST(Simulation, HandDesignedTripodWalksForward) {
 
 TEST(Simulation, ZeroAmplitudeGenomeStaysPut) {
   StartStateCache cache;
-  const auto r = Evaluate(TaskFor(StillGenome()), cache);
+  const auto r = eval::Evaluate(TaskFor(StillGenome()), cache);
   EXPECT_FALSE(r.dead());
   EXPECT_LT(std::abs(r.x()), 1e-3);
   EXPECT_LT(std::abs(r.y()), 1e-3);
@@ -61,7 +61,7 @@ TEST(Simulation, ZeroAmplitudeGenomeStaysPut) {
 
 TEST(Simulation, ResultFollowsTheSpecDefinitions) {
   StartStateCache cache;
-  const auto r = Evaluate(TaskFor(TripodGenome()), cache);
+  const auto r = eval::Evaluate(TaskFor(TripodGenome()), cache);
   EXPECT_EQ(r.task_id(), 7u);
   EXPECT_EQ(r.contact_rows(), 334u);
   EXPECT_EQ(r.contact_legs(), 6u);
@@ -74,28 +74,28 @@ TEST(Simulation, ResultFollowsTheSpecDefinitions) {
 
 TEST(Simulation, RemovedLegsNeverTouchTheGround) {
   StartStateCache cache;
-  Rng rng(21);
+  random::Rng rng(21);
   for (std::vector<std::uint32_t> removed : {std::vector<std::uint32_t>{1}, {1, 4}, {1, 3}}) {
     std::vector<v1::Genome> genomes = {TripodGenome()};
-    for (auto e : AllEncodings()) genomes.push_back(RandomGenome(e, rng));
+    for (auto e : genome::AllEncodings()) genomes.push_back(genome::RandomGenome(e, rng));
     for (const auto& g : genomes) {
-      const auto r = Evaluate(TaskFor(g, removed), cache);
+      const auto r = eval::Evaluate(TaskFor(g, removed), cache);
       for (auto leg : removed)
         for (int t = 0; t < 334; ++t) ASSERT_FALSE(Contact(r, t, leg)) << "leg " << leg << " t " << t;
     }
   }
 }
 
-class CountingTrace : public TraceSink {
+class CountingTrace : public eval::TraceSink {
  public:
-  void OnControlStep(const TraceSample& s) override { samples.push_back(s); }
-  std::vector<TraceSample> samples;
+  void OnControlStep(const eval::TraceSample& s) override { samples.push_back(s); }
+  std::vector<eval::TraceSample> samples;
 };
 
 TEST(Simulation, TraceHasOneSamplePerControlStepMatchingTheContacts) {
   StartStateCache cache;
   CountingTrace trace;
-  const auto r = Evaluate(TaskFor(TripodGenome(), {4}), cache, &trace);
+  const auto r = eval::Evaluate(TaskFor(TripodGenome(), {4}), cache, &trace);
   ASSERT_EQ(trace.samples.size(), 334u);
   for (int t = 0; t < 334; ++t) {
     EXPECT_NEAR(trace.samples[t].time, t * 0.015, 1e-12);
@@ -110,7 +110,7 @@ TEST(Simulation, TraceHasOneSamplePerControlStepMatchingTheContacts) {
 TEST(Simulation, ServosTrackTheirTargetsWithTheLagOfAProportionalServo) {
   StartStateCache cache;
   CountingTrace trace;
-  Evaluate(TaskFor(TripodGenome()), cache, &trace);
+  eval::Evaluate(TaskFor(TripodGenome()), cache, &trace);
   // A servo ω = 16·(target − θ) lags a moving target by about (target speed)/16. The lightly
   // loaded hips (s1) stay within that lag; the knees carry the body at 1.5 N·m and may lag more,
   // but on average every joint stays close to its target.
@@ -130,4 +130,4 @@ TEST(Simulation, ServosTrackTheirTargetsWithTheLagOfAProportionalServo) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::sim

@@ -26,7 +26,7 @@ using Policy = std::function<std::vector<std::size_t>(const Held& held)>;
 
 inline double TagOf(const v1::EvaluationTask& task) { return task.genome().direct_genes(0); }
 
-class FakeEvaluator : public TaskEvaluator {
+class FakeEvaluator : public cluster::TaskEvaluator {
  public:
   explicit FakeEvaluator(Policy policy, std::function<bool(double)> fails = {}, std::uint32_t max_attempts = 3,
                          std::size_t credit = 64)
@@ -34,14 +34,14 @@ class FakeEvaluator : public TaskEvaluator {
 
   void Submit(v1::EvaluationTask task) override { queue_.push_back(std::move(task)); }
 
-  std::vector<CompletedTask> Poll(std::chrono::milliseconds) override {
+  std::vector<cluster::CompletedTask> Poll(std::chrono::milliseconds) override {
     while (held_.size() < credit_ && !queue_.empty()) {
       received_tags_.push_back(TagOf(queue_.front()));
       held_.push_back(std::move(queue_.front()));
       queue_.pop_front();
     }
     most_held_ = std::max(most_held_, held_.size());
-    std::vector<CompletedTask> done;
+    std::vector<cluster::CompletedTask> done;
     std::vector<bool> answered(held_.size(), false);
     for (std::size_t i : policy_(held_)) {
       answered[i] = true;
@@ -62,8 +62,8 @@ class FakeEvaluator : public TaskEvaluator {
   const std::vector<double>& received_tags() const { return received_tags_; }
 
  private:
-  void Answer(const v1::EvaluationTask& task, std::vector<CompletedTask>& done) {
-    CompletedTask c;
+  void Answer(const v1::EvaluationTask& task, std::vector<cluster::CompletedTask>& done) {
+    cluster::CompletedTask c;
     c.task_id = task.task_id();
     if (fails_ && fails_(TagOf(task))) {
       const std::string why = "fake failure of tag " + std::to_string(TagOf(task));
@@ -75,14 +75,14 @@ class FakeEvaluator : public TaskEvaluator {
       done.push_back(std::move(c));
       return;
     }
-    const auto rows = static_cast<std::uint32_t>(ControlSteps(task.settings()));
+    const auto rows = static_cast<std::uint32_t>(sim::ControlSteps(task.settings()));
     c.ok = true;
     c.result.set_task_id(task.task_id());
     c.result.set_x(TagOf(task));
     c.result.set_death_detail(std::to_string(task.seed()));
     c.result.set_contact_rows(rows);
     c.result.set_contact_legs(6);
-    c.result.set_contacts(std::string(PackedBytes(rows * 6ULL), '\0'));
+    c.result.set_contacts(std::string(util::PackedBytes(rows * 6ULL), '\0'));
     done.push_back(std::move(c));
   }
 

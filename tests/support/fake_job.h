@@ -12,7 +12,7 @@
 
 namespace evosig::testing {
 
-class FakeJob : public Job {
+class FakeJob : public jobs::Job {
  public:
   FakeJob(int id, std::size_t size, std::uint64_t batches) : id_(id), size_(size), batches_(batches) {}
 
@@ -21,16 +21,16 @@ class FakeJob : public Job {
   }
 
   std::string key() const override { return "fake/j" + std::to_string(id_); }
-  Stage stage() const override { return Stage::kEvolution; }
+  jobs::Stage stage() const override { return jobs::Stage::kEvolution; }
   bool Finished() const override { return completed.size() == batches_; }
-  std::vector<TaskSpec> Batch() override {
-    std::vector<TaskSpec> batch(size_);
+  std::vector<jobs::TaskSpec> Batch() override {
+    std::vector<jobs::TaskSpec> batch(size_);
     for (std::size_t i = 0; i < size_; ++i) batch[i].genome.add_direct_genes(Tag(id_, batch_number(), i));
     return batch;
   }
   std::uint64_t batch_number() const override { return completed.size(); }
   void Complete(std::vector<v1::EvaluationResult> results) override { completed.push_back(std::move(results)); }
-  std::vector<std::unique_ptr<Job>> FollowUps() override { return std::move(follow_ups); }
+  std::vector<std::unique_ptr<jobs::Job>> FollowUps() override { return std::move(follow_ups); }
   std::uint64_t evaluations_done() const override { return completed.size() * size_; }
   void Save(v1::JobState& state) override {
     state.set_replicate(static_cast<std::uint32_t>(id_));
@@ -38,7 +38,7 @@ class FakeJob : public Job {
   }
 
   std::vector<std::vector<v1::EvaluationResult>> completed;  // every batch's results, as told
-  std::vector<std::unique_ptr<Job>> follow_ups;              // handed over when finished
+  std::vector<std::unique_ptr<jobs::Job>> follow_ups;        // handed over when finished
 
  private:
   int id_;

@@ -17,13 +17,13 @@ inline v1::EvaluationTask TaskFor(const v1::Genome& genome, std::vector<std::uin
   v1::EvaluationTask task;
   task.set_task_id(7);
   *task.mutable_genome() = genome;
-  *task.mutable_settings() = DefaultSimulationSettings();
+  *task.mutable_settings() = sim::DefaultSimulationSettings();
   for (auto leg : removed) task.add_removed_legs(leg);
   task.set_seed(1);
   return task;
 }
 
-inline v1::Genome TripodGenome() { return ReadJsonFile<v1::Genome>(DataFile("tripod_direct.json")); }
-inline v1::Genome StillGenome() { return ReadJsonFile<v1::Genome>(DataFile("still_direct.json")); }
+inline v1::Genome TripodGenome() { return util::ReadJsonFile<v1::Genome>(DataFile("tripod_direct.json")); }
+inline v1::Genome StillGenome() { return util::ReadJsonFile<v1::Genome>(DataFile("still_direct.json")); }
 
 }  // namespace evosig::testing

@@ -126,16 +126,16 @@ TEST_F(Cluster, MalformedMessagesAreDroppedAndChangeNothing) {
     for (auto& b : bytes) b = static_cast<char>(noise());
     rogue.SendRaw(bytes);  // random bytes
   }
-  auto result = MakeEnvelope();
+  auto result = transport::MakeEnvelope();
   result.mutable_outcome()->mutable_result()->set_task_id(12345);  // an unknown task
   result.mutable_outcome()->mutable_result()->set_y(99);
   rogue.Send(result);
   const std::string whole = result.SerializeAsString();
   rogue.SendRaw(whole.substr(0, whole.size() / 2));  // truncated protobuf
   auto wrong = result;
-  wrong.set_protocol_version(kProtocolVersion + 7);
+  wrong.set_protocol_version(transport::kProtocolVersion + 7);
   rogue.Send(wrong);                             // a result from another protocol version
-  rogue.Send(MakeEnvelope());                    // no body
+  rogue.Send(transport::MakeEnvelope());         // no body
   for (std::uint64_t id = 0; id < 2000; ++id) {  // guessing live task ids: never accepted from a stranger
     auto guess = result;
     guess.mutable_outcome()->mutable_result()->set_task_id(id);
@@ -154,20 +154,20 @@ TEST_F(Cluster, WorkerOfAnotherProtocolVersionIsRefusedWithTheReason) {
   ASSERT_TRUE(WaitForFile(dir / "master.endpoint", std::chrono::seconds(20)));
   const std::string endpoint = EndpointOf(dir);
   RogueClient old_worker(endpoint);
-  auto hello = MakeEnvelope();
-  hello.set_protocol_version(kProtocolVersion + 1);
-  hello.mutable_hello()->set_build_id(BuildId());
+  auto hello = transport::MakeEnvelope();
+  hello.set_protocol_version(transport::kProtocolVersion + 1);
+  hello.mutable_hello()->set_build_id(transport::BuildId());
   hello.mutable_hello()->set_capacity(2);
   old_worker.Send(hello);
   const auto reply = old_worker.Receive(std::chrono::seconds(10));
   ASSERT_TRUE(reply.has_value());
   ASSERT_TRUE(reply->has_refuse());
-  EXPECT_NE(reply->refuse().reason().find("protocol version " + std::to_string(kProtocolVersion + 1)),
+  EXPECT_NE(reply->refuse().reason().find("protocol version " + std::to_string(transport::kProtocolVersion + 1)),
             std::string::npos)
       << reply->refuse().reason();
   // A build mismatch is refused too, and says so.
   RogueClient other_build(endpoint);
-  hello.set_protocol_version(kProtocolVersion);
+  hello.set_protocol_version(transport::kProtocolVersion);
   hello.mutable_hello()->set_build_id("not-this-build");
   other_build.Send(hello);
   const auto second = other_build.Receive(std::chrono::seconds(10));
@@ -222,7 +222,7 @@ TEST_F(Cluster, WithCurveOnlyAuthorizedWorkersGetTasksOrSubmitResults) {
   Process plaintext({kWorker, "--connect", endpoint, "--max-silence", "20"}, (dir / "plaintext.out").string());
   // A plaintext peer guessing task ids.
   RogueClient rogue(endpoint);
-  auto result = MakeEnvelope();
+  auto result = transport::MakeEnvelope();
   for (std::uint64_t id = 0; id < 500; ++id) {
     result.mutable_outcome()->mutable_result()->set_task_id(id);
     rogue.Send(result);

@@ -66,8 +66,9 @@ TEST_F(ReplayTest, EveryChampionReproducesItsRowAndResultWithAFullTrace) {
   const std::string header = FirstLine(trace);
   EXPECT_EQ(std::count(header.begin(), header.end(), ','), 1 + 18 + 18 + 7 + 6 + 18 * 7 - 1) << header;
   EXPECT_NE(header.find("leg5_tibia_qz"), std::string::npos);
-  const auto replayed = ReadJsonFile<v1::EvaluationResult>((*dir_ / "replays" / "supg_r00.result.json").string());
-  const auto stored = ReadJsonFile<v1::EvaluationResult>((*dir_ / "results/champions/supg_r00.result.json").string());
+  const auto replayed = util::ReadJsonFile<v1::EvaluationResult>((*dir_ / "replays" / "supg_r00.result.json").string());
+  const auto stored =
+      util::ReadJsonFile<v1::EvaluationResult>((*dir_ / "results/champions/supg_r00.result.json").string());
   EXPECT_EQ(replayed.forward_displacement(), stored.forward_displacement());
   EXPECT_EQ(replayed.contacts(), stored.contacts());
   EXPECT_NE(stored.seed(), 0u) << "a stored result names the seed of its task";
@@ -136,7 +137,7 @@ TEST_F(ReplayTest, WorkerEvalWritesTheSameTraceAndKeepsDiagnosticsOnStderr) {
                            " --trace " + trace.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   v1::EvaluationResult result;
-  ParseJson(r.out, result, "stdout");  // nothing but the JSON result on stdout
+  util::ParseJson(r.out, result, "stdout");  // nothing but the JSON result on stdout
   EXPECT_EQ(FirstLine(trace), FirstLine(*dir_ / "replays" / "supg_r00.trace.csv"));
   EXPECT_EQ(Lines(trace), 335u);
 

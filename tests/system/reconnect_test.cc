@@ -55,7 +55,7 @@ TEST(ReconnectTest, AWorkerFindsAMasterThatAppearsInTheMiddleOfItsLongestBackoff
         while (!hello && master.recv(routing_id, zmq::recv_flags::dontwait)) {
           (void)master.recv(frame);
           std::string error;
-          const auto envelope = Unpack(frame, error);
+          const auto envelope = transport::Unpack(frame, error);
           hello = envelope && envelope->has_hello();
         }
         return hello;
@@ -65,14 +65,14 @@ TEST(ReconnectTest, AWorkerFindsAMasterThatAppearsInTheMiddleOfItsLongestBackoff
   // The hello came on the socket that was open when the master appeared, not on a fresh one.
   EXPECT_EQ(Count(ReadFile(out), reconnecting), attempts) << ReadFile(out);
 
-  auto welcome = MakeEnvelope();
+  auto welcome = transport::MakeEnvelope();
   welcome.mutable_welcome()->set_heartbeat_interval_ms(1000);
   welcome.mutable_welcome()->set_liveness(5);
-  auto shutdown = MakeEnvelope();
+  auto shutdown = transport::MakeEnvelope();
   shutdown.mutable_shutdown()->set_reason("the test is over");
   for (const auto* envelope : {&welcome, &shutdown}) {
     master.send(zmq::buffer(routing_id.to_string()), zmq::send_flags::sndmore);
-    master.send(Pack(*envelope), zmq::send_flags::none);
+    master.send(transport::Pack(*envelope), zmq::send_flags::none);
   }
   EXPECT_EQ(worker.Wait(std::chrono::seconds(60)), 0) << ReadFile(out);
   const std::string log = ReadFile(out);

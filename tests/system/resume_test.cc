@@ -56,14 +56,14 @@ Tree* ResumeTest::reference_ = nullptr;
 // The sequence number of the newest checkpoint file in DIR/checkpoint (-1 when there is none).
 long long NewestCheckpoint(const std::filesystem::path& dir) {
   if (!std::filesystem::is_directory(dir / "checkpoint")) return -1;
-  const auto files = CheckpointFiles(dir / "checkpoint");
+  const auto files = checkpoint::CheckpointFiles(dir / "checkpoint");
   return files.empty() ? -1 : static_cast<long long>(files.back().first);
 }
 
 // The evaluations the newest complete checkpoint holds (0 before there is one).
 std::uint64_t EvaluationsInNewest(const std::filesystem::path& dir) {
   try {
-    return LoadNewestCheckpoint(dir / "checkpoint").evaluations_done();
+    return checkpoint::LoadNewestCheckpoint(dir / "checkpoint").evaluations_done();
   } catch (const std::exception&) {
     return 0;
   }
@@ -264,7 +264,7 @@ TEST_F(ResumeTest, ForeignInputsGiveClearErrors) {
   for (const auto& e : std::filesystem::directory_iterator(dir / "checkpoint"))
     if (e.path().extension() == ".pb" && e.path() > newest) newest = e.path();
   std::string bytes = ReadFile(newest);
-  const std::uint32_t newer = kCheckpointFormatVersion + 1;
+  const std::uint32_t newer = checkpoint::kCheckpointFormatVersion + 1;
   std::memcpy(bytes.data() + 8, &newer, sizeof newer);
   std::ofstream(newest, std::ios::binary | std::ios::trunc) << bytes;
   Process refused(Resume(dir, 1), (dir / "refused.out").string());
@@ -319,7 +319,7 @@ constexpr const char* kRedrawConfig =
 // Whether the newest checkpoint holds a signature job with some but not all of its results.
 bool SignatureHalfDone(const std::filesystem::path& dir) {
   try {
-    const v1::Checkpoint checkpoint = LoadNewestCheckpoint(dir / "checkpoint");  // alive for the loop
+    const v1::Checkpoint checkpoint = checkpoint::LoadNewestCheckpoint(dir / "checkpoint");  // alive for the loop
     for (const auto& job : checkpoint.jobs())
       if (job.has_signature() && !job.signature().done() && job.partial_size() > 0) return true;
   } catch (const std::exception&) {

@@ -9,7 +9,7 @@
 
 #include "common/transport/curve_keys.h"
 
-namespace evosig {
+namespace evosig::transport {
 namespace {
 
 TEST(Protocol, AnEnvelopeRoundTrips) {
@@ -59,4 +59,4 @@ TEST(CurveKeys, PairsWriteReadAndMatch) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::transport

@@ -11,7 +11,7 @@
 
 #include "tests/support/process.h"
 
-namespace evosig {
+namespace evosig::util {
 namespace {
 
 using evosig::testing::ReadFile;
@@ -80,4 +80,4 @@ TEST_F(AtomicFileTest, AFailedWriteThrowsNamingTheFileAndLeavesTheOldFile) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::util

@@ -8,7 +8,7 @@
 
 #include "common/random/rng.h"
 
-namespace evosig {
+namespace evosig::util {
 namespace {
 
 TEST(ShortestNumber, WritesWhatAPersonExpects) {
@@ -20,7 +20,7 @@ TEST(ShortestNumber, WritesWhatAPersonExpects) {
 }
 
 TEST(ShortestNumber, ReadsBackExactly) {
-  Rng rng(5);
+  random::Rng rng(5);
   for (int i = 0; i < 100000; ++i) {
     const double v = (rng.Uniform01() - 0.5) * std::pow(10.0, rng.Uniform(-20.0, 20.0));
     const std::string text = ShortestNumber(v);
@@ -31,4 +31,4 @@ TEST(ShortestNumber, ReadsBackExactly) {
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::util

@@ -11,7 +11,7 @@
 #include "common/sim/settings.h"
 #include "proto/wire.pb.h"
 
-namespace evosig {
+namespace evosig::worker {
 namespace {
 
 v1::TaskOutcome Exchange(zmq::socket_t& pipe, const std::string& bytes) {
@@ -30,11 +30,11 @@ TEST(EvaluatorThread, EvaluatesTasksAnswersBadOnesWithAFailureAndStopsOnAnEmptyF
   std::atomic<bool> stop{false};
   std::thread evaluator([&] { RunEvaluator(context, stop, EvaluatorMode::kPhysics); });
 
-  Rng rng(6);
+  random::Rng rng(6);
   v1::EvaluationTask task;
   task.set_task_id(5);
-  *task.mutable_genome() = RandomGenome(v1::ENCODING_SUPG, rng);
-  *task.mutable_settings() = DefaultSimulationSettings();
+  *task.mutable_genome() = genome::RandomGenome(v1::ENCODING_SUPG, rng);
+  *task.mutable_settings() = sim::DefaultSimulationSettings();
   task.set_seed(1);
   const auto good = Exchange(pipe, task.SerializeAsString());
   ASSERT_TRUE(good.has_result());
@@ -58,4 +58,4 @@ TEST(EvaluatorThread, EvaluatesTasksAnswersBadOnesWithAFailureAndStopsOnAnEmptyF
 }
 
 }  // namespace
-}  // namespace evosig
+}  // namespace evosig::worker
