@@ -61,6 +61,10 @@ class MasterConnection {
     // the backoff below only spaces fresh sockets, and a doubling one in here kept a worker away
     // from a restarted master for up to 30 s, past the end of a short resumed run.
     socket_->set(zmq::sockopt::reconnect_ivl, 1000);
+    // A master that came back elsewhere (a new container or pod, a new address under the same name)
+    // can leave a connect to its old address unanswered for two minutes of SYN retries; give up on
+    // one after 4 s (three SYNs, at 0, 1 and 3 s) and try again, resolving the name anew.
+    socket_->set(zmq::sockopt::connect_timeout, 4000);
     if (!master_key_.empty()) {
       socket_->set(zmq::sockopt::curve_serverkey, master_key_);
       socket_->set(zmq::sockopt::curve_publickey, public_key_);

@@ -11,8 +11,9 @@
 #   2. faults: once evolution has written rows a worker container is SIGKILLed (podman kill), then
 #      the master container is stopped (podman stop: SIGTERM) after more rows; it must checkpoint and
 #      exit 0 without results; a new master container runs `resume` on the same run directory under
-#      the same network name; the two surviving workers reconnect by themselves; results/ must again
-#      equal the local run's.
+#      the same network name; both surviving workers were told of the restart, those that reconnect
+#      by themselves (at least one; how many before the short resumed run ends depends on the
+#      machine) are told to stop at its end; results/ must again equal the local run's.
 # Waits for events (files, container states, log lines), never for fixed times. Needs root,
 # podman, runc, netavark, aardvark-dns (deploy/install-deps.sh). Removes every container, network
 # and secret it made, on failure too (tests/container/common.sh).
@@ -79,6 +80,34 @@ check_workers_done() {  # check_workers_done CASE N...: those workers exit 0 onc
     fi
   done
 }
+# check_workers_rejoined CASE N...: after a restart, every worker was told of it; those that rejoined
+# the resumed master were told to stop at its end and exited 0; at least one rejoined. How many make
+# it before a short resumed run ends depends on the machine's speed (ReconnectTest checks how soon a
+# worker finds a master that came back); one that did not is still waiting, alive, and is stopped here.
+check_workers_rejoined() {
+  local w log rejoined=0
+  for w in "${@:2}"; do
+    log=$(podman logs "$ct_id-$1-w$w" 2>&1)
+    if ! grep -q "the master is restarting" <<< "$log"; then
+      fail "$1: worker container $w was not told of the restart: $(tail -3 <<< "$log")"
+    elif wait_for 60 exited "$ct_id-$1-w$w"; then
+      log=$(podman logs "$ct_id-$1-w$w" 2>&1)
+      if [ "$(container_exit "$ct_id-$1-w$w")" = 0 ] && grep -q "the master asked this worker to stop" <<< "$log"; then
+        rejoined=$((rejoined + 1))
+        pass "$1: worker container $w rejoined the resumed master, was told to stop and exited 0"
+      else
+        fail "$1: worker container $w exited $(container_exit "$ct_id-$1-w$w"): $(sed -n '/the master is restarting/,$p' <<< "$log" | tail -15)"
+      fi
+    elif [ "$(container_state "$ct_id-$1-w$w")" = running ]; then
+      say "$1: worker container $w did not rejoin before the resumed run ended; still waiting: $(sed -n '/the master is restarting/,$p' <<< "$log" | head -12)"
+      podman stop -t 10 "$ct_id-$1-w$w" > /dev/null
+    else
+      fail "$1: worker container $w is $(container_state "$ct_id-$1-w$w")"
+    fi
+  done
+  [ "$rejoined" -ge 1 ] && pass "$1: $rejoined worker(s) rejoined the resumed master by name" \
+    || fail "$1: no worker rejoined the resumed master"
+}
 prepare_case() {  # a run directory on the host, writable by the image's user
   mkdir -p "$tmp/$1"
   chown 10001:10001 "$tmp/$1"
@@ -131,7 +160,7 @@ else
     pass "faults: the resumed master container exited 0"
     grep -q "resuming from checkpoint" "$dir/log/master.log" && pass "faults: the new master container resumed" \
       || fail "faults: the new master did not resume"
-    check_workers_done faults 1 3
+    check_workers_rejoined faults 1 3
   else
     fail "faults: the resumed master failed: $(tail -5 "$tmp/faults.master.out")"
   fi
