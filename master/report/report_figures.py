@@ -16,6 +16,8 @@ try:
     import matplotlib
 
     matplotlib.use("Agg")
+    # The SVGs' element ids from a fixed salt, not a random one: the same results draw the same bytes.
+    matplotlib.rcParams["svg.hashsalt"] = "evosig"
     import matplotlib.pyplot as plt
     import matplotlib.ticker
 
