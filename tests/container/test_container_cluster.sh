@@ -99,6 +99,7 @@ check_workers_rejoined() {
         fail "$1: worker container $w exited $(container_exit "$ct_id-$1-w$w"): $(sed -n '/the master is restarting/,$p' <<< "$log" | tail -15)"
       fi
     elif [ "$(container_state "$ct_id-$1-w$w")" = running ]; then
+      log=$(podman logs "$ct_id-$1-w$w" 2>&1)  # as it is now, a minute after the run's end
       say "$1: worker container $w did not rejoin before the resumed run ended; still waiting: $(sed -n '/the master is restarting/,$p' <<< "$log" | head -12)"
       podman stop -t 10 "$ct_id-$1-w$w" > /dev/null
     else
