@@ -13,7 +13,8 @@
 #      exit 0 without results; a new master container runs `resume` on the same run directory under
 #      the same network name; both surviving workers were told of the restart, those that reconnect
 #      by themselves (at least one; how many before the short resumed run ends depends on the
-#      machine) are told to stop at its end; results/ must again equal the local run's.
+#      machine and on DNS, see check_workers_rejoined) are told to stop at its end; results/ must
+#      again equal the local run's.
 # Waits for events (files, container states, log lines), never for fixed times. Needs root,
 # podman, runc, netavark, aardvark-dns (deploy/install-deps.sh). Removes every container, network
 # and secret it made, on failure too (tests/container/common.sh).
@@ -82,8 +83,9 @@ check_workers_done() {  # check_workers_done CASE N...: those workers exit 0 onc
 }
 # check_workers_rejoined CASE N...: after a restart, every worker was told of it; those that rejoined
 # the resumed master were told to stop at its end and exited 0; at least one rejoined. How many make
-# it before a short resumed run ends depends on the machine's speed (ReconnectTest checks how soon a
-# worker finds a master that came back); one that did not is still waiting, alive, and is stopped here.
+# it before a short resumed run ends depends on the machine and on aardvark-dns reloads caused by the
+# other container tests (docs/deployment.md); ReconnectTest checks how soon a worker finds a master
+# that came back. One that did not is still waiting, alive, and is stopped here.
 check_workers_rejoined() {
   local w log rejoined=0
   for w in "${@:2}"; do
