@@ -32,9 +32,12 @@ def room_of(path):
     return None
 
 
-def graph(repo):
-    files = subprocess.run(["git", "-C", repo, "ls-files", "proto", "common", "worker", "master"],
-                           capture_output=True, text=True, check=True).stdout.split()
+def code_files(repo):
+    return subprocess.run(["git", "-C", repo, "ls-files", "proto", "common", "worker", "master"],
+                          capture_output=True, text=True, check=True).stdout.split()
+
+
+def graph(repo, files):
     uses = {}
     for f in files:
         room = room_of(f)
@@ -54,13 +57,11 @@ def graph(repo):
 NAMESPACE = re.compile(r'^namespace (evosig(?:::\w+)*) \{')
 
 
-def misplaced_namespaces(repo):
-    files = subprocess.run(["git", "-C", repo, "ls-files", "common", "worker", "master"],
-                           capture_output=True, text=True, check=True).stdout.split()
+def misplaced_namespaces(repo, files):
     wrong = []
     for f in files:
         room = room_of(f)
-        if room in (None, "master") or not f.endswith((".h", ".cc")):
+        if room in (None, "master", "proto") or not f.endswith((".h", ".cc")):
             continue
         wanted = "evosig::" + room.split("/")[-1]
         for number, line in enumerate(open(os.path.join(repo, f), encoding="utf-8", errors="replace"), 1):
@@ -88,8 +89,8 @@ def floors(uses):
     return floor
 
 
-def block(repo):
-    uses = graph(repo)
+def block(repo, files):
+    uses = graph(repo, files)
     floor = floors(uses)
     lines = ["```"]
     for f in sorted(set(floor.values()), reverse=True):
@@ -109,11 +110,12 @@ def main():
         return 1
     head, rest = doc.split(BEGIN, 1)
     current, tail = rest.split(END, 1)
-    wrong = misplaced_namespaces(repo)
+    files = code_files(repo)
+    wrong = misplaced_namespaces(repo, files)
     if wrong:
         print("code outside its room's namespace:\n" + "\n".join(wrong))
         return 1
-    wanted = block(repo)
+    wanted = block(repo, files)
     if "--write" in sys.argv[2:]:
         open(doc_path, "w").write(head + BEGIN + "\n" + wanted + "\n" + END + tail)
         print(wanted)

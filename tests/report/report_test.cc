@@ -8,6 +8,7 @@
 
 #include "master/analysis/statistics_writer.h"
 #include "master/report/report_script.h"
+#include "tests/support/process.h"
 #include "tests/support/synthetic_run.h"
 
 namespace evosig::report {
@@ -19,6 +20,7 @@ using analysis::TempDir;
 using analysis::WriteStatistics;
 using analysis::WriteSyntheticRun;
 using analysis::WriteText;
+using testing::CountIn;
 
 namespace fs = std::filesystem;
 
@@ -28,12 +30,6 @@ const char* const kFigureIds[] = {"fig-performance-timeline", "fig-final-perform
                                   "fig-recovery-timeline",    "fig-recovery-proportion", "fig-recovery-generations",
                                   "fig-champion-gaits",       "fig-genome-size-cpg",     "fig-genome-size-cpg-fb",
                                   "fig-genome-size-ann",      "fig-genome-size-supg"};
-
-std::size_t Count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
 
 // Runs the script directly (no RunReport) with extra interpreter flags; returns the exit status.
 int RunScript(const std::string& python_flags, const fs::path& run_dir) {
@@ -57,8 +53,8 @@ TEST_F(ReportTest, FullRunHasEveryFigureTableAndTheHeadlineComparison) {
     EXPECT_NE(html.find(std::string("id=\"") + id + "\""), std::string::npos) << id;
     EXPECT_TRUE(fs::exists(dir.path() / "report/figures" / (std::string(id) + ".svg"))) << id;
   }
-  EXPECT_EQ(Count(html, "<img "), std::size(kFigureIds));
-  EXPECT_EQ(Count(html, "src=\"data:image/png;base64,"), std::size(kFigureIds));
+  EXPECT_EQ(CountIn(html, "<img "), std::size(kFigureIds));
+  EXPECT_EQ(CountIn(html, "src=\"data:image/png;base64,"), std::size(kFigureIds));
   for (const char* table : {"Table S1", "Table S2", "Table S3", "Table S4", "Table S5", "Kruskal", "Medians"})
     EXPECT_NE(html.find(table), std::string::npos) << table;
   // The config verbatim (escaped), the paper's numbers beside the run's.
@@ -89,7 +85,7 @@ TEST_F(ReportTest, WithoutMatplotlibEveryTableIsStillWritten) {
   // -S: no site-packages, so neither numpy nor matplotlib can be imported.
   EXPECT_EQ(RunScript("-S", dir.path()), kReportWithoutFigures);
   const std::string html = ReadText(dir.path() / "report/index.html");
-  EXPECT_EQ(Count(html, "<img "), 0u);
+  EXPECT_EQ(CountIn(html, "<img "), 0u);
   EXPECT_NE(html.find("Figures skipped"), std::string::npos);
   for (const char* table : {"Table S1", "Table S2", "Table S5", "Kruskal", "1.79 ± 0.08"})
     EXPECT_NE(html.find(table), std::string::npos) << table;
@@ -104,9 +100,9 @@ TEST_F(ReportTest, MissingStagesAreNotedNotFatal) {
   fs::remove(dir.path() / "config.textproto");
   ASSERT_EQ(RunReport(dir.path(), EVOSIG_TEST_PYTHON), 0);
   const std::string html = ReadText(dir.path() / "report/index.html");
-  EXPECT_EQ(Count(html, "<img "), 6u);  // the performance timeline, box plot and 4 genome-size figures
+  EXPECT_EQ(CountIn(html, "<img "), 6u);  // the performance timeline, box plot and 4 genome-size figures
   EXPECT_NE(html.find("id=\"fig-final-performance\""), std::string::npos);
-  EXPECT_GE(Count(html, "class=\"missing\""), 5u);
+  EXPECT_GE(CountIn(html, "class=\"missing\""), 5u);
   EXPECT_EQ(html.find("Traceback"), std::string::npos);
 }
 

@@ -96,12 +96,16 @@ bool WaitUntil(Ready ready, std::chrono::milliseconds timeout) {
   return true;
 }
 
-// How often `needle` occurs in the file (0 when it does not exist).
-inline std::size_t CountInFile(const std::filesystem::path& p, const std::string& needle) {
-  const std::string text = ReadFile(p);
+// How often `needle` occurs in `text` (overlapping occurrences count).
+inline std::size_t CountIn(const std::string& text, const std::string& needle) {
   std::size_t n = 0;
   for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
   return n;
+}
+
+// How often `needle` occurs in the file (0 when it does not exist).
+inline std::size_t CountInFile(const std::filesystem::path& p, const std::string& needle) {
+  return CountIn(ReadFile(p), needle);
 }
 
 // Every file under dir (relative path -> bytes), for comparing whole result trees.

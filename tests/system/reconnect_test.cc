@@ -14,12 +14,6 @@ namespace {
 
 using namespace evosig::testing;
 
-std::size_t Count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
-
 // A loopback endpoint nothing listens on (ZeroMQ picks the port; the socket is closed again).
 std::string FreeLoopbackEndpoint(zmq::context_t& context) {
   zmq::socket_t probe(context, zmq::socket_type::router);
@@ -39,7 +33,7 @@ TEST(ReconnectTest, AWorkerFindsAMasterThatAppearsInTheMiddleOfItsLongestBackoff
   ASSERT_TRUE(WaitUntil([&] { return ReadFile(out).find(reconnecting + "32000 ms") != std::string::npos; },
                         std::chrono::seconds(300)))
       << ReadFile(out);
-  const std::size_t attempts = Count(ReadFile(out), reconnecting);
+  const std::size_t attempts = CountInFile(out, reconnecting);
   // Let that socket age 20 s before the master appears: ZeroMQ's retries inside it had been 1, 2, 4,
   // 8 and 16 s apart (the next one after 31 s), which kept a worker from a restarted master until
   // its next fresh socket; now they are 1-2 s apart all the socket's life.
@@ -63,7 +57,7 @@ TEST(ReconnectTest, AWorkerFindsAMasterThatAppearsInTheMiddleOfItsLongestBackoff
       std::chrono::seconds(120)))
       << ReadFile(out);
   // The hello came on the socket that was open when the master appeared, not on a fresh one.
-  EXPECT_EQ(Count(ReadFile(out), reconnecting), attempts) << ReadFile(out);
+  EXPECT_EQ(CountInFile(out, reconnecting), attempts) << ReadFile(out);
 
   auto welcome = transport::MakeEnvelope();
   welcome.mutable_welcome()->set_heartbeat_interval_ms(1000);

@@ -42,12 +42,6 @@ TEST(SurrogateTest, APhysicsRunRefusesASurrogateWorker) { ExpectRefused(false); 
 
 TEST(SurrogateTest, ASurrogateRunRefusesAPhysicsWorker) { ExpectRefused(true); }
 
-std::size_t Count(const std::string& text, const std::string& needle) {
-  std::size_t n = 0;
-  for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
-  return n;
-}
-
 TEST(SurrogateTest, ASmokeRunWithSurrogateWorkersFinishesAndSaysSurrogateEverywhere) {
   const auto dir = FreshRunDir("surrogate_smoke");
   fs::create_directories(dir);
@@ -75,9 +69,9 @@ TEST(SurrogateTest, ASmokeRunWithSurrogateWorkersFinishesAndSaysSurrogateEverywh
   ASSERT_FALSE(page.empty());
   EXPECT_NE(page.find("<title>SURROGATE"), std::string::npos);
   EXPECT_NE(page.find("<h1>SURROGATE"), std::string::npos);
-  const std::size_t figures = Count(page, "<figure id=\"fig-");
+  const std::size_t figures = CountIn(page, "<figure id=\"fig-");
   EXPECT_GE(figures, 5u);
-  EXPECT_EQ(Count(page, "<figcaption>SURROGATE: "), figures);
+  EXPECT_EQ(CountIn(page, "<figcaption>SURROGATE: "), figures);
   std::size_t stamped = 0, svgs = 0;
   for (const auto& e : fs::directory_iterator(dir / "report" / "figures")) {
     ++svgs;
