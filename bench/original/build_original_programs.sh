@@ -53,6 +53,9 @@ NB_GEN=${ORIGINAL_NB_GEN:-200}
 # The CPG-f/b program's population (Params::pop::size, 100 in the authors' code): another one builds
 # bin/hexa_coupledcpgwithfb_hyperneat_popN (the evolution oracle's --population N, both sides).
 CPGFB_POP=${ORIGINAL_CPGFB_POP:-100}
+# ORIGINAL_CPGFB_FIXED_DUTY=1: the CPG-f/b program without its duty-factor output (two CPPN outputs, duty
+# factor 0.5, as in the paper and evosig), as bin/hexa_coupledcpgwithfb_hyperneat_duty05[_popN].
+CPGFB_FIXED_DUTY=${ORIGINAL_CPGFB_FIXED_DUTY:-0}
 ONLY=${ONLY:-oracle supg}
 VARIANTS=none "$HERE/build_original.sh" --work "$WORK" "${PASS[@]}" > /dev/null
 WORK=$(cd "$WORK" && pwd)
@@ -145,6 +148,20 @@ build_cpgfb() {
     "s|static constexpr unsigned nb_gen = 10001; //10001;\$|static constexpr unsigned nb_gen = $NB_GEN; // evosig bench: was 10001|" \
     "generation count $NB_GEN instead of 10001 (evolution oracle)"
   local BIN=hexa_coupledcpgwithfb_hyperneat
+  if [ "$CPGFB_FIXED_DUTY" = 1 ]; then
+    # The paper's CPG-f/b (protocol §10): two CPPN outputs, duty factor fixed at 0.5. Four edits, nothing else:
+    # the output count, its assert, the third output's bias connection in random(), and the duty factor
+    # read as 0.0 instead of r[2] (controllerPhase.hpp maps it to (0 + 1) / 2 = 0.5).
+    patch_sed "$X/hexa_coupledcpgwithfb_hyperneat.cpp" 's|static constexpr size_t nb_outputs = 3;$|static constexpr size_t nb_outputs = 2; // evosig bench: was 3 (duty factor)|' \
+      "two CPPN outputs: no duty-factor output (the paper's CPG-f/b, evosig protocol section 10)"
+    patch_sed "$X/gen_hnn.hpp" 's|assert(ParamsConns::dnn::nb_outputs == 3);|assert(ParamsConns::dnn::nb_outputs == 2);|' "the assert follows the output count"
+    patch_sed "$X/gen_hnn.hpp" 's|^\( *\)w.random();_cppn.add_connection(_cppn.get_input(4), _cppn.get_output(2), w);$|\1// evosig bench: no third output, no bias connection to it|' \
+      "random(): no bias connection to the removed third output"
+    patch_sed "$X/phen_hnn.hpp" 's|dutyfactor_osc.push_back(r\[2\]);|dutyfactor_osc.push_back(0.0f); // evosig bench: duty factor 0.5|' \
+      "duty factor 0.0 on the CPPN's [-1, 1] scale, 0.5 after controllerPhase.hpp's mapping (the paper's fixed duty ratio)"
+    patch_sed "$X/phen_hnn.hpp" 's|assert(r.size()==3);|assert(r.size()==2);|' "the assert follows the output count"
+    BIN=${BIN}_duty05
+  fi
   if [ "$CPGFB_POP" != 100 ]; then
     patch_sed "$X/hexa_coupledcpgwithfb_hyperneat.cpp" \
       "s|static constexpr unsigned size = 100; //population size\$|static constexpr unsigned size = $CPGFB_POP; // evosig bench: was 100|" \

@@ -2,7 +2,7 @@
 """The evolution oracle's comparison: the authors' hexa_supg_hyperneat against evosig, per generation.
 
     /usr/bin/python3 bench/original/evolution_compare.py [--out /work/oracle-runs] [--every 50]
-        [--plot timeline.png] [--markdown table.md] [--proto-dir proto] [--program supg|cpgfb]
+        [--plot timeline.png] [--markdown table.md] [--proto-dir proto] [--program supg|cpgfb|cpgfb-duty05]
         [--population 100] [--archive bench/original/evolution_runs]
 
 Reads what bench/original/evolution_oracle.sh leaves in OUT:
@@ -188,16 +188,19 @@ def main():
     ap.add_argument("--every", type=int, default=50)
     ap.add_argument("--plot", default=None)
     ap.add_argument("--markdown", default=None)
-    ap.add_argument("--program", default="supg", choices=("supg", "cpgfb"))
+    ap.add_argument("--program", default="supg", choices=("supg", "cpgfb", "cpgfb-duty05"))
     ap.add_argument("--archive", default=ARCHIVE)
     ap.add_argument("--population", type=int, default=100, help="as given to evolution_oracle.sh")
     ap.add_argument("--proto-dir", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "proto"))
     args = ap.parse_args()
-    suffix = ("" if args.program == "supg" else "-cpgfb") + ("" if args.population == 100 else "-pop%d" % args.population)
-    orig = original_replicates(args.out, suffix, args.population)
+    pop = "" if args.population == 100 else "-pop%d" % args.population
+    suffix = ("" if args.program == "supg" else "-cpgfb") + pop
+    # cpgfb-duty05: the authors' CPG-f/b without its duty-factor output, against cpgfb's evosig runs
+    orig_suffix = "-cpgfb-duty05" + pop if args.program == "cpgfb-duty05" else suffix
+    orig = original_replicates(args.out, orig_suffix, args.population)
     evo = evosig_replicates(args.out, args.proto_dir, suffix, "supg" if args.program == "supg" else "cpg-fb",
                             args.population)
-    orig = with_archive(orig, args.out, "original" + suffix, args.archive)
+    orig = with_archive(orig, args.out, "original" + orig_suffix, args.archive)
     evo = with_archive(evo, args.out, "evosig" + suffix, args.archive)
     gens = sorted({1} | set(range(args.every, 100001, args.every)))
     lines = ["| generation | metric | authors (median, n) | evosig (median, n) | Mann-Whitney U | p |",
