@@ -56,6 +56,9 @@ CPGFB_POP=${ORIGINAL_CPGFB_POP:-100}
 # ORIGINAL_CPGFB_FIXED_DUTY=1: the CPG-f/b program without its duty-factor output (two CPPN outputs, duty
 # factor 0.5, as in the paper and evosig), as bin/hexa_coupledcpgwithfb_hyperneat_duty05[_popN].
 CPGFB_FIXED_DUTY=${ORIGINAL_CPGFB_FIXED_DUTY:-0}
+# ORIGINAL_CPGFB_UNCONSTRAINED=1: without nn2-DT's hard-coded CONSTRAINED_SUPG, i.e. with nn2-2014's CPPN
+# mutations (bin/..._nn2014); both together are the paper's CPG-f/b with the 2015 operators.
+CPGFB_UNCONSTRAINED=${ORIGINAL_CPGFB_UNCONSTRAINED:-0}
 ONLY=${ONLY:-oracle supg}
 VARIANTS=none "$HERE/build_original.sh" --work "$WORK" "${PASS[@]}" > /dev/null
 WORK=$(cd "$WORK" && pwd)
@@ -162,6 +165,15 @@ build_cpgfb() {
     patch_sed "$X/phen_hnn.hpp" 's|assert(r.size()==3);|assert(r.size()==2);|' "the assert follows the output count"
     BIN=${BIN}_duty05
   fi
+  if [ "$CPGFB_UNCONSTRAINED" = 1 ]; then
+    # nn2-DT (c1cadd9, the commit GECCO16 pins) hard-codes CONSTRAINED_SUPG, which changes the CPPN's
+    # mutations in every program built with it: the i2 -> o0 edges are never deleted, split or reweighted, no
+    # path i2 -> .. -> o0 is added, and o0's activation function never mutates. nn2-2014 (the 2015 SUPG
+    # program's, evosig's) has none of it; one line off gives its operators back.
+    patch_sed "$S/sferes2/modules/nn2/gen_dnn.hpp" 's|^#define CONSTRAINED_SUPG$|// evosig bench: CONSTRAINED_SUPG off (nn2-2014 operators)|' \
+      "CONSTRAINED_SUPG off: nn2-2014's CPPN mutations (evosig's), not nn2-DT's constrained ones"
+    BIN=${BIN}_nn2014
+  fi
   if [ "$CPGFB_POP" != 100 ]; then
     patch_sed "$X/hexa_coupledcpgwithfb_hyperneat.cpp" \
       "s|static constexpr unsigned size = 100; //population size\$|static constexpr unsigned size = $CPGFB_POP; // evosig bench: was 100|" \
@@ -190,6 +202,7 @@ build_cpgfb() {
   $CXX $FLAGS $inc '-DVERSION="0.tarapore_2016_gecco-5ff35cf"' -c "$X/hexa_coupledcpgwithfb_hyperneat.cpp" -o "$O/main.o"
   $CXX $FLAGS -o "$WORK/bin/$BIN" "$O"/{main,hexapod,simu,controllerPhase,motor,servo,object,environment,environment_hexa}.o \
     $ODE_LIBS -lboost_serialization -lboost_filesystem -lboost_program_options -lboost_system -lboost_thread -lpthread
+  cp "$P" "$WORK/bin/$BIN.PATCHES.txt"  # the next variant's build replaces src-cpgfb; each binary keeps its list
   echo "built $WORK/bin/$BIN (nb_gen $NB_GEN, population $CPGFB_POP)"
 }
 OBJ=$WORK/obj/programs

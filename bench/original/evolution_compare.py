@@ -2,7 +2,7 @@
 """The evolution oracle's comparison: the authors' hexa_supg_hyperneat against evosig, per generation.
 
     /usr/bin/python3 bench/original/evolution_compare.py [--out /work/oracle-runs] [--every 50]
-        [--plot timeline.png] [--markdown table.md] [--proto-dir proto] [--program supg|cpgfb|cpgfb-duty05]
+        [--plot timeline.png] [--markdown table.md] [--proto-dir proto] [--program supg|cpgfb|cpgfb-duty05|cpgfb-paper]
         [--population 100] [--archive bench/original/evolution_runs]
 
 Reads what bench/original/evolution_oracle.sh leaves in OUT:
@@ -188,15 +188,16 @@ def main():
     ap.add_argument("--every", type=int, default=50)
     ap.add_argument("--plot", default=None)
     ap.add_argument("--markdown", default=None)
-    ap.add_argument("--program", default="supg", choices=("supg", "cpgfb", "cpgfb-duty05"))
+    ap.add_argument("--program", default="supg", choices=("supg", "cpgfb", "cpgfb-duty05", "cpgfb-paper"))
     ap.add_argument("--archive", default=ARCHIVE)
     ap.add_argument("--population", type=int, default=100, help="as given to evolution_oracle.sh")
     ap.add_argument("--proto-dir", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "proto"))
     args = ap.parse_args()
     pop = "" if args.population == 100 else "-pop%d" % args.population
     suffix = ("" if args.program == "supg" else "-cpgfb") + pop
-    # cpgfb-duty05: the authors' CPG-f/b without its duty-factor output, against cpgfb's evosig runs
-    orig_suffix = "-cpgfb-duty05" + pop if args.program == "cpgfb-duty05" else suffix
+    # cpgfb-duty05 (the authors' CPG-f/b without its duty-factor output) and cpgfb-paper (also with
+    # nn2-2014's CPPN mutations), each against cpgfb's evosig runs
+    orig_suffix = "-" + args.program + pop if args.program.startswith("cpgfb-") else suffix
     orig = original_replicates(args.out, orig_suffix, args.population)
     evo = evosig_replicates(args.out, args.proto_dir, suffix, "supg" if args.program == "supg" else "cpg-fb",
                             args.population)

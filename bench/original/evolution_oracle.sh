@@ -4,7 +4,7 @@
 # replicates each, population 100, 200 generations, everything in OUT (outside the repository).
 #
 #   bench/original/evolution_oracle.sh [--work /tmp/evosig-original] [--build build] [--out /work/oracle-runs]
-#       [--replicates 5] [--parallel 1] [--program supg|cpgfb|cpgfb-duty05] [--population 100] [original|evosig|both]
+#       [--replicates 5] [--parallel 1] [--program supg|cpgfb|cpgfb-duty05|cpgfb-paper] [--population 100] [original|evosig|both]
 #
 # --program cpgfb runs GECCO16's hexa_coupledcpgwithfb_hyperneat (ONLY=cpgfb build_original_programs.sh)
 # and evosig's ENCODING_CPG_FB, in OUT/original-cpgfb and OUT/evosig-cpgfb. --population N (not 100)
@@ -13,7 +13,9 @@
 # OUT/original-cpgfb-popN and OUT/evosig-cpgfb-popN. SUPG runs at the authors' 100 only.
 # --program cpgfb-duty05 runs that program without its duty-factor output (ORIGINAL_CPGFB_FIXED_DUTY=1
 # build_original_programs.sh: two CPPN outputs, duty factor 0.5, as in the paper and evosig) into
-# OUT/original-cpgfb-duty05[-popN]; its evosig side is --program cpgfb's (the same config, the same runs).
+# OUT/original-cpgfb-duty05[-popN]; --program cpgfb-paper also without nn2-DT's CONSTRAINED_SUPG
+# (ORIGINAL_CPGFB_UNCONSTRAINED=1 too: nn2-2014's CPPN mutations), into OUT/original-cpgfb-paper[-popN].
+# The evosig side of both is --program cpgfb's (the same config, the same runs).
 #
 # Resumable: a finished replicate has OUT/SIDE/repNN/DONE and is skipped. sferes2-2014 cannot resume a
 # run (its dumps hold only the Pareto front, no population or random state), so an unfinished original
@@ -45,7 +47,7 @@ while [ $# -gt 0 ]; do
     --program) PROGRAM=$2; shift 2 ;;
     --population) POP=$2; shift 2 ;;
     original|evosig|both) SIDE=$1; shift ;;
-    -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
     *) echo "unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -58,6 +60,7 @@ case $PROGRAM in
   supg) ORIGINAL=$WORK/bin/hexa_supg_hyperneat; ENCODING=ENCODING_SUPG; SUFFIX="" ;;
   cpgfb) ORIGINAL=$WORK/bin/hexa_coupledcpgwithfb_hyperneat; ENCODING=ENCODING_CPG_FB; SUFFIX=-cpgfb ;;
   cpgfb-duty05) ORIGINAL=$WORK/bin/hexa_coupledcpgwithfb_hyperneat_duty05; ENCODING=ENCODING_CPG_FB; SUFFIX=-cpgfb ;;
+  cpgfb-paper) ORIGINAL=$WORK/bin/hexa_coupledcpgwithfb_hyperneat_duty05_nn2014; ENCODING=ENCODING_CPG_FB; SUFFIX=-cpgfb ;;
   *) echo "unknown program $PROGRAM" >&2; exit 2 ;;
 esac
 if [ "$POP" != 100 ]; then
@@ -65,8 +68,8 @@ if [ "$POP" != 100 ]; then
   ORIGINAL=${ORIGINAL}_pop$POP
   SUFFIX=$SUFFIX-pop$POP
 fi
-ORIGINAL_SUFFIX=$SUFFIX  # the evosig side of cpgfb-duty05 is cpgfb's; only the authors' program differs
-[ "$PROGRAM" = cpgfb-duty05 ] && ORIGINAL_SUFFIX=${SUFFIX/-cpgfb/-cpgfb-duty05}
+ORIGINAL_SUFFIX=$SUFFIX  # the evosig side of cpgfb-duty05 and cpgfb-paper is cpgfb's; only the authors' differs
+case $PROGRAM in cpgfb-*) ORIGINAL_SUFFIX=${SUFFIX/-cpgfb/-$PROGRAM} ;; esac
 [ -x "$ORIGINAL" ] || [ "$SIDE" = evosig ] || { echo "no $ORIGINAL (bench/original/build_original_programs.sh)" >&2; exit 2; }
 MASTER=$BUILD/master/evosig-master
 
@@ -75,7 +78,8 @@ run_original() {  # $1 = replicate number
   [ -f "$dir/DONE" ] && return 0
   rm -rf "$dir"; mkdir -p "$dir"
   cp "$WORK/src/PATCHES.txt" "$dir/"
-  [ "$PROGRAM" != supg ] && cp "$WORK/src-cpgfb/PATCHES.txt" "$dir/PATCHES-cpgfb.txt"
+  # build_original_programs.sh writes each CPG-f/b binary's patch list beside it
+  [ "$PROGRAM" = supg ] || cp "$ORIGINAL.PATCHES.txt" "$dir/PATCHES-cpgfb.txt" || echo "no patch list: rebuild $ORIGINAL" >&2
   (cd "$dir" && nice -n 15 "$ORIGINAL" > log.txt 2>&1) && touch "$dir/DONE"
 }
 
