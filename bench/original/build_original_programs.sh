@@ -59,6 +59,11 @@ CPGFB_FIXED_DUTY=${ORIGINAL_CPGFB_FIXED_DUTY:-0}
 # ORIGINAL_CPGFB_UNCONSTRAINED=1: without nn2-DT's hard-coded CONSTRAINED_SUPG, i.e. with nn2-2014's CPPN
 # mutations (bin/..._nn2014); both together are the paper's CPG-f/b with the 2015 operators.
 CPGFB_UNCONSTRAINED=${ORIGINAL_CPGFB_UNCONSTRAINED:-0}
+# ORIGINAL_CPGFB_X87=1: compiled with -mfpmath=387 (bin/..._x87), to measure how far the program's own
+# results move when only the rounding of its float arithmetic changes (evolved_compare.py --x87).
+CPGFB_X87=${ORIGINAL_CPGFB_X87:-0}
+# ORIGINAL_CPGFB_TRACE=1: writes every controller call to evosig_trace.dat (bin/..._trace; view runs only).
+CPGFB_TRACE=${ORIGINAL_CPGFB_TRACE:-0}
 ONLY=${ONLY:-oracle supg}
 VARIANTS=none "$HERE/build_original.sh" --work "$WORK" "${PASS[@]}" > /dev/null
 WORK=$(cd "$WORK" && pwd)
@@ -174,6 +179,19 @@ build_cpgfb() {
       "CONSTRAINED_SUPG off: nn2-2014's CPPN mutations (evosig's), not nn2-DT's constrained ones"
     BIN=${BIN}_nn2014
   fi
+  local flags=$FLAGS
+  if [ "$CPGFB_TRACE" = 1 ]; then
+    # A measurement build: every controller call appends t, then per leg its contact and three joint
+    # targets, to evosig_trace.dat in the working directory (for --load ... view runs, not for evolution).
+    patch_sed "$X/controllerPhase.cpp" 's|^#include "controllerPhase.hpp"$|#include "controllerPhase.hpp"\n#include <fstream>\n#include <iomanip>|' "trace: includes"
+    patch_sed "$X/controllerPhase.cpp" 's|^        _prev_contact\[leg\] = _contact\[leg\];$|        { static std::ofstream tr("evosig_trace.dat"); if (leg == 0) tr << std::setprecision(9) << t; tr << " " << _contact[leg] << " " << _angles[leg][0] << " " << _angles[leg][1] << " " << _angles[leg][2]; if (leg == 5) tr << "\\n"; }\n        _prev_contact[leg] = _contact[leg];|' \
+      "trace: t, then per leg contact and the three targets, each call"
+    BIN=${BIN}_trace
+  fi
+  if [ "$CPGFB_X87" = 1 ]; then
+    flags="$FLAGS -mfpmath=387"  # a measurement build: floats rounded from x87's 80 bits, not SSE's 32
+    BIN=${BIN}_x87
+  fi
   if [ "$CPGFB_POP" != 100 ]; then
     patch_sed "$X/hexa_coupledcpgwithfb_hyperneat.cpp" \
       "s|static constexpr unsigned size = 100; //population size\$|static constexpr unsigned size = $CPGFB_POP; // evosig bench: was 100|" \
@@ -195,12 +213,12 @@ build_cpgfb() {
   local O=$WORK/obj/cpgfb inc="-I$S/robdyn/src -I$S/sferes2 -I$X -I/usr/include/eigen3 $ODE_CFLAGS" pids=()
   mkdir -p "$O"
   for f in motor servo object environment environment_hexa; do
-    $CXX $FLAGS -I$S/robdyn/src -I/usr/include/eigen3 $ODE_CFLAGS -c "$S/robdyn/src/ode/$f.cc" -o "$O/$f.o" & pids+=($!)
+    $CXX $flags -I$S/robdyn/src -I/usr/include/eigen3 $ODE_CFLAGS -c "$S/robdyn/src/ode/$f.cc" -o "$O/$f.o" & pids+=($!)
   done
   for p in "${pids[@]}"; do wait "$p"; done
-  for f in hexapod.cc simu.cpp controllerPhase.cpp; do $CXX $FLAGS $inc -c "$X/$f" -o "$O/${f%.*}.o"; done
-  $CXX $FLAGS $inc '-DVERSION="0.tarapore_2016_gecco-5ff35cf"' -c "$X/hexa_coupledcpgwithfb_hyperneat.cpp" -o "$O/main.o"
-  $CXX $FLAGS -o "$WORK/bin/$BIN" "$O"/{main,hexapod,simu,controllerPhase,motor,servo,object,environment,environment_hexa}.o \
+  for f in hexapod.cc simu.cpp controllerPhase.cpp; do $CXX $flags $inc -c "$X/$f" -o "$O/${f%.*}.o"; done
+  $CXX $flags $inc '-DVERSION="0.tarapore_2016_gecco-5ff35cf"' -c "$X/hexa_coupledcpgwithfb_hyperneat.cpp" -o "$O/main.o"
+  $CXX $flags -o "$WORK/bin/$BIN" "$O"/{main,hexapod,simu,controllerPhase,motor,servo,object,environment,environment_hexa}.o \
     $ODE_LIBS -lboost_serialization -lboost_filesystem -lboost_program_options -lboost_system -lboost_thread -lpthread
   cp "$P" "$WORK/bin/$BIN.PATCHES.txt"  # the next variant's build replaces src-cpgfb; each binary keeps its list
   echo "built $WORK/bin/$BIN (nb_gen $NB_GEN, population $CPGFB_POP)"

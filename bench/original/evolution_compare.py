@@ -234,7 +234,7 @@ def main():
         import matplotlib.pyplot as plt
         fig, axes = plt.subplots(1, 4, figsize=(16, 3.6))
         for ax, k in zip(axes, ("best_obj0", "champion_y", "mean_obj2", "cppn_neurons")):
-            for reps, colour, label in ((orig, "tab:red", "authors (sferes2-2014)"), (evo, "tab:blue", "evosig")):
+            for reps, colour, label in ((orig, "tab:red", "authors (%s)" % args.program), (evo, "tab:blue", "evosig")):
                 first = True
                 for r in reps.values():
                     xs = sorted(g for g in r if k in r[g])
@@ -243,7 +243,7 @@ def main():
                                 marker="o" if k.startswith("cppn") else None, ms=3,
                                 label=label if first else None)
                         first = False
-            ax.set_title(k)
+            ax.set_title("%s: %s" % (args.program, k) if k == "best_obj0" else k)
             ax.set_xlabel("generation")
         axes[0].legend(fontsize=8)
         fig.tight_layout()
