@@ -20,7 +20,7 @@ import numpy as np
 from scipy import stats
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from evolution_compare import ARCHIVE, archived  # noqa: E402
+from evolution_compare import ARCHIVE, archived, draw_timelines, save_figure  # noqa: E402
 
 PROGRAMS = (("cpgfb", "GECCO16 as it is"), ("cpgfb-duty05", "duty factor 0.5"),
             ("cpgfb-paper", "duty 0.5, nn2-2014 operators"))
@@ -63,24 +63,14 @@ def main():
     if args.plot:
         import matplotlib
         matplotlib.use("Agg")
-        matplotlib.rcParams["svg.hashsalt"] = "evosig"
         import matplotlib.pyplot as plt
         fig, axes = plt.subplots(1, 2, figsize=(12, 4))
         colours = {"cpgfb": "tab:red", "cpgfb-duty05": "tab:orange", "cpgfb-paper": "tab:purple"}
+        series = [(evo, "tab:blue", "evosig")] + [(authors[p], colours[p], "authors: " + l) for p, l in PROGRAMS]
         for ax, (key, label) in zip(axes, METRICS):
-            series = [(evo, "tab:blue", "evosig")] + [(authors[p], colours[p], "authors: " + l) for p, l in PROGRAMS]
-            for reps, colour, name in series:
-                first = True
-                for r in reps.values():
-                    xs = sorted(g for g in r if key in r[g])
-                    ax.plot(xs, [r[g][key] for g in xs], color=colour, alpha=0.5, lw=1, label=name if first else None)
-                    first = False
+            draw_timelines(ax, series, key)
             ax.set_title("CPG-f/b, population %d: %s" % (args.population, label))
-            ax.set_xlabel("generation")
-        axes[0].legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(args.plot, dpi=90)
-        print("wrote", args.plot)
+        save_figure(fig, axes, args.plot)
 
 
 if __name__ == "__main__":

@@ -182,6 +182,26 @@ def with_archive(reps, out, side, directory):
     return merged
 
 
+def draw_timelines(ax, series, key, marker=None):
+    """One line per replicate of each (replicates, colour, label) in SERIES, the label once."""
+    for reps, colour, label in series:
+        first = True
+        for r in reps.values():
+            xs = sorted(g for g in r if key in r[g])
+            if xs:
+                ax.plot(xs, [r[g][key] for g in xs], color=colour, alpha=0.6, lw=1, marker=marker, ms=3,
+                        label=label if first else None)
+                first = False
+    ax.set_xlabel("generation")
+
+
+def save_figure(fig, axes, path):
+    axes[0].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    print("wrote", path)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--out", default="/work/oracle-runs")
@@ -233,22 +253,11 @@ def main():
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         fig, axes = plt.subplots(1, 4, figsize=(16, 3.6))
+        series = ((orig, "tab:red", "authors (%s)" % args.program), (evo, "tab:blue", "evosig"))
         for ax, k in zip(axes, ("best_obj0", "champion_y", "mean_obj2", "cppn_neurons")):
-            for reps, colour, label in ((orig, "tab:red", "authors (%s)" % args.program), (evo, "tab:blue", "evosig")):
-                first = True
-                for r in reps.values():
-                    xs = sorted(g for g in r if k in r[g])
-                    if xs:
-                        ax.plot(xs, [r[g][k] for g in xs], color=colour, alpha=0.6, lw=1,
-                                marker="o" if k.startswith("cppn") else None, ms=3,
-                                label=label if first else None)
-                        first = False
+            draw_timelines(ax, series, k, marker="o" if k.startswith("cppn") else None)
             ax.set_title("%s: %s" % (args.program, k) if k == "best_obj0" else k)
-            ax.set_xlabel("generation")
-        axes[0].legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(args.plot, dpi=90)
-        print("wrote", args.plot)
+        save_figure(fig, axes, args.plot)
 
 
 if __name__ == "__main__":
