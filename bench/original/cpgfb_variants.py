@@ -20,7 +20,7 @@ import numpy as np
 from scipy import stats
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from evolution_compare import ARCHIVE, archived, draw_timelines, save_figure  # noqa: E402
+from evolution_compare import ARCHIVE, archived, draw_timelines, new_figure, save_figure  # noqa: E402
 
 PROGRAMS = (("cpgfb", "GECCO16 as it is"), ("cpgfb-duty05", "duty factor 0.5"),
             ("cpgfb-paper", "duty 0.5, nn2-2014 operators"))
@@ -61,10 +61,7 @@ def main():
     if args.markdown:
         open(args.markdown, "w").write(text + "\n")
     if args.plot:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        fig, axes = plt.subplots(1, 2, figsize=(12, 4))
+        fig, axes = new_figure(2, (12, 4))
         colours = {"cpgfb": "tab:red", "cpgfb-duty05": "tab:orange", "cpgfb-paper": "tab:purple"}
         series = [(evo, "tab:blue", "evosig")] + [(authors[p], colours[p], "authors: " + l) for p, l in PROGRAMS]
         for ax, (key, label) in zip(axes, METRICS):

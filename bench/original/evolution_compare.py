@@ -195,6 +195,14 @@ def draw_timelines(ax, series, key, marker=None):
     ax.set_xlabel("generation")
 
 
+def new_figure(columns, size):
+    """A headless matplotlib figure of COLUMNS axes side by side."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt.subplots(1, columns, figsize=size)
+
+
 def save_figure(fig, axes, path):
     axes[0].legend(fontsize=8)
     fig.tight_layout()
@@ -249,10 +257,7 @@ def main():
     if args.markdown:
         open(args.markdown, "w").write(text + "\n")
     if args.plot:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        fig, axes = plt.subplots(1, 4, figsize=(16, 3.6))
+        fig, axes = new_figure(4, (16, 3.6))
         series = ((orig, "tab:red", "authors (%s)" % args.program), (evo, "tab:blue", "evosig"))
         for ax, k in zip(axes, ("best_obj0", "champion_y", "mean_obj2", "cppn_neurons")):
             draw_timelines(ax, series, k, marker="o" if k.startswith("cppn") else None)

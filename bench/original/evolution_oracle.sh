@@ -69,7 +69,8 @@ if [ "$POP" != 100 ]; then
   SUFFIX=$SUFFIX-pop$POP
 fi
 ORIGINAL_SUFFIX=$SUFFIX  # the evosig side of cpgfb-duty05 and cpgfb-paper is cpgfb's; only the authors' differs
-case $PROGRAM in cpgfb-*) ORIGINAL_SUFFIX=${SUFFIX/-cpgfb/-$PROGRAM} ;; esac
+EVOSIG_PROGRAM=$PROGRAM  # the runs' name too, so that cpgfb-paper's evosig side is cpgfb's run for run
+case $PROGRAM in cpgfb-*) ORIGINAL_SUFFIX=${SUFFIX/-cpgfb/-$PROGRAM}; EVOSIG_PROGRAM=cpgfb ;; esac
 [ -x "$ORIGINAL" ] || [ "$SIDE" = evosig ] || { echo "no $ORIGINAL (bench/original/build_original_programs.sh)" >&2; exit 2; }
 MASTER=$BUILD/master/evosig-master
 
@@ -92,7 +93,7 @@ run_evosig() {
   else
     cat > "$dir/experiment.textproto" <<EOF
 preset: "paper"
-name: "oracle-$PROGRAM-r$1"
+name: "oracle-$EVOSIG_PROGRAM-r$1"
 seed: $1
 encodings: $ENCODING
 replicates: 1
@@ -108,7 +109,7 @@ EOF
 }
 
 export -f run_original run_evosig
-export OUT WORK ORIGINAL MASTER PROGRAM ENCODING SUFFIX ORIGINAL_SUFFIX POP
+export OUT WORK ORIGINAL MASTER PROGRAM EVOSIG_PROGRAM ENCODING SUFFIX ORIGINAL_SUFFIX POP
 jobs=()
 for r in $(seq 1 "$R"); do
   case $SIDE in

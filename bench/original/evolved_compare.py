@@ -95,21 +95,18 @@ def evaluate(worker, genome, scratch, trace=None):
     return (-round(math.hypot(r["x"], r["y"] - 25.0) * 100) / 100, -abs(round(r["angle_degrees"], 2)))
 
 
-def parting(program, dump, k, worker, genome, scratch):
-    """(first step whose targets differ by > 1e-4 rad or None, a contact differed before it, steps)."""
+def parting(program, dump, k, evosig_trace, scratch):
+    """(first step whose targets differ by > 1e-4 rad or None, a contact differed before it, steps),
+    against EVOSIG_TRACE, the trace of evosig's evaluation of the same genome."""
     run_dir = os.path.join(scratch, "authors")
     os.makedirs(run_dir, exist_ok=True)
     subprocess.run([program, "--load", os.path.abspath(dump), "-o", "show.txt", "-n", str(k)], cwd=run_dir,
                    capture_output=True, check=True)
     authors = np.loadtxt(os.path.join(run_dir, "evosig_trace.dat"))[1:]  # the first row is the warm-up call
-    for f in os.listdir(run_dir):
-        p = os.path.join(run_dir, f)
-        shutil.rmtree(p) if os.path.isdir(p) else os.remove(p)
-    csv_path = os.path.join(scratch, "evosig.csv")
-    evaluate(worker, genome, scratch, trace=csv_path)
-    with open(csv_path) as f:
+    shutil.rmtree(run_dir)
+    with open(evosig_trace) as f:
         header = f.readline().strip().split(",")
-    ours = np.loadtxt(csv_path, delimiter=",", skiprows=1)
+    ours = np.loadtxt(evosig_trace, delimiter=",", skiprows=1)
     targets = [header.index("target_leg%d_s%d" % (l, s)) for l in range(6) for s in (1, 2, 3)]
     contacts = [header.index("contact_leg%d" % l) for l in range(6)]
     n = min(len(authors), len(ours))
@@ -148,12 +145,13 @@ def main():
                     if key in seen:
                         continue
                     seen.add(key)
-                    e = evaluate(worker, genome, scratch)
+                    trace = os.path.join(scratch, "evosig.csv") if args.trace_program else None
+                    e = evaluate(worker, genome, scratch, trace=trace)
                     n = evaluate(worker, nudged(genome), scratch)
                     rows.append((program, objs[0], objs[1], e[0] if e else None, e[1] if e else None,
                                  n[0] if n else None, n[1] if n else None))
                     if args.trace_program and e is not None:
-                        partings.append(parting(args.trace_program, dump, k, worker, genome, scratch))
+                        partings.append(parting(args.trace_program, dump, k, trace, scratch))
     if not rows:
         raise SystemExit("no gen_N dumps under %s/original-{%s}" % (args.out, ",".join(args.programs)))
     alive = [r for r in rows if r[3] is not None and r[1] > -1000]
