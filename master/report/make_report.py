@@ -17,8 +17,9 @@ be imported, every table is still written, the page says why the figures were sk
 exit status is 3. Any missing input gives a note in its section, never a crash.
 Exit status: 0 report complete, 3 report without figures, 2 bad usage.
 
-The page is built from report_reading (inputs), report_figures, report_sections and replays
-(the 3-D players), all beside this script.
+The page is built from report_reading (inputs), report_html, report_figures, one module per
+section (section_*.py; section_helpers.py holds the statistics cells they share) and replays (the
+3-D players), all beside this script.
 """
 
 import argparse
@@ -27,11 +28,17 @@ import sys
 
 from report_reading import Run
 from report_figures import FIGURES_ERROR, Figures
-from report_sections import (
-    config_section, gaits_section, headline_section, page_head, paper_comparison_section,
-    performance_section, recovery_section, replay_section, scale_section, signature_section,
-    statistics_section,
-)
+from section_config import config_section
+from section_experiment import scale_section
+from section_gaits import gaits_section
+from section_head import page_head
+from section_headline import headline_section
+from section_paper import paper_comparison_section
+from section_performance import performance_section
+from section_recovery import recovery_section
+from section_replays import replay_section
+from section_signature import signature_section
+from section_statistics import statistics_section
 
 EXIT_WITHOUT_FIGURES = 3
 

@@ -8,8 +8,6 @@ import json
 import os
 import re
 
-from report_html import missing, table
-
 # The encodings in the report's order, with their labels: results/schema.json's "encodings" (the C++
 # registry, common/genome/encoding.h, written by the master) replaces these when the run has it;
 # these are the paper's five, for a run written before it did.
@@ -110,7 +108,6 @@ class Run:
     def __init__(self, run_dir):
         self.dir = run_dir
         results = os.path.join(run_dir, "results")
-        stats = os.path.join(results, "stats")
         self.results = results
         config_path = os.path.join(run_dir, "config.textproto")
         self.config = open(config_path).read() if os.path.exists(config_path) else None
