@@ -173,3 +173,10 @@ if(EVOSIG_BUILD_BENCHMARKS)
 else()
   message(WARNING "CTest original_operators needs evosig-operator-walks (EVOSIG_BUILD_BENCHMARKS=ON)")
 endif()
+
+# The MAP-Elites insertion test vectors (tests/data/map_elites_insertion: a candidate stream and what
+# GECCO16's own _add_to_archive made of it) against a float32 reference of that rule, which must agree
+# exactly; a double-precision replay must not (the tolerance cases are built to tell them apart).
+add_test(NAME map_elites_insertion_vectors
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/map_elites/insertion_vectors_test.py
+    --data ${CMAKE_CURRENT_SOURCE_DIR}/data/map_elites_insertion --must-differ double)

@@ -21,7 +21,9 @@
 
 #include <cmath>
 #include <cstdarg>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 
 namespace evosig_bench {
 [[noreturn]] inline void throw_ode_error(int errnum, const char* msg, va_list ap) {
@@ -38,6 +40,16 @@ struct InstallOdeErrorHandlers {
 };
 static InstallOdeErrorHandlers install_ode_error_handlers;
 
+// Not finite, or beyond the limit. The exponent bits are tested, not `v <= limit`: the authors'
+// release flags (-ffast-math, so -ffinite-math-only) let the compiler assume that no NaN reaches
+// a comparison, and one built with them would let a NaN box through.
+inline bool finite_within(double v, double limit) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  if (((bits >> 52) & 0x7ff) == 0x7ff) return false;  // inf or NaN
+  return std::fabs(v) <= limit;
+}
+
 inline void checked_space_collide(dSpaceID space, void* data, dNearCallback* callback) {
   const double limit = 1e6;  // m
   for (int i = 0, n = dSpaceGetNumGeoms(space); i < n; ++i) {
@@ -46,7 +58,7 @@ inline void checked_space_collide(dSpaceID space, void* data, dNearCallback* cal
     dReal box[6];
     dGeomGetAABB(g, box);
     for (dReal v : box) {
-      if (!(std::fabs(v) <= limit)) {
+      if (!finite_within(v, limit)) {
         std::fprintf(stderr, "evosig: a geom's box reaches %g m (the robot is dead)\n", static_cast<double>(v));
         throw 3;
       }
