@@ -60,8 +60,10 @@ def one_run(run_dir):
                      "max_mu_after": f[14], "stop_threshold": f[15], "continue_iterations": f[16],
                      "continue_max_predicted": f[17], "last": int(k == len(trials) - 1)})
     last = rows[-1]
-    why = ("max_predicted_value" if last["continue_max_predicted"] == "0" else
-           "iterations" if last["continue_iterations"] == "0" else "unknown")
+    # limbo chains the criteria in order (MaxIterations, then MaxPredictedValue) and stops at the first
+    # false one; a build without the second still logs it, so the first one decides
+    why = ("iterations" if last["continue_iterations"] == "0" else
+           "max_predicted_value" if last["continue_max_predicted"] == "0" else "unknown")
     best = max(rows, key=lambda r: (float(r["observation"]), -r["trial"]))  # limbo: the first maximum
     summary = {"map": last["map"], "removed_leg": last["removed_leg"], "trials": len(rows),
                "best_observation": best["observation"], "best_cell": best["cell"], "best_trial": best["trial"],
